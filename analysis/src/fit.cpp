@@ -1,0 +1,256 @@
+// Weighted power-law fits with Eigen's Levenberg-Marquardt; see fit.hpp for the models and the
+// two kinds of confidence interval.
+#include "exitflow_fit/fit.hpp"
+
+#include <Eigen/Dense>
+#include <unsupported/Eigen/LevenbergMarquardt>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <numeric>
+#include <random>
+
+namespace exitflow_fit {
+
+const char* model_name(Model m) { return m == Model::power ? "power" : "beverloo"; }
+int model_parameter_count(Model m) { return m == Model::power ? 2 : 3; }
+
+WeightedPoint reduce(const Point& p) {
+  const auto n = static_cast<double>(p.y.size());
+  const double mean = std::accumulate(p.y.begin(), p.y.end(), 0.0) / n;
+  double var_seeds = 0;  // s^2 / n, the squared standard error across seeds
+  if (p.y.size() >= 2) {
+    double ss = 0;
+    for (double v : p.y) ss += (v - mean) * (v - mean);
+    var_seeds = ss / (n - 1) / n;
+  }
+  double var_within = 0;  // mean(stderr^2) / n, the within-run error of the mean
+  for (double e : p.y_stderr) var_within += e * e;
+  var_within = p.y_stderr.empty() ? 0 : var_within / static_cast<double>(p.y_stderr.size()) / n;
+  double sigma = std::sqrt(std::max(var_seeds, var_within));
+  // A last resort for data without any error (e.g. synthetic): 0.1 % of the value.
+  if (!(sigma > 0)) sigma = std::max(1e-3 * std::abs(mean), 1e-12);
+  return {p.x, mean, sigma};
+}
+
+double t_quantile_975(int dof) {
+  static const double table[] = {0,      12.706, 4.303, 3.182, 2.776, 2.571, 2.447, 2.365,
+                                 2.306,  2.262,  2.228, 2.201, 2.179, 2.160, 2.145, 2.131,
+                                 2.120,  2.110,  2.101, 2.093, 2.086, 2.080, 2.074, 2.069,
+                                 2.064,  2.060,  2.056, 2.052, 2.048, 2.045, 2.042};
+  if (dof <= 0) return std::numeric_limits<double>::quiet_NaN();
+  if (dof <= 30) return table[dof];
+  return 1.960 + 2.4 / dof;  // within 0.003 of the exact quantile for dof > 30
+}
+
+namespace {
+
+// Residuals r_i = (C z_i^beta - y_i) / sigma_i with p = (ln C, beta[, u]), z = x (power) or
+// z = x - k, k = x_min - exp(u) (beverloo).
+struct Residuals : Eigen::DenseFunctor<double> {
+  Residuals(Model model, const std::vector<WeightedPoint>& pts, double x_min)
+      : DenseFunctor(model_parameter_count(model), static_cast<int>(pts.size())),
+        model_(model), pts_(pts), x_min_(x_min) {}
+
+  double z(const InputType& p, double x) const {
+    return model_ == Model::power ? x : x - x_min_ + std::exp(p(2));
+  }
+
+  int operator()(const InputType& p, ValueType& f) const {
+    for (std::size_t i = 0; i < pts_.size(); ++i) {
+      const auto& q = pts_[i];
+      f(static_cast<Eigen::Index>(i)) =
+          (std::exp(p(0)) * std::pow(z(p, q.x), p(1)) - q.y) / q.sigma;
+    }
+    return 0;
+  }
+
+  int df(const InputType& p, JacobianType& J) const {
+    for (std::size_t i = 0; i < pts_.size(); ++i) {
+      const auto& q = pts_[i];
+      const auto r = static_cast<Eigen::Index>(i);
+      const double zi = z(p, q.x);
+      const double m = std::exp(p(0)) * std::pow(zi, p(1));
+      J(r, 0) = m / q.sigma;
+      J(r, 1) = m * std::log(zi) / q.sigma;
+      if (model_ == Model::beverloo) J(r, 2) = m * p(1) / zi * std::exp(p(2)) / q.sigma;
+    }
+    return 0;
+  }
+
+  Model model_;
+  const std::vector<WeightedPoint>& pts_;
+  double x_min_;
+};
+
+// Weighted linear regression of ln y on ln(x - k): a starting point for the fit.
+bool loglinear_start(const std::vector<WeightedPoint>& pts, double k, double& lnC, double& beta) {
+  double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (const auto& q : pts) {
+    if (q.y <= 0 || q.x - k <= 0) continue;
+    const double w = (q.y / q.sigma) * (q.y / q.sigma);  // sigma of ln y is sigma / y
+    const double lx = std::log(q.x - k), ly = std::log(q.y);
+    sw += w, sx += w * lx, sy += w * ly, sxx += w * lx * lx, sxy += w * lx * ly;
+  }
+  const double det = sw * sxx - sx * sx;
+  if (!(sw > 0) || !(std::abs(det) > 1e-300)) return false;
+  beta = (sw * sxy - sx * sy) / det;
+  lnC = (sy - beta * sx) / sw;
+  return std::isfinite(beta) && std::isfinite(lnC);
+}
+
+double chi2_of(Residuals& f, const Eigen::VectorXd& p) {
+  Eigen::VectorXd r(f.values());
+  f(p, r);
+  return r.squaredNorm();
+}
+
+}  // namespace
+
+FitResult fit(Model model, const std::vector<WeightedPoint>& pts) {
+  FitResult res;
+  res.model = model;
+  res.n_points = static_cast<int>(pts.size());
+  const int np = model_parameter_count(model);
+  res.dof = res.n_points - np;
+  if (pts.empty()) {
+    res.message = "no points";
+    return res;
+  }
+  res.x_min = std::min_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.x < b.x; })->x;
+  res.x_max = std::max_element(pts.begin(), pts.end(), [](auto& a, auto& b) { return a.x < b.x; })->x;
+  if (res.n_points < np) {
+    res.message = "fewer points than parameters";
+    return res;
+  }
+  for (const auto& q : pts) {
+    if (!(q.y > 0) || !(q.x > 0) || !(q.sigma > 0) || !std::isfinite(q.y)) {
+      res.message = "points need x > 0, y > 0 and sigma > 0";
+      return res;
+    }
+  }
+
+  Residuals f(model, pts, res.x_min);
+  Eigen::VectorXd p(np);
+  if (model == Model::power) {
+    double lnC, beta;
+    if (!loglinear_start(pts, 0.0, lnC, beta)) {
+      res.message = "no starting point";
+      return res;
+    }
+    p << lnC, beta;
+  } else {
+    // Scan k on a grid below x_min and start from the best log-linear fit.
+    double best = std::numeric_limits<double>::infinity();
+    for (double gap = 0.02; gap < res.x_min + 5.0; gap *= 1.25) {
+      double lnC, beta;
+      if (!loglinear_start(pts, res.x_min - gap, lnC, beta)) continue;
+      Eigen::VectorXd q(3);
+      q << lnC, beta, std::log(gap);
+      const double c2 = chi2_of(f, q);
+      if (c2 < best) best = c2, p = q;
+    }
+    if (!std::isfinite(best)) {
+      res.message = "no starting point";
+      return res;
+    }
+  }
+
+  Eigen::LevenbergMarquardt<Residuals> lm(f);
+  lm.setXtol(1e-12);
+  lm.setFtol(1e-12);
+  lm.setMaxfev(4000);
+  const auto status = lm.minimize(p);
+  const bool ok_status = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::FtolTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::GtolTooSmall;
+  if (!ok_status || !p.allFinite()) {
+    res.message = "Levenberg-Marquardt status " + std::to_string(static_cast<int>(status));
+    return res;
+  }
+  res.converged = true;
+  res.chi2 = chi2_of(f, p);
+  res.C = std::exp(p(0));
+  res.beta = p(1);
+  if (model == Model::beverloo) res.k = res.x_min - std::exp(p(2));
+
+  // Covariance of p from the weighted Jacobian, scaled by the reduced chi^2 when it exceeds 1.
+  Eigen::MatrixXd J(f.values(), np);
+  f.df(p, J);
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  Eigen::MatrixXd cov = JtJ.completeOrthogonalDecomposition().pseudoInverse();
+  const double scale = res.dof > 0 ? std::max(1.0, res.chi2 / res.dof) : 1.0;
+  cov *= scale;
+  const Eigen::VectorXd se = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+  res.C_se = res.C * se(0);
+  res.beta_se = se(1);
+  if (model == Model::beverloo) res.k_se = std::exp(p(2)) * se(2);
+  if (res.dof > 0 && se.allFinite()) {
+    const double t = t_quantile_975(res.dof);
+    res.C_ci = Interval{std::exp(p(0) - t * se(0)), std::exp(p(0) + t * se(0))};
+    res.beta_ci = Interval{p(1) - t * se(1), p(1) + t * se(1)};
+    if (model == Model::beverloo)
+      res.k_ci = Interval{res.x_min - std::exp(p(2) + t * se(2)), res.x_min - std::exp(p(2) - t * se(2))};
+  }
+  return res;
+}
+
+namespace {
+
+double percentile(std::vector<double> v, double q) {
+  std::sort(v.begin(), v.end());
+  const double pos = q * static_cast<double>(v.size() - 1);
+  const auto i = static_cast<std::size_t>(std::floor(pos));
+  const double frac = pos - static_cast<double>(i);
+  if (i + 1 >= v.size()) return v.back();
+  return v[i] * (1 - frac) + v[i + 1] * frac;
+}
+
+}  // namespace
+
+FitResult fit_with_bootstrap(Model model, const std::vector<Point>& pts, int n_boot,
+                             std::uint64_t seed) {
+  std::vector<WeightedPoint> reduced;
+  for (const auto& p : pts)
+    if (!p.y.empty()) reduced.push_back(reduce(p));
+  FitResult res = fit(model, reduced);
+  const bool any_replicable =
+      std::any_of(pts.begin(), pts.end(), [](const Point& p) { return p.y.size() >= 2; });
+  if (!res.converged || n_boot <= 0 || !any_replicable) return res;
+
+  std::mt19937_64 rng(seed);
+  std::vector<double> Cs, betas, ks;
+  for (int b = 0; b < n_boot; ++b) {
+    std::vector<WeightedPoint> rep;
+    for (const auto& p : pts) {
+      if (p.y.empty()) continue;
+      std::uniform_int_distribution<std::size_t> pick(0, p.y.size() - 1);
+      Point q{p.x, {}, {}};
+      for (std::size_t s = 0; s < p.y.size(); ++s) {
+        const std::size_t j = pick(rng);
+        q.y.push_back(p.y[j]);
+        if (j < p.y_stderr.size()) q.y_stderr.push_back(p.y_stderr[j]);
+      }
+      rep.push_back(reduce(q));
+    }
+    const FitResult r = fit(model, rep);
+    if (!r.converged) continue;
+    Cs.push_back(r.C), betas.push_back(r.beta), ks.push_back(r.k);
+  }
+  res.boot_ok = static_cast<int>(betas.size());
+  if (res.boot_ok >= std::max(20, n_boot / 2)) {
+    res.C_boot = Interval{percentile(Cs, 0.025), percentile(Cs, 0.975)};
+    res.beta_boot = Interval{percentile(betas, 0.025), percentile(betas, 0.975)};
+    if (model == Model::beverloo) res.k_boot = Interval{percentile(ks, 0.025), percentile(ks, 0.975)};
+  }
+  return res;
+}
+
+double evaluate(const FitResult& r, double x) { return r.C * std::pow(x - r.k, r.beta); }
+
+}  // namespace exitflow_fit

@@ -1,0 +1,133 @@
+// Fits of synthetic flow-rate data generated here with a known exponent.
+#include "exitflow_fit/fit.hpp"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+#include <vector>
+
+using namespace exitflow_fit;
+
+namespace {
+
+std::vector<WeightedPoint> exact(double C, double beta, double k, std::vector<double> xs) {
+  std::vector<WeightedPoint> pts;
+  for (double x : xs) {
+    const double y = C * std::pow(x - k, beta);
+    pts.push_back({x, y, 0.01 * y});
+  }
+  return pts;
+}
+
+// n_seeds noisy "runs" per width: relative Gaussian noise rel, within-run error reported as rel*y.
+std::vector<Point> noisy(double C, double beta, double k, const std::vector<double>& xs, int n_seeds,
+                         double rel, std::mt19937_64& rng) {
+  std::normal_distribution<double> n01(0.0, 1.0);
+  std::vector<Point> pts;
+  for (double x : xs) {
+    Point p{x, {}, {}};
+    const double y = C * std::pow(x - k, beta);
+    for (int s = 0; s < n_seeds; ++s) {
+      p.y.push_back(y * (1 + rel * n01(rng)));
+      p.y_stderr.push_back(rel * y);
+    }
+    pts.push_back(p);
+  }
+  return pts;
+}
+
+const std::vector<double> widths = {3, 4, 5, 6, 7, 8, 10};
+
+}  // namespace
+
+TEST(Fit, ExactPowerLawIsRecovered) {
+  const FitResult r = fit(Model::power, exact(2.5, 1.5, 0.0, widths));
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(r.beta, 1.5, 1e-7);
+  EXPECT_NEAR(r.C, 2.5, 1e-6);
+  EXPECT_NEAR(r.chi2, 0.0, 1e-10);
+  EXPECT_EQ(r.dof, 5);
+  ASSERT_TRUE(r.beta_ci.has_value());
+  EXPECT_LE(r.beta_ci->lo, 1.5);
+  EXPECT_GE(r.beta_ci->hi, 1.5);
+}
+
+TEST(Fit, ExactBeverlooIsRecovered) {
+  const FitResult r = fit(Model::beverloo, exact(1.8, 1.7, 1.2, widths));
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(r.beta, 1.7, 1e-5);
+  EXPECT_NEAR(r.k, 1.2, 1e-5);
+  EXPECT_NEAR(r.C, 1.8, 1e-4);
+  EXPECT_LT(r.k, r.x_min);
+}
+
+TEST(Fit, PlainPowerLawOfBeverlooDataHasLargerExponent) {
+  // The plain fit absorbs k > 0 into a larger apparent exponent: the reason both are reported.
+  const FitResult plain = fit(Model::power, exact(1.0, 1.5, 1.0, widths));
+  ASSERT_TRUE(plain.converged);
+  EXPECT_GT(plain.beta, 1.6);
+  EXPECT_GT(plain.chi2, 0.0);
+}
+
+TEST(Fit, NoisySeedsGiveIntervalsThatContainTheTruth) {
+  std::mt19937_64 rng(42);
+  const auto pts = noisy(2.0, 1.9, 0.0, widths, 5, 0.03, rng);
+  const FitResult r = fit_with_bootstrap(Model::power, pts, 500, 7);
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_NEAR(r.beta, 1.9, 0.1);
+  ASSERT_TRUE(r.beta_ci.has_value());
+  ASSERT_TRUE(r.beta_boot.has_value());
+  EXPECT_LT(r.beta_ci->lo, 1.9);
+  EXPECT_GT(r.beta_ci->hi, 1.9);
+  EXPECT_LT(r.beta_boot->lo, 1.9);
+  EXPECT_GT(r.beta_boot->hi, 1.9);
+  EXPECT_GE(r.boot_ok, 450);
+  EXPECT_LT(r.beta_ci->hi - r.beta_ci->lo, 0.5);
+}
+
+TEST(Fit, CovarianceIntervalCoversAboutNinetyFivePercent) {
+  std::mt19937_64 rng(2024);
+  const int trials = 400;
+  int covered = 0;
+  for (int t = 0; t < trials; ++t) {
+    const auto pts = noisy(3.0, 1.5, 0.0, widths, 4, 0.05, rng);
+    const FitResult r = fit_with_bootstrap(Model::power, pts, 0, 1);
+    ASSERT_TRUE(r.converged);
+    ASSERT_TRUE(r.beta_ci.has_value());
+    covered += (r.beta_ci->lo <= 1.5 && 1.5 <= r.beta_ci->hi);
+  }
+  const double coverage = static_cast<double>(covered) / trials;
+  EXPECT_GT(coverage, 0.88);  // nominal 0.95; scaling by max(1, chi2/dof) makes it conservative
+  EXPECT_LE(coverage, 1.0);
+}
+
+TEST(Fit, BootstrapNeedsTwoSeeds) {
+  std::mt19937_64 rng(1);
+  const auto pts = noisy(2.0, 1.5, 0.0, widths, 1, 0.02, rng);
+  const FitResult r = fit_with_bootstrap(Model::power, pts, 200, 1);
+  ASSERT_TRUE(r.converged);
+  EXPECT_FALSE(r.beta_boot.has_value());
+  EXPECT_TRUE(r.beta_ci.has_value());
+}
+
+TEST(Fit, TooFewPointsIsReportedNotFitted) {
+  const FitResult r = fit(Model::beverloo, exact(1.0, 1.5, 0.5, {3, 4}));
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.message.empty());
+}
+
+TEST(Reduce, SigmaIsTheLargerOfSeedScatterAndWithinRunError) {
+  Point agree{5.0, {10.0, 10.0}, {1.0, 1.0}};  // seeds agree: within-run error wins
+  EXPECT_NEAR(reduce(agree).sigma, std::sqrt(1.0 / 2.0), 1e-12);
+  Point scatter{5.0, {8.0, 12.0}, {0.1, 0.1}};  // seeds disagree: s/sqrt(n) = sqrt(8)/sqrt(2) = 2
+  EXPECT_NEAR(reduce(scatter).y, 10.0, 1e-12);
+  EXPECT_NEAR(reduce(scatter).sigma, 2.0, 1e-12);
+}
+
+TEST(Quantile, StudentT) {
+  EXPECT_NEAR(t_quantile_975(1), 12.706, 1e-3);
+  EXPECT_NEAR(t_quantile_975(10), 2.228, 1e-3);
+  EXPECT_NEAR(t_quantile_975(1000), 1.962, 1e-2);
+  EXPECT_TRUE(std::isnan(t_quantile_975(0)));
+}
