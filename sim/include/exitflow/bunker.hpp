@@ -1,0 +1,44 @@
+// The scene's geometry and population: walls, initial filling, and re-injection at the top.
+//
+// bunker: side walls at x = -W/2 and W/2 up to y = H, a ceiling at y = H, and a floor (flat, or a
+//   hopper inclined by hopper_angle) with a centred exit of width D at y = 0. A lid closes the exit
+//   for settle_time seconds. Particles are placed on a loose square lattice of pitch
+//   s = 1.05 * 2 R_max (R = bounding radius) starting just above the floor, each jittered at random
+//   within its lattice cell and given a random orientation: no overlaps by construction; they then
+//   settle under the driving force with the lid closed. A particle that falls below
+//   y = -remove_depth is parked and re-injected at a random free position in a band one pitch high
+//   at reinject_height (default: one pitch above the initial filling), at rest.
+// box: the same walls without exit (the floor is closed), random velocities of initial_speed.
+// explicit: only bodies and walls listed in the scene.
+// Polydisperse: equal-area diameters uniform in [diameter_min, diameter_max].
+#pragma once
+
+#include <random>
+#include <vector>
+
+#include "exitflow/bodies.hpp"
+#include "exitflow/params.hpp"
+
+namespace exitflow {
+
+// Uniform double in [0, 1) from 53 random bits (the same on every standard library).
+inline double uniform01(std::mt19937_64& rng) { return static_cast<double>(rng() >> 11) * 0x1.0p-53; }
+
+struct Scene {
+  Bodies bodies;
+  std::vector<Wall> walls;
+  int lid = -1;               // index of the exit's lid in walls, or -1
+  bool has_exit = false;      // bunker: exits are counted and particles re-injected
+  double half_exit = 0;       // m
+  double fill_top = 0;        // m, top of the initial lattice
+  double reinject_y = 0;      // m, bottom of the re-injection band
+  double pitch = 0;           // m, lattice pitch s
+};
+
+// Builds walls and bodies for p.kind; throws SceneError (scene.hpp) when the population cannot fit.
+Scene build_scene(const Params& p, std::mt19937_64& rng);
+
+// Tries to place parked body i at a free spot of the re-injection band; returns true on success.
+bool reinject(const Params& p, const Scene& s, Bodies& b, int i, std::mt19937_64& rng);
+
+}  // namespace exitflow

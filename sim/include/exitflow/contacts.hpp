@@ -1,0 +1,59 @@
+// Stage 2, contacts: narrow phase (geometry.hpp) + contact law (contact_law.hpp) over the Verlet list.
+//
+// The loop is specialised once per scene, not branched per pair ("a scene pays only for what it
+// uses"): Friction = false drops the tangential spring and its history, Disks = true replaces the
+// segment-segment test by a centre distance, Record = true (only on steps where forces are written or
+// energies measured) also writes one ContactRecord per touching pair.
+#pragma once
+
+#include <vector>
+
+#include "exitflow/bodies.hpp"
+#include "exitflow/contact_law.hpp"
+#include "exitflow/neighbours.hpp"
+
+namespace exitflow {
+
+struct ContactRecord {
+  int i, j;        // bodies; j < 0 is the wall -1 - j
+  double cx, cy;   // m, contact point
+  double nx, ny;   // unit normal from j to i
+  double fn, ft;   // N, normal (> 0 repels) and tangential force on i
+  double delta;    // m, overlap
+  double xi;       // m, tangential spring
+};
+
+struct OverlapViolation {
+  bool found = false;
+  int i = -1, j = 0;
+  double ratio = 0;  // delta / smaller radius
+};
+
+class Contacts {
+ public:
+  Contacts(const ContactParams& p, double max_overlap, bool all_disks);
+  bool friction() const { return friction_; }
+
+  // Sets f and tq of every body to the sum of its contact forces and torques. `dt_xi` is the time
+  // increment of the tangential springs (dt; 0 for an evaluation that must not advance them).
+  // `records`, when given, receives every touching contact.
+  void compute(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
+               std::vector<ContactRecord>* records);
+  const OverlapViolation& violation() const { return violation_; }
+
+  struct Setup {
+    ContactLaw law;
+    double mu, mu_wall, max_overlap;
+  };
+
+ private:
+  using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
+                          std::vector<ContactRecord>*, OverlapViolation&, std::vector<double>&);
+  Setup setup_;
+  bool friction_;
+  Kernel kernel_, kernel_record_;
+  OverlapViolation violation_;
+  std::vector<double> axis_;  // scratch: h * (cos th, sin th) per body, stadia only
+};
+
+}  // namespace exitflow

@@ -1,0 +1,31 @@
+// Stage 3, driving forces: the paper's Eq. (3), F0 = m (v0 e - v) / tau = m g e - m gamma v, with
+// g = v0/tau and gamma = 1/tau = g/v0 (so a free particle reaches the terminal speed v0).
+//
+// granular:   e = -y (gravity), rotation free (contacts alone make torques).
+// pedestrian: e points at a target behind the exit (params.hpp, PedestrianParams), plus the
+//             orientation torque T = I (-omega_rot^2 wrap(theta - theta_e) - 2 zeta omega_rot omega),
+//             theta_e = angle(e) + pi/2: the shoulder line (long axis) perpendicular to e.
+// The choice is made once per scene (a function pointer), so granular scenes never run the torque.
+#pragma once
+
+#include "exitflow/bodies.hpp"
+#include "exitflow/params.hpp"
+
+namespace exitflow {
+
+struct Drive {
+  double g = 1;       // m/s^2
+  double gamma = 0;   // 1/s, drag g/v0 (0 when v0 is infinite)
+  double half_exit = 0;  // m, half the exit width D/2 (pedestrian targets)
+  PedestrianParams ped;
+};
+
+using DriveFn = void (*)(const Drive&, Bodies&);
+DriveFn drive_function(const std::string& model);  // "granular" or "pedestrian"
+
+// The desired direction of body i in the pedestrian model (unit vector).
+Vec2 pedestrian_direction(const Drive& d, const Bodies& b, int i);
+// wrap(a) into [-pi/2, pi/2): orientations of a stadium modulo a half turn.
+double wrap_half_turn(double a);
+
+}  // namespace exitflow

@@ -1,0 +1,47 @@
+// Narrow phase: distances between sphero-polygon skeletons (pure functions, no state).
+//
+// A particle is a skeleton (a point for a disk, a segment for a stadium) swept by a disk of radius r;
+// a wall is a segment swept by a disk of radius r_w (usually 0). Two bodies overlap when the distance
+// between their skeletons is below r_a + r_b; the overlap is delta = r_a + r_b - distance
+// (the "vertex to edge distance" of the spheropolygon method: for two segments the closest points are
+// always a vertex of one against the other segment, or a crossing).
+//
+// Contact counting (a design decision the paper leaves open): ONE contact per pair of bodies, at the
+// closest points of the two skeletons. When two stadia lie side by side, parallel, every point of the
+// common stretch is closest; we then take the middle of that stretch. So the stiffness of a pair is k_n
+// whether the pair touches cap-to-side or side-to-side, and it does not jump when a contact slides from
+// a cap onto a side (a per-vertex-edge sum would double it for parallel stadia). tests/test_geometry.cpp
+// pins this.
+#pragma once
+
+#include <cmath>
+
+namespace exitflow {
+
+struct Vec2 {
+  double x = 0, y = 0;
+};
+inline Vec2 operator+(Vec2 a, Vec2 b) { return {a.x + b.x, a.y + b.y}; }
+inline Vec2 operator-(Vec2 a, Vec2 b) { return {a.x - b.x, a.y - b.y}; }
+inline Vec2 operator*(double s, Vec2 a) { return {s * a.x, s * a.y}; }
+inline double dot(Vec2 a, Vec2 b) { return a.x * b.x + a.y * b.y; }
+inline double cross(Vec2 a, Vec2 b) { return a.x * b.y - a.y * b.x; }
+inline double norm(Vec2 a) { return std::sqrt(dot(a, a)); }
+
+// Closest points of two skeletons. `pa` lies on A, `pb` on B; `normal` is the unit vector from B to A
+// (valid when distance > 0 or crossed). When the skeletons cross (distance 0), `crossed` is true,
+// `distance` is the negative depth by which A must move along `normal` to uncross.
+struct Closest {
+  Vec2 pa, pb;
+  Vec2 normal;
+  double distance = 0;  // m, skeleton distance (negative when the skeletons cross)
+  bool crossed = false;
+};
+
+// Point p against segment [b0, b1] (b0 == b1 allowed).
+Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1);
+
+// Segment [a0, a1] against segment [b0, b1] (either may be degenerate: a point).
+Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
+
+}  // namespace exitflow

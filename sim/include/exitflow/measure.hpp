@@ -1,0 +1,34 @@
+// Stage 5, measurement: exit crossings, flow rate with block-average errors, clogging, energies.
+#pragma once
+
+#include <vector>
+
+#include "exitflow/bodies.hpp"
+#include "exitflow/contacts.hpp"
+
+namespace exitflow {
+
+struct ExitEvent {
+  double t;  // s
+  int id;    // particle
+  double x;  // m, where it crossed y = 0
+};
+
+// Q = exits in [t0, t1) / (t1 - t0). The window is cut into `blocks` equal blocks; the standard
+// error is the standard deviation of the block rates / sqrt(blocks) (blocks longer than the
+// correlation time of the discharge are independent; the numerics study checks the block count).
+struct FlowRate {
+  double q = 0, stderr_ = 0;
+  int exits = 0;
+  std::vector<double> block_rates;
+};
+FlowRate flow_rate(const std::vector<ExitEvent>& exits, double t0, double t1, int blocks);
+
+struct Energy {
+  double kinetic = 0, elastic = 0;  // J
+  double total() const { return kinetic + elastic; }
+};
+double kinetic_energy(const Bodies& b);
+double elastic_energy(const std::vector<ContactRecord>& contacts, double k_n, double k_t);
+
+}  // namespace exitflow

@@ -1,0 +1,49 @@
+// Stage 1, neighbour search: a cell grid feeding a Verlet list with a skin, O(N).
+//
+// Cells are as wide as the largest interaction range (2 R_max + skin, R = bounding radius h + r), so
+// a particle's candidates are in its own and the 8 surrounding cells. The list keeps, for each particle
+// i, its candidates j > i with |x_i - x_j| < R_i + R_j + skin, and the walls within R_i + r_w + skin
+// (stored as j = -1 - wall). It is rebuilt when some particle has moved more than skin/2 since the last
+// build (rotation cannot bring a stadium closer than its bounding circle), or when particles were
+// added, parked or re-injected. Polydispersity 1:3 or aspect ratio 5 only change the constant.
+//
+// Contact history lives IN the list: one tangential spring xi per entry (a flat array, no hash map),
+// carried over to the new list at every rebuild by merging the old and new sorted rows of i.
+#pragma once
+
+#include <vector>
+
+#include "exitflow/bodies.hpp"
+
+namespace exitflow {
+
+struct PairList {
+  std::vector<int> start;  // row i is [start[i], start[i+1])
+  std::vector<int> j;      // partner: j > i a particle, j < 0 the wall -1 - j; sorted within a row
+  std::vector<double> xi;  // m, tangential spring of the contact (empty when the scene has no friction)
+  int rows() const { return static_cast<int>(start.size()) - 1; }
+};
+
+class Neighbours {
+ public:
+  // `keep_history`: carry xi across rebuilds (the scene has friction).
+  Neighbours(double skin, bool keep_history) : skin_(skin), keep_history_(keep_history) {}
+
+  // Rebuild if needed (or if `force`); returns true when the list was rebuilt.
+  bool update(const Bodies& b, const std::vector<Wall>& walls, bool force);
+  const PairList& list() const { return list_; }
+  PairList& list() { return list_; }
+  long rebuilds() const { return rebuilds_; }
+  double skin() const { return skin_; }
+
+ private:
+  void build(const Bodies& b, const std::vector<Wall>& walls);
+  double skin_;
+  bool keep_history_;
+  long rebuilds_ = 0;
+  PairList list_, old_;
+  std::vector<double> x0_, y0_;        // positions at the last build
+  std::vector<int> cell_start_, cell_items_;  // counting-sort grid
+};
+
+}  // namespace exitflow

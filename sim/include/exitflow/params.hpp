@@ -1,0 +1,127 @@
+// Every parameter of a scene, with its unit, default and the paper's symbol.
+//
+// This file is the one place where parameters are documented. A scene file (YAML) mirrors this
+// structure key by key: `contact.k_n` in a scene sets `Params::contact.k_n` here. Ranges are
+// enforced in scene.cpp (`validate`), which names the file, key, value and allowed range.
+//
+// Paper: "Scaling Laws in Granular Flow and Pedestrian Flow", Powders & Grains 2013.
+// Coordinates: x horizontal, y up; the exit is centred at x = 0 in the floor at y = 0.
+#pragma once
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace exitflow {
+
+// Contact law, Eqs. (4)-(6).
+struct ContactParams {
+  double k_n = 1.0e6;       // N/m, normal stiffness k_n, Eq. (5)
+  double k_t = 1.0e5;       // N/m, tangential stiffness k_t, Eq. (5)
+  double mu = 0.3;          // -, Coulomb friction mu: |k_t xi| <= mu F_n
+  double mu_wall = -1.0;    // -, friction against walls; < 0 means "same as mu"
+  double gamma_n = 40.0;    // 1/s, normal viscous coefficient gamma_n, Eq. (6)
+  double gamma_t = 0.0;     // 1/s, tangential viscous coefficient gamma_t, Eq. (6)
+  // The paper's linear dashpot makes the normal force slightly attractive just before separation.
+  // false: F_n is used as written (Eq. 4-6); true: F_n = max(0, F_n) in the force itself.
+  // The friction cap always uses max(0, F_n).
+  bool clamp_normal = false;
+};
+
+// Driving force, Eq. (3): F0 = m (v0 e - v) / tau, i.e. g = v0/tau and drag gamma = g/v0.
+struct DrivingParams {
+  double g = 1.0;   // m/s^2, desired acceleration / gravity g = v0/tau
+  double v0 = 6.0;  // m/s, desired / terminal speed v0 (may be .inf: no drag)
+};
+
+// Pedestrian model: the desired direction e points at the exit and a torque turns the shoulder line
+// (the stadium's long axis) perpendicular to e. Torque law (a damped angular spring):
+//   T = I * ( -omega_rot^2 * wrap(theta - theta_desired) - 2 * zeta * omega_rot * omega )
+// with wrap() into [-pi/2, pi/2) since a stadium is symmetric under a half turn.
+struct PedestrianParams {
+  double omega_rot = 4.0;  // 1/s, natural angular frequency of the orientation spring
+  double zeta = 1.0;       // -, damping ratio of the orientation spring (1 = critical)
+  // Target of e: the nearest point of the exit opening (shrunk by the particle radius at each side),
+  // moved `target_depth` behind the exit line. Once past the exit line, e = -y.
+  double target_depth = 0.5;  // m
+};
+
+// The population of moving particles: disks (aspect_ratio = 1) or stadia ("spherocylinders").
+struct ParticleParams {
+  int count = 600;               // -, number of particles N in the bunker
+  double diameter = 0.36;        // m, diameter d of the equal-area disk (monodisperse)
+  double diameter_min = 0.0;     // m, polydisperse lower bound; 0 = monodisperse
+  double diameter_max = 0.0;     // m, polydisperse upper bound (equal-area diameters, uniform)
+  double aspect_ratio = 1.0;     // -, alpha = (L + 2r) / (2r) for a stadium of skeleton length L
+  std::string size_rule = "equal_area";  // equal_area (area of a disk of diameter d) | equal_width (2r = d)
+  double density = 1.0e3;        // kg/m^2, surface density rho, m = rho A
+  double initial_speed = 0.0;    // m/s, random initial speed (random direction); used by kind: box
+};
+
+// The bunker (silo / room). The floor is at y = 0 with a centred exit of width D.
+struct BunkerParams {
+  double width = 12.0;          // m, inner width W
+  double height = 14.0;         // m, height of the side walls
+  double exit_width = 2.73;     // m, exit width D
+  double hopper_angle = 0.0;    // deg, floor inclination (0 = flat floor)
+  double settle_time = 3.0;     // s, exit closed by a lid while the initial filling settles
+  double reinject_height = 0.0; // m, particles leaving are re-injected at this height; 0 = auto (just above fill)
+  double remove_depth = 1.0;    // m, a particle below y = -remove_depth is removed and re-injected
+  bool reinject = true;         // re-inject particles that left (steady discharge)
+};
+
+// An explicit body, for simple scenes (kind: explicit), e.g. collisions and inclines.
+struct BodyParams {
+  double x = 0, y = 0;          // m, centre
+  double theta = 0;             // rad, orientation of the skeleton
+  double vx = 0, vy = 0;        // m/s
+  double omega = 0;             // rad/s
+  double diameter = 0.36;       // m, equal-area (or equal-width) diameter as in ParticleParams
+  double aspect_ratio = 1.0;    // -
+  bool fixed_rotation = false;  // true: infinite moment of inertia
+};
+
+// A fixed wall: a sphero-segment from (x1,y1) to (x2,y2) with rounding radius r (m).
+struct WallParams {
+  double x1 = 0, y1 = 0, x2 = 0, y2 = 0;  // m
+  double radius = 0.0;                    // m
+};
+
+struct IntegrationParams {
+  std::string scheme = "verlet";  // verlet | euler (semi-implicit) | gear5 (Gear predictor-corrector)
+  double dt = 0.0;                // s, time step; 0 = auto: dt = t_c / steps_per_tc
+  double steps_per_tc = 50.0;     // -, steps per contact duration t_c of the stiffest, lightest contact
+  double t_end = 0.0;             // s, simulated time limit; 0 = auto: settle + transient + window
+};
+
+struct MeasureParams {
+  double transient = 10.0;      // s, after the exit opens, ignored before measuring Q
+  double window = 40.0;         // s, measurement window for the flow rate Q
+  int blocks = 8;               // -, number of blocks for the block-average standard error of Q
+  double clog_time = 15.0;      // s, no exit for this long (exit open) = clogged; the run stops
+  double max_overlap = 0.5;     // -, an overlap beyond this fraction of the smaller radius stops the run
+  std::vector<double> force_times;     // s, times at which contact forces are written
+  std::vector<double> snapshot_times;  // s, times at which snapshots (shapes + forces) are written
+  double energy_interval = 0.0; // s, interval for energy.csv (kinetic + elastic); 0 = off
+};
+
+struct Params {
+  // bunker: silo/room with an exit and re-injection; box: closed box W x H filled like the bunker
+  // (no exit; for energy and stability studies); explicit: only the listed bodies and walls.
+  std::string kind = "bunker";
+  std::string model = "granular";  // granular (gravity -y) | pedestrian (target = exit, torque)
+  std::uint64_t seed = 1;       // random seed (filling, polydispersity, re-injection)
+  std::string source = "<scene>";  // the scene file's name, for error messages (not a parameter)
+  ContactParams contact;
+  DrivingParams driving;
+  PedestrianParams pedestrian;
+  ParticleParams particles;
+  BunkerParams bunker;
+  IntegrationParams integration;
+  MeasureParams measure;
+  std::vector<BodyParams> bodies;  // kind: explicit
+  std::vector<WallParams> walls;   // extra walls (any kind)
+};
+
+}  // namespace exitflow

@@ -1,0 +1,26 @@
+// Running a scene to the end and writing its results (docs/outputs.md lists every file).
+#pragma once
+
+#include <string>
+
+#include "exitflow/params.hpp"
+
+namespace exitflow {
+
+struct RunOptions {
+  std::string out_dir;
+  bool progress = false;  // progress line on stderr
+};
+
+// Runs the scene and writes DIR/summary.json last. Returns the process exit code: 0 for a finished
+// run (clogged or not), 3 when the run went unstable (summary.json then has status "unstable").
+// Scene errors (SceneError) propagate to the caller.
+int run_scene(const Params& p, const RunOptions& opt);
+
+// Writes `text` to `path` through `path.tmp` and a rename: a file that exists is complete.
+void write_atomic(const std::string& path, const std::string& text);
+
+// git describe of the build (set by CMake).
+const char* version();
+
+}  // namespace exitflow

@@ -1,0 +1,34 @@
+// Scene files (YAML): load, apply --set overrides, validate, and write back the resolved scene.
+//
+// The keys mirror params.hpp (`contact.k_n`, `bunker.exit_width`, ...). Unknown keys, wrong types and
+// out-of-range values are errors naming the file, the key, the value and the allowed range.
+#pragma once
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "exitflow/params.hpp"
+
+namespace exitflow {
+
+class SceneError : public std::runtime_error {
+ public:
+  SceneError(const std::string& file, const std::string& key, const std::string& value,
+             const std::string& rule);
+  SceneError(const std::string& file, const std::string& key, double value, const std::string& rule);
+};
+
+// `overrides` are "key.path=value" strings (value in YAML syntax); they win over the file.
+Params load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
+Params parse_scene(const std::string& yaml_text, const std::string& source_name,
+                   const std::vector<std::string>& overrides = {});
+
+// Range and cross-field checks; load_scene calls it. Throws SceneError.
+void validate(const Params& p);
+
+// The resolved scene as YAML (every key, in the order of params.hpp): it reproduces the run.
+std::string to_yaml(const Params& p);
+std::string sha256_hex(const std::string& text);
+
+}  // namespace exitflow

@@ -1,0 +1,106 @@
+// The world and its time step. step() is the table of contents of the engine:
+//
+//   integrate.before_forces   predictor / half kick + drift           (integrate.cpp)
+//   bunker bookkeeping        open the lid, park and re-inject        (bunker.cpp)
+//   1. neighbours             Verlet list from a cell grid            (neighbours.cpp)
+//   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts.cpp, contact_law.hpp)
+//   3. driving                Eq. (3) and the pedestrian torque       (driving.cpp)
+//   4. integrate.after_forces corrector / half kick                   (integrate.cpp)
+//   5. measure                exits, clogging, sanity checks          (measure.cpp)
+//
+// Each stage is timed into StageTimes, which the benchmark and summary.json report.
+#pragma once
+
+#include <memory>
+#include <random>
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include "exitflow/bunker.hpp"
+#include "exitflow/contacts.hpp"
+#include "exitflow/driving.hpp"
+#include "exitflow/integrate.hpp"
+#include "exitflow/measure.hpp"
+#include "exitflow/neighbours.hpp"
+#include "exitflow/params.hpp"
+
+namespace exitflow {
+
+struct StageTimes {
+  double neighbours = 0, contacts = 0, driving = 0, integrate = 0, measure = 0;  // s, wall clock
+};
+
+// A run that went wrong: non-finite state or an overlap beyond measure.max_overlap.
+class InstabilityError : public std::runtime_error {
+ public:
+  InstabilityError(const std::string& what, int particle, long step, double time)
+      : std::runtime_error(what), particle(particle), step(step), time(time) {}
+  int particle;
+  long step;
+  double time;
+};
+
+// Time step limits of a scene, from its stiffest and lightest contact.
+struct TimeStepInfo {
+  double omega_max;    // 1/s, largest natural frequency of a contact (normal or tangential)
+  double t_c;          // s, contact duration of that contact (damped)
+  double dt_auto;      // s, t_c / steps_per_tc
+  double dt_limit;     // s, stability limit of the scheme: stability_omega_dt / omega_max
+  double m_pair;       // kg, reduced mass of the lightest pair (head-on, through the centres)
+  double restitution;  // -, normal restitution of that pair from k_n, gamma_n
+};
+
+class World {
+ public:
+  explicit World(const Params& p);
+
+  void step();
+  // The same step, also recording every contact (used at force/snapshot/energy times only).
+  void step_recording(std::vector<ContactRecord>& contacts);
+
+  const Params& params() const { return p_; }
+  Bodies& bodies() { return scene_.bodies; }
+  const Bodies& bodies() const { return scene_.bodies; }
+  const std::vector<Wall>& walls() const { return scene_.walls; }
+  const Scene& scene() const { return scene_; }
+  const std::vector<ExitEvent>& exits() const { return exits_; }
+  const TimeStepInfo& timestep() const { return ts_; }
+  const StageTimes& stage_times() const { return times_; }
+  double dt() const { return dt_; }
+  double time() const { return t_; }
+  long steps() const { return steps_; }
+  double exit_open_time() const { return scene_.lid >= 0 ? p_.bunker.settle_time : 0.0; }
+  double last_exit_time() const { return exits_.empty() ? exit_open_time() : exits_.back().t; }
+  bool exit_open() const { return scene_.lid < 0 || !scene_.walls[scene_.lid].enabled; }
+  long neighbour_rebuilds() const { return neighbours_.rebuilds(); }
+  // Kinetic + elastic energy of the current state (does not disturb the run).
+  Energy energy();
+  // The contacts of the current state (does not disturb the run).
+  std::vector<ContactRecord> contacts_now();
+
+ private:
+  void advance(std::vector<ContactRecord>* record);
+  bool bookkeeping();
+  void check(long step);
+
+  Params p_;
+  std::mt19937_64 rng_;
+  Scene scene_;
+  TimeStepInfo ts_{};
+  double dt_ = 0, t_ = 0;
+  long steps_ = 0;
+  Contacts contacts_;
+  Neighbours neighbours_;
+  Drive drive_;
+  DriveFn drive_fn_;
+  std::unique_ptr<Integrator> integrator_;
+  std::vector<ExitEvent> exits_;
+  std::vector<int> parked_;
+  bool parked_now_ = false;  // a body was parked in the last step: rebuild the list
+  StageTimes times_;
+};
+
+TimeStepInfo timestep_info(const Params& p, const Bodies& b, const Integrator& scheme);
+
+}  // namespace exitflow

@@ -1,0 +1,125 @@
+// Scene construction and re-injection. See bunker.hpp.
+#include "exitflow/bunker.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+#include "exitflow/scene.hpp"
+
+namespace exitflow {
+namespace {
+
+double particle_diameter(const ParticleParams& pp, std::mt19937_64& rng) {
+  if (pp.diameter_max > 0) return pp.diameter_min + (pp.diameter_max - pp.diameter_min) * uniform01(rng);
+  return pp.diameter;
+}
+
+double largest_bounding_radius(const ParticleParams& pp) {
+  const double d = pp.diameter_max > 0 ? pp.diameter_max : pp.diameter;
+  return bounding_radius(shape_from_diameter(d, pp.aspect_ratio, pp.size_rule == "equal_area"));
+}
+
+void add_wall(Scene& s, Vec2 a, Vec2 b) { s.walls.push_back({a, b, 0.0, true}); }
+
+void build_container(const Params& p, Scene& s, bool with_exit) {
+  const BunkerParams& bp = p.bunker;
+  const double hw = 0.5 * bp.width, he = with_exit ? 0.5 * bp.exit_width : 0.0;
+  const double rise = (hw - he) * std::tan(bp.hopper_angle * M_PI / 180.0);
+  add_wall(s, {-hw, rise}, {-hw, bp.height});
+  add_wall(s, {hw, rise}, {hw, bp.height});
+  add_wall(s, {-hw, bp.height}, {hw, bp.height});
+  add_wall(s, {-hw, rise}, {-he, 0});
+  add_wall(s, {he, 0}, {hw, rise});
+  if (with_exit) {
+    s.has_exit = true;
+    s.half_exit = he;
+    if (bp.settle_time > 0) {
+      s.lid = static_cast<int>(s.walls.size());
+      add_wall(s, {-he, 0}, {he, 0});
+    }
+  }
+}
+
+void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::string& file) {
+  const ParticleParams& pp = p.particles;
+  const BunkerParams& bp = p.bunker;
+  const bool equal_area = pp.size_rule == "equal_area";
+  const double pitch = 1.05 * 2.0 * largest_bounding_radius(pp);
+  const double hw = 0.5 * bp.width;
+  const double rise = (hw - (s.has_exit ? s.half_exit : 0.0)) * std::tan(bp.hopper_angle * M_PI / 180.0);
+  const int cols = static_cast<int>(std::floor(bp.width / pitch));
+  if (cols < 1)
+    throw SceneError(file, "bunker.width", bp.width, "must hold at least one particle: >= " +
+                                                          std::to_string(pitch) + " m");
+  const int rows = (pp.count + cols - 1) / cols;
+  const double y0 = rise;
+  s.pitch = pitch;
+  s.fill_top = y0 + rows * pitch;
+  s.reinject_y = bp.reinject_height > 0 ? bp.reinject_height : s.fill_top + pitch;
+  const double need = std::max(s.fill_top, s.reinject_y + pitch);
+  if (need > bp.height)
+    throw SceneError(file, "bunker.height", bp.height,
+                     "too low for " + std::to_string(pp.count) + " particles and the re-injection band: >= " +
+                         std::to_string(need) + " m (or raise bunker.width, lower particles.count)");
+  const double x0 = -hw + 0.5 * (bp.width - cols * pitch);
+  for (int k = 0; k < pp.count; ++k) {
+    const Shape sh = shape_from_diameter(particle_diameter(pp, rng), pp.aspect_ratio, equal_area);
+    const double slack = std::max(0.0, 0.5 * pitch - bounding_radius(sh)) * 0.95;
+    const double cx = x0 + (k % cols + 0.5) * pitch + slack * (2 * uniform01(rng) - 1);
+    const double cy = y0 + (k / cols + 0.5) * pitch + slack * (2 * uniform01(rng) - 1);
+    s.bodies.add(sh, pp.density, cx, cy, 2 * M_PI * uniform01(rng), false);
+    if (pp.initial_speed > 0) {
+      const double a = 2 * M_PI * uniform01(rng);
+      s.bodies.vx.back() = pp.initial_speed * std::cos(a);
+      s.bodies.vy.back() = pp.initial_speed * std::sin(a);
+    }
+  }
+}
+
+}  // namespace
+
+Scene build_scene(const Params& p, std::mt19937_64& rng) {
+  Scene s;
+  const std::string& file = p.source;
+  if (p.kind == "bunker" || p.kind == "box") {
+    build_container(p, s, p.kind == "bunker");
+    fill_lattice(p, s, rng, file);
+  }
+  for (const BodyParams& bp : p.bodies) {
+    const Shape sh = shape_from_diameter(bp.diameter, bp.aspect_ratio, p.particles.size_rule == "equal_area");
+    s.bodies.add(sh, p.particles.density, bp.x, bp.y, bp.theta, bp.fixed_rotation);
+    s.bodies.vx.back() = bp.vx;
+    s.bodies.vy.back() = bp.vy;
+    s.bodies.w.back() = bp.omega;
+  }
+  for (const WallParams& w : p.walls) s.walls.push_back({{w.x1, w.y1}, {w.x2, w.y2}, w.radius, true});
+  return s;
+}
+
+bool reinject(const Params& p, const Scene& s, Bodies& b, int i, std::mt19937_64& rng) {
+  const double hw = 0.5 * p.bunker.width;
+  const double ri = b.h[i] + b.r[i];
+  const int n = b.size();
+  for (int attempt = 0; attempt < 20; ++attempt) {
+    const double x = -hw + ri + (2 * hw - 2 * ri) * uniform01(rng);
+    const double y = s.reinject_y + ri + (s.pitch - 2 * ri) * uniform01(rng);
+    bool free = true;
+    for (int j = 0; j < n && free; ++j) {
+      if (!b.active[j] || j == i) continue;
+      const double reach = ri + b.h[j] + b.r[j];
+      const double dx = b.x[j] - x, dy = b.y[j] - y;
+      free = dx * dx + dy * dy >= reach * reach;
+    }
+    if (!free) continue;
+    b.x[i] = x;
+    b.y[i] = y;
+    b.th[i] = 2 * M_PI * uniform01(rng);
+    b.vx[i] = b.vy[i] = b.w[i] = 0;
+    b.active[i] = 1;
+    b.exited[i] = 0;
+    return true;
+  }
+  return false;
+}
+
+}  // namespace exitflow

@@ -1,0 +1,142 @@
+// Stage 2, contacts. See contacts.hpp; the force on a pair is contact_law.hpp.
+#include "exitflow/contacts.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exitflow {
+namespace {
+
+// Everything the law needs about one touching pair, and the scatter of the result.
+// A is body i; B is body j (or a wall: inv mass 0, velocity 0, not updated).
+template <bool Friction, bool Record>
+inline void apply(const Contacts::Setup& s, Bodies& b, int i, int j, bool wall, Vec2 n, double delta,
+                  Vec2 c, double mu, double dt_xi, double* xi, std::vector<ContactRecord>* rec) {
+  const double cax = c.x - b.x[i], cay = c.y - b.y[i];
+  double vrx = b.vx[i] - b.w[i] * cay, vry = b.vy[i] + b.w[i] * cax;
+  double m_ij = b.m[i];
+  double cbx = 0, cby = 0;
+  if (!wall) {
+    cbx = c.x - b.x[j];
+    cby = c.y - b.y[j];
+    vrx -= b.vx[j] - b.w[j] * cby;
+    vry -= b.vy[j] + b.w[j] * cbx;
+    m_ij = b.m[i] * b.m[j] / (b.m[i] + b.m[j]);
+  }
+  const double vn = vrx * n.x + vry * n.y;
+  const double vt = -vrx * n.y + vry * n.x;  // t = (-n_y, n_x)
+  double fn, ft, xi_dummy = 0;
+  s.law.force<Friction>(delta, vn, vt, m_ij, mu, dt_xi, Friction ? *xi : xi_dummy, fn, ft);
+  const double Fx = fn * n.x - ft * n.y, Fy = fn * n.y + ft * n.x;
+  b.fx[i] += Fx;
+  b.fy[i] += Fy;
+  b.tq[i] += cax * Fy - cay * Fx;
+  if (!wall) {
+    b.fx[j] -= Fx;
+    b.fy[j] -= Fy;
+    b.tq[j] -= cbx * Fy - cby * Fx;
+  }
+  if constexpr (Record)
+    rec->push_back({i, j, c.x, c.y, n.x, n.y, fn, ft, delta, Friction ? *xi : 0.0});
+}
+
+inline void check_overlap(OverlapViolation& v, double delta, double rmin, double max_ratio, int i, int j) {
+  const double ratio = delta / rmin;
+  if (ratio > max_ratio && ratio > v.ratio) v = {true, i, j, ratio};
+}
+
+template <bool Friction, bool Disks, bool Record>
+void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
+            double dt_xi, std::vector<ContactRecord>* rec, OverlapViolation& viol,
+            std::vector<double>& axis) {
+  const int n = b.size();
+  std::fill(b.fx.begin(), b.fx.end(), 0.0);
+  std::fill(b.fy.begin(), b.fy.end(), 0.0);
+  std::fill(b.tq.begin(), b.tq.end(), 0.0);
+  if constexpr (!Disks) {
+    axis.resize(2 * n);
+    for (int i = 0; i < n; ++i) {
+      axis[2 * i] = b.h[i] * std::cos(b.th[i]);
+      axis[2 * i + 1] = b.h[i] * std::sin(b.th[i]);
+    }
+  }
+  for (int i = 0; i < n; ++i) {
+    const Vec2 xa{b.x[i], b.y[i]};
+    for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+      const int j = list.j[k];
+      double* xi = Friction ? &list.xi[k] : nullptr;
+      Closest cl;
+      double rb, rmin;
+      bool wall = j < 0;
+      if (wall) {
+        const Wall& w = walls[-1 - j];
+        if (!w.enabled) continue;
+        if constexpr (Disks) {
+          cl = closest_point_segment(xa, w.a, w.b);
+        } else {
+          const Vec2 e{axis[2 * i], axis[2 * i + 1]};
+          cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
+        }
+        rb = w.r;
+        rmin = b.r[i];
+      } else {
+        const double dx = b.x[i] - b.x[j], dy = b.y[i] - b.y[j];
+        const double reach = b.r[i] + b.r[j] + (Disks ? 0.0 : b.h[i] + b.h[j]);
+        if (dx * dx + dy * dy >= reach * reach) {
+          if constexpr (Friction) *xi = 0;
+          continue;
+        }
+        if constexpr (Disks) {
+          const double d = std::sqrt(dx * dx + dy * dy);
+          cl.pa = xa;
+          cl.pb = {b.x[j], b.y[j]};
+          cl.distance = d;
+          cl.normal = d > 0 ? Vec2{dx / d, dy / d} : Vec2{0, 1};
+        } else {
+          const Vec2 ea{axis[2 * i], axis[2 * i + 1]}, eb{axis[2 * j], axis[2 * j + 1]};
+          const Vec2 xb{b.x[j], b.y[j]};
+          cl = closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb);
+        }
+        rb = b.r[j];
+        rmin = std::min(b.r[i], b.r[j]);
+      }
+      const double delta = b.r[i] + rb - cl.distance;
+      if (delta <= 0) {
+        if constexpr (Friction) *xi = 0;
+        continue;
+      }
+      check_overlap(viol, delta, rmin, s.max_overlap, i, j);
+      // Contact point: middle of the overlap, on the line of the two closest skeleton points.
+      const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
+      apply<Friction, Record>(s, b, i, j, wall, cl.normal, delta, c, wall ? s.mu_wall : s.mu, dt_xi,
+                              xi, rec);
+    }
+  }
+}
+
+}  // namespace
+
+Contacts::Contacts(const ContactParams& p, double max_overlap, bool all_disks)
+    : setup_{ContactLaw(p), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap} {
+  friction_ = p.k_t > 0 && (setup_.mu > 0 || setup_.mu_wall > 0);
+  if (friction_) {
+    kernel_ = all_disks ? kernel<true, true, false> : kernel<true, false, false>;
+    kernel_record_ = all_disks ? kernel<true, true, true> : kernel<true, false, true>;
+  } else {
+    kernel_ = all_disks ? kernel<false, true, false> : kernel<false, false, false>;
+    kernel_record_ = all_disks ? kernel<false, true, true> : kernel<false, false, true>;
+  }
+}
+
+void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
+                       std::vector<ContactRecord>* records) {
+  violation_ = {};
+  if (records) {
+    records->clear();
+    kernel_record_(setup_, b, walls, list, dt_xi, records, violation_, axis_);
+  } else {
+    kernel_(setup_, b, walls, list, dt_xi, nullptr, violation_, axis_);
+  }
+}
+
+}  // namespace exitflow

@@ -1,0 +1,50 @@
+// Stage 3, driving forces. See driving.hpp.
+#include "exitflow/driving.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exitflow {
+namespace {
+
+void drive_granular(const Drive& d, Bodies& b) {
+  const int n = b.size();
+  for (int i = 0; i < n; ++i) {
+    b.fx[i] -= b.m[i] * d.gamma * b.vx[i];
+    b.fy[i] -= b.m[i] * (d.g + d.gamma * b.vy[i]);
+  }
+}
+
+void drive_pedestrian(const Drive& d, Bodies& b) {
+  const int n = b.size();
+  const double w0 = d.ped.omega_rot, c = 2 * d.ped.zeta * d.ped.omega_rot;
+  for (int i = 0; i < n; ++i) {
+    if (!b.active[i]) continue;
+    const Vec2 e = pedestrian_direction(d, b, i);
+    b.fx[i] += b.m[i] * (d.g * e.x - d.gamma * b.vx[i]);
+    b.fy[i] += b.m[i] * (d.g * e.y - d.gamma * b.vy[i]);
+    if (b.inv_I[i] == 0) continue;
+    const double wanted = std::atan2(e.y, e.x) + 0.5 * M_PI;
+    const double err = wrap_half_turn(b.th[i] - wanted);
+    b.tq[i] += b.I[i] * (-w0 * w0 * err - c * b.w[i]);
+  }
+}
+
+}  // namespace
+
+double wrap_half_turn(double a) { return a - M_PI * std::floor(a / M_PI + 0.5); }
+
+Vec2 pedestrian_direction(const Drive& d, const Bodies& b, int i) {
+  if (b.y[i] < 0) return {0, -1};  // through the exit: keep walking out
+  const double reach = std::max(0.0, d.half_exit - b.r[i] - b.h[i]);
+  const Vec2 target{std::clamp(b.x[i], -reach, reach), -d.ped.target_depth};
+  const Vec2 to{target.x - b.x[i], target.y - b.y[i]};
+  const double len = norm(to);
+  return len > 0 ? (1.0 / len) * to : Vec2{0, -1};
+}
+
+DriveFn drive_function(const std::string& model) {
+  return model == "pedestrian" ? drive_pedestrian : drive_granular;
+}
+
+}  // namespace exitflow

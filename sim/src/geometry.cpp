@@ -1,0 +1,119 @@
+// Closest points between skeletons; see geometry.hpp for the contact-counting decision.
+#include "exitflow/geometry.hpp"
+
+#include <algorithm>
+
+namespace exitflow {
+namespace {
+
+// Unit vector of d, or a fixed fallback when d is (numerically) zero: two coincident skeletons
+// still get a definite normal, so the force pushes them apart instead of producing NaN.
+Vec2 unit_or(Vec2 d, Vec2 fallback) {
+  const double n = norm(d);
+  return n > 1e-300 ? (1.0 / n) * d : fallback;
+}
+
+Closest make(Vec2 pa, Vec2 pb, Vec2 fallback_normal) {
+  Closest c;
+  c.pa = pa;
+  c.pb = pb;
+  c.distance = norm(pa - pb);
+  c.normal = unit_or(pa - pb, fallback_normal);
+  return c;
+}
+
+double clamp01(double t) { return std::min(1.0, std::max(0.0, t)); }
+
+// Parameter of the point of [b0, b1] closest to p.
+double project(Vec2 p, Vec2 b0, Vec2 b1) {
+  const Vec2 d = b1 - b0;
+  const double dd = dot(d, d);
+  return dd > 0 ? clamp01(dot(p - b0, d) / dd) : 0.0;
+}
+
+// Depth by which the endpoints of `s` reach across the line of `l`, and the direction that uncrosses
+// them (pointing to the side where most of `s` lies). Only called when the segments cross.
+void uncross_against(Vec2 s0, Vec2 s1, Vec2 l0, Vec2 l1, double& depth, Vec2& dir) {
+  const Vec2 d = l1 - l0;
+  const Vec2 n = unit_or({-d.y, d.x}, {0, 1});
+  const double h0 = dot(s0 - l0, n), h1 = dot(s1 - l0, n);
+  // The endpoint with the smaller |h| is pushed back across; `s` moves along the other endpoint's side.
+  if (std::abs(h0) < std::abs(h1)) {
+    depth = std::abs(h0);
+    dir = h1 >= 0 ? n : -1.0 * n;
+  } else {
+    depth = std::abs(h1);
+    dir = h0 >= 0 ? n : -1.0 * n;
+  }
+}
+
+}  // namespace
+
+Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1) {
+  const double t = project(p, b0, b1);
+  const Vec2 q = b0 + t * (b1 - b0);
+  return make(p, q, {0, 1});
+}
+
+Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  const Vec2 da = a1 - a0, db = b1 - b0;
+  const double la2 = dot(da, da), lb2 = dot(db, db);
+  if (la2 == 0) return closest_point_segment(a0, b0, b1);
+  if (lb2 == 0) {
+    Closest c = closest_point_segment(b0, a0, a1);  // B is a point: swap roles back
+    std::swap(c.pa, c.pb);
+    c.normal = -1.0 * c.normal;
+    return c;
+  }
+  const double denom = cross(da, db);
+  const Vec2 r = b0 - a0;
+  // Proper crossing: both segments straddle each other's line.
+  if (denom != 0) {
+    const double s = cross(r, db) / denom;  // on A
+    const double u = cross(r, da) / denom;  // on B
+    if (s > 0 && s < 1 && u > 0 && u < 1) {
+      double depth_a, depth_b;
+      Vec2 dir_a, dir_b;
+      uncross_against(a0, a1, b0, b1, depth_a, dir_a);  // move A off B's line
+      uncross_against(b0, b1, a0, a1, depth_b, dir_b);  // move B off A's line (A moves opposite)
+      Closest c;
+      c.pa = c.pb = a0 + s * da;
+      c.crossed = true;
+      if (depth_a <= depth_b) {
+        c.distance = -depth_a;
+        c.normal = dir_a;
+      } else {
+        c.distance = -depth_b;
+        c.normal = -1.0 * dir_b;
+      }
+      return c;
+    }
+  }
+  // Parallel (or nearly) and overlapping in projection: middle of the common stretch (see header).
+  const double sin2 = denom * denom / (la2 * lb2);
+  if (sin2 < 1e-12) {
+    const double tb0 = dot(b0 - a0, da) / la2, tb1 = dot(b1 - a0, da) / la2;
+    const double lo = std::max(0.0, std::min(tb0, tb1)), hi = std::min(1.0, std::max(tb0, tb1));
+    if (lo <= hi) {
+      const Vec2 pa = a0 + (0.5 * (lo + hi)) * da;
+      const Vec2 pb = b0 + project(pa, b0, b1) * db;
+      const Vec2 side = unit_or({-da.y, da.x}, {0, 1});
+      return make(pa, pb, dot(a0 - b0, side) >= 0 ? side : -1.0 * side);
+    }
+  }
+  // Otherwise the closest pair is an endpoint of one against the other segment (vertex-edge).
+  Closest best = closest_point_segment(a0, b0, b1);
+  auto consider = [&](Closest c) {
+    if (c.distance < best.distance) best = c;
+  };
+  consider(closest_point_segment(a1, b0, b1));
+  for (Vec2 pb : {b0, b1}) {
+    Closest c = closest_point_segment(pb, a0, a1);
+    std::swap(c.pa, c.pb);
+    c.normal = -1.0 * c.normal;
+    consider(c);
+  }
+  return best;
+}
+
+}  // namespace exitflow

@@ -1,0 +1,44 @@
+// Stage 5, measurement. See measure.hpp.
+#include "exitflow/measure.hpp"
+
+#include <cmath>
+
+namespace exitflow {
+
+FlowRate flow_rate(const std::vector<ExitEvent>& exits, double t0, double t1, int blocks) {
+  FlowRate f;
+  if (t1 <= t0 || blocks < 1) return f;
+  std::vector<int> count(blocks, 0);
+  const double len = (t1 - t0) / blocks;
+  for (const ExitEvent& e : exits) {
+    if (e.t < t0 || e.t >= t1) continue;
+    ++f.exits;
+    ++count[std::min(blocks - 1, static_cast<int>((e.t - t0) / len))];
+  }
+  f.q = f.exits / (t1 - t0);
+  double sum2 = 0;
+  for (int c : count) {
+    f.block_rates.push_back(c / len);
+    sum2 += (c / len - f.q) * (c / len - f.q);
+  }
+  f.stderr_ = blocks > 1 ? std::sqrt(sum2 / (blocks - 1) / blocks) : 0.0;
+  return f;
+}
+
+double kinetic_energy(const Bodies& b) {
+  double e = 0;
+  for (int i = 0; i < b.size(); ++i) {
+    if (!b.active[i]) continue;
+    e += 0.5 * b.m[i] * (b.vx[i] * b.vx[i] + b.vy[i] * b.vy[i]);
+    if (b.inv_I[i] > 0) e += 0.5 * b.I[i] * b.w[i] * b.w[i];
+  }
+  return e;
+}
+
+double elastic_energy(const std::vector<ContactRecord>& contacts, double k_n, double k_t) {
+  double e = 0;
+  for (const ContactRecord& c : contacts) e += 0.5 * k_n * c.delta * c.delta + 0.5 * k_t * c.xi * c.xi;
+  return e;
+}
+
+}  // namespace exitflow

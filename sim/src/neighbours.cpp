@@ -1,0 +1,116 @@
+// Stage 1, neighbour search. See neighbours.hpp.
+#include "exitflow/neighbours.hpp"
+
+#include <algorithm>
+#include <cmath>
+
+namespace exitflow {
+
+bool Neighbours::update(const Bodies& b, const std::vector<Wall>& walls, bool force) {
+  const int n = b.size();
+  bool need = force || static_cast<int>(x0_.size()) != n;
+  if (!need) {
+    const double limit2 = 0.25 * skin_ * skin_;
+    for (int i = 0; i < n; ++i) {
+      const double dx = b.x[i] - x0_[i], dy = b.y[i] - y0_[i];
+      if (dx * dx + dy * dy > limit2) {
+        need = true;
+        break;
+      }
+    }
+  }
+  if (need) build(b, walls);
+  return need;
+}
+
+void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
+  ++rebuilds_;
+  const int n = b.size();
+  x0_ = b.x;
+  y0_ = b.y;
+
+  // Grid over the active particles.
+  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, rmax = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!b.active[i]) continue;
+    xmin = std::min(xmin, b.x[i]);
+    xmax = std::max(xmax, b.x[i]);
+    ymin = std::min(ymin, b.y[i]);
+    ymax = std::max(ymax, b.y[i]);
+    rmax = std::max(rmax, b.h[i] + b.r[i]);
+  }
+  const double cell = 2 * rmax + skin_;
+  const int nx = xmax >= xmin ? static_cast<int>((xmax - xmin) / cell) + 1 : 1;
+  const int ny = ymax >= ymin ? static_cast<int>((ymax - ymin) / cell) + 1 : 1;
+  auto cell_of = [&](int i, int& cx, int& cy) {
+    cx = std::min(nx - 1, static_cast<int>((b.x[i] - xmin) / cell));
+    cy = std::min(ny - 1, static_cast<int>((b.y[i] - ymin) / cell));
+  };
+  cell_start_.assign(static_cast<size_t>(nx) * ny + 1, 0);
+  for (int i = 0; i < n; ++i) {
+    if (!b.active[i]) continue;
+    int cx, cy;
+    cell_of(i, cx, cy);
+    ++cell_start_[cy * nx + cx + 1];
+  }
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+  cell_items_.assign(cell_start_.back(), 0);
+  {
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (int i = 0; i < n; ++i) {
+      if (!b.active[i]) continue;
+      int cx, cy;
+      cell_of(i, cx, cy);
+      cell_items_[fill[cy * nx + cx]++] = i;  // ascending i within a cell: deterministic
+    }
+  }
+
+  std::swap(old_, list_);
+  list_.start.assign(n + 1, 0);
+  list_.j.clear();
+  std::vector<int> row;
+  for (int i = 0; i < n; ++i) {
+    list_.start[i] = static_cast<int>(list_.j.size());
+    if (!b.active[i]) continue;
+    row.clear();
+    const double ri = b.h[i] + b.r[i];
+    const Vec2 pi{b.x[i], b.y[i]};
+    for (size_t w = 0; w < walls.size(); ++w) {
+      if (!walls[w].enabled) continue;
+      const double reach = ri + walls[w].r + skin_;
+      if (closest_point_segment(pi, walls[w].a, walls[w].b).distance < reach)
+        row.push_back(-1 - static_cast<int>(w));
+    }
+    int cx, cy;
+    cell_of(i, cx, cy);
+    for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy)
+      for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx) {
+        const int c = gy * nx + gx;
+        for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+          const int j = cell_items_[k];
+          if (j <= i) continue;
+          const double reach = ri + b.h[j] + b.r[j] + skin_;
+          const double dx = b.x[j] - b.x[i], dy = b.y[j] - b.y[i];
+          if (dx * dx + dy * dy < reach * reach) row.push_back(j);
+        }
+      }
+    std::sort(row.begin(), row.end());
+    list_.j.insert(list_.j.end(), row.begin(), row.end());
+  }
+  list_.start[n] = static_cast<int>(list_.j.size());
+
+  // Carry the tangential springs over: rows of i in the old and new list are both sorted by j.
+  list_.xi.assign(keep_history_ ? list_.j.size() : 0, 0.0);
+  if (keep_history_ && old_.rows() == n && !old_.xi.empty()) {
+    for (int i = 0; i < n; ++i) {
+      int o = old_.start[i];
+      const int oend = old_.start[i + 1];
+      for (int k = list_.start[i]; k < list_.start[i + 1] && o < oend; ++k) {
+        while (o < oend && old_.j[o] < list_.j[k]) ++o;
+        if (o < oend && old_.j[o] == list_.j[k]) list_.xi[k] = old_.xi[o];
+      }
+    }
+  }
+}
+
+}  // namespace exitflow

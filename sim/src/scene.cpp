@@ -1,0 +1,421 @@
+// Scene files: one table of every key (name, unit, range) drives parsing, validation and writing.
+#include "exitflow/scene.hpp"
+
+#include <openssl/evp.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+#include <variant>
+
+#include <fmt/format.h>
+
+namespace exitflow {
+
+namespace {
+
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+struct Range {
+  double lo = -kInf, hi = kInf;
+  bool lo_open = false, hi_open = false;
+};
+
+struct Field {
+  std::string key;  // "section.name" or "name"
+  std::string unit;
+  std::variant<double*, int*, bool*, std::string*, std::uint64_t*, std::vector<double>*> ptr;
+  Range range;
+  std::vector<std::string> choices;
+};
+
+Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+Range open_lo(double lo, double hi) { return {lo, hi, true, false}; }
+
+std::string fmt_num(double v) {
+  if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
+  return fmt::format("{}", v);
+}
+
+std::string describe(const Range& r, const std::string& unit) {
+  return fmt::format("{}{}, {}{}{}", r.lo_open ? "(" : "[", fmt_num(r.lo), fmt_num(r.hi),
+                     r.hi_open || std::isinf(r.hi) ? ")" : "]", unit.empty() ? "" : " " + unit);
+}
+
+std::vector<Field> fields(Params& p) {
+  const Range pos = open_lo(0, kInf), nonneg = closed(0, kInf);
+  auto& c = p.contact;
+  auto& d = p.driving;
+  auto& ped = p.pedestrian;
+  auto& pp = p.particles;
+  auto& b = p.bunker;
+  auto& in = p.integration;
+  auto& m = p.measure;
+  return {
+      {"kind", "", &p.kind, {}, {"bunker", "box", "explicit"}},
+      {"model", "", &p.model, {}, {"granular", "pedestrian"}},
+      {"seed", "", &p.seed, closed(0, 1.8e19), {}},
+      {"contact.k_n", "N/m", &c.k_n, pos, {}},
+      {"contact.k_t", "N/m", &c.k_t, nonneg, {}},
+      {"contact.mu", "", &c.mu, closed(0, 10), {}},
+      {"contact.mu_wall", "(< 0: same as mu)", &c.mu_wall, closed(-1, 10), {}},
+      {"contact.gamma_n", "1/s", &c.gamma_n, nonneg, {}},
+      {"contact.gamma_t", "1/s", &c.gamma_t, nonneg, {}},
+      {"contact.clamp_normal", "", &c.clamp_normal, {}, {}},
+      {"driving.g", "m/s^2", &d.g, closed(0, 1e3), {}},
+      {"driving.v0", "m/s", &d.v0, {0, kInf, true, false}, {}},
+      {"pedestrian.omega_rot", "1/s", &ped.omega_rot, closed(0, 1e3), {}},
+      {"pedestrian.zeta", "", &ped.zeta, closed(0, 100), {}},
+      {"pedestrian.target_depth", "m", &ped.target_depth, closed(0, 1e3), {}},
+      {"particles.count", "", &pp.count, closed(1, 1e8), {}},
+      {"particles.diameter", "m", &pp.diameter, open_lo(0, 100), {}},
+      {"particles.diameter_min", "m", &pp.diameter_min, closed(0, 100), {}},
+      {"particles.diameter_max", "m", &pp.diameter_max, closed(0, 100), {}},
+      {"particles.aspect_ratio", "", &pp.aspect_ratio, closed(1, 20), {}},
+      {"particles.size_rule", "", &pp.size_rule, {}, {"equal_area", "equal_width"}},
+      {"particles.density", "kg/m^2", &pp.density, pos, {}},
+      {"particles.initial_speed", "m/s", &pp.initial_speed, closed(0, 1e4), {}},
+      {"bunker.width", "m", &b.width, open_lo(0, 1e6), {}},
+      {"bunker.height", "m", &b.height, open_lo(0, 1e6), {}},
+      {"bunker.exit_width", "m", &b.exit_width, closed(0, 1e6), {}},
+      {"bunker.hopper_angle", "deg", &b.hopper_angle, {0, 80, false, true}, {}},
+      {"bunker.settle_time", "s", &b.settle_time, closed(0, 1e6), {}},
+      {"bunker.reinject_height", "m (0: auto)", &b.reinject_height, closed(0, 1e6), {}},
+      {"bunker.remove_depth", "m", &b.remove_depth, open_lo(0, 1e3), {}},
+      {"bunker.reinject", "", &b.reinject, {}, {}},
+      {"integration.scheme", "", &in.scheme, {}, {"verlet", "euler", "gear5"}},
+      {"integration.dt", "s (0: auto)", &in.dt, closed(0, 1), {}},
+      {"integration.steps_per_tc", "", &in.steps_per_tc, closed(1, 1e6), {}},
+      {"integration.t_end", "s (0: auto)", &in.t_end, closed(0, 1e7), {}},
+      {"measure.transient", "s", &m.transient, closed(0, 1e7), {}},
+      {"measure.window", "s", &m.window, open_lo(0, 1e7), {}},
+      {"measure.blocks", "", &m.blocks, closed(1, 1000), {}},
+      {"measure.clog_time", "s", &m.clog_time, open_lo(0, 1e7), {}},
+      {"measure.max_overlap", "(fraction of the smaller radius)", &m.max_overlap, open_lo(0, 1), {}},
+      {"measure.force_times", "s", &m.force_times, nonneg, {}},
+      {"measure.snapshot_times", "s", &m.snapshot_times, nonneg, {}},
+      {"measure.energy_interval", "s (0: off)", &m.energy_interval, nonneg, {}},
+  };
+}
+
+struct ListField {
+  std::string key, unit;
+  Range range;
+};
+// Keys of one entry of `bodies:` and `walls:` (type double unless noted).
+const std::vector<ListField> kBodyKeys = {
+    {"x", "m", {}}, {"y", "m", {}}, {"theta", "rad", {}}, {"vx", "m/s", {}}, {"vy", "m/s", {}},
+    {"omega", "rad/s", {}}, {"diameter", "m", open_lo(0, 100)}, {"aspect_ratio", "", closed(1, 20)},
+    {"fixed_rotation", "(bool)", {}}};
+const std::vector<ListField> kWallKeys = {
+    {"x1", "m", {}}, {"y1", "m", {}}, {"x2", "m", {}}, {"y2", "m", {}}, {"radius", "m", closed(0, 100)}};
+
+double* body_slot(BodyParams& b, const std::string& k) {
+  if (k == "x") return &b.x;
+  if (k == "y") return &b.y;
+  if (k == "theta") return &b.theta;
+  if (k == "vx") return &b.vx;
+  if (k == "vy") return &b.vy;
+  if (k == "omega") return &b.omega;
+  if (k == "diameter") return &b.diameter;
+  if (k == "aspect_ratio") return &b.aspect_ratio;
+  return nullptr;
+}
+double* wall_slot(WallParams& w, const std::string& k) {
+  if (k == "x1") return &w.x1;
+  if (k == "y1") return &w.y1;
+  if (k == "x2") return &w.x2;
+  if (k == "y2") return &w.y2;
+  if (k == "radius") return &w.radius;
+  return nullptr;
+}
+
+std::string scalar_text(const YAML::Node& n) {
+  if (n.IsScalar()) return n.Scalar();
+  YAML::Emitter e;
+  e << YAML::Flow << n;
+  return e.c_str();
+}
+
+std::string join(const std::vector<std::string>& v) {
+  std::string s;
+  for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
+  return s;
+}
+
+class Reader {
+ public:
+  explicit Reader(std::string file) : file_(std::move(file)) {}
+
+  double number(const YAML::Node& n, const std::string& key) const {
+    if (!n.IsScalar()) throw SceneError(file_, key, scalar_text(n), "must be a number");
+    try {
+      return n.as<double>();
+    } catch (const YAML::Exception&) {
+      throw SceneError(file_, key, n.Scalar(), "must be a number");
+    }
+  }
+  void check(double v, const Range& r, const std::string& key, const std::string& unit) const {
+    const bool bad = std::isnan(v) || v < r.lo || v > r.hi || (r.lo_open && v == r.lo) ||
+                     (r.hi_open && v == r.hi);
+    if (bad) throw SceneError(file_, key, v, "must be in " + describe(r, unit));
+  }
+  void read(const Field& f, const YAML::Node& n) const {
+    const std::string& key = f.key;
+    std::visit(
+        [&](auto* ptr) {
+          using T = std::remove_pointer_t<decltype(ptr)>;
+          if constexpr (std::is_same_v<T, double>) {
+            *ptr = number(n, key);
+            check(*ptr, f.range, key, f.unit);
+          } else if constexpr (std::is_same_v<T, int> || std::is_same_v<T, std::uint64_t>) {
+            const double v = number(n, key);
+            check(v, f.range, key, f.unit);
+            if (v != std::floor(v)) throw SceneError(file_, key, n.Scalar(), "must be a whole number");
+            *ptr = static_cast<T>(v);
+          } else if constexpr (std::is_same_v<T, bool>) {
+            try {
+              if (!n.IsScalar()) throw YAML::Exception({}, "");
+              *ptr = n.as<bool>();
+            } catch (const YAML::Exception&) {
+              throw SceneError(file_, key, scalar_text(n), "must be true or false");
+            }
+          } else if constexpr (std::is_same_v<T, std::string>) {
+            if (!n.IsScalar()) throw SceneError(file_, key, scalar_text(n), "must be one of " + join(f.choices));
+            *ptr = n.Scalar();
+            bool ok = false;
+            for (const auto& c : f.choices) ok = ok || c == *ptr;
+            if (!ok) throw SceneError(file_, key, *ptr, "must be one of " + join(f.choices));
+          } else {  // list of times
+            if (!n.IsSequence()) throw SceneError(file_, key, scalar_text(n), "must be a list of numbers");
+            ptr->clear();
+            for (size_t i = 0; i < n.size(); ++i) {
+              const std::string k = fmt::format("{}[{}]", key, i);
+              ptr->push_back(number(n[i], k));
+              check(ptr->back(), f.range, k, f.unit);
+            }
+          }
+        },
+        f.ptr);
+  }
+  template <class T, class Slot>
+  void read_list(const YAML::Node& n, const std::string& key, const std::vector<ListField>& keys,
+                 std::vector<T>& out, Slot slot) const {
+    if (!n.IsSequence()) throw SceneError(file_, key, scalar_text(n), "must be a list of maps");
+    std::vector<std::string> allowed;
+    for (const auto& k : keys) allowed.push_back(k.key);
+    out.clear();
+    for (size_t i = 0; i < n.size(); ++i) {
+      T item;
+      const std::string base = fmt::format("{}[{}]", key, i);
+      if (!n[i].IsMap()) throw SceneError(file_, base, scalar_text(n[i]), "must be a map");
+      for (const auto& kv : n[i]) {
+        const std::string k = kv.first.as<std::string>();
+        const std::string full = base + "." + k;
+        const ListField* lf = nullptr;
+        for (const auto& c : keys) lf = c.key == k ? &c : lf;
+        if (!lf) throw SceneError(file_, full, scalar_text(kv.second), "unknown key; allowed: " + join(allowed));
+        if constexpr (std::is_same_v<T, BodyParams>) {
+          if (k == "fixed_rotation") {
+            try {
+              item.fixed_rotation = kv.second.as<bool>();
+            } catch (const YAML::Exception&) {
+              throw SceneError(file_, full, scalar_text(kv.second), "must be true or false");
+            }
+            continue;
+          }
+        }
+        double* dst = slot(item, k);
+        *dst = number(kv.second, full);
+        check(*dst, lf->range, full, lf->unit);
+      }
+      out.push_back(item);
+    }
+  }
+
+ private:
+  std::string file_;
+};
+
+void apply_override(YAML::Node& root, const std::string& text) {
+  const auto eq = text.find('=');
+  if (eq == std::string::npos || eq == 0)
+    throw SceneError("--set", text, "", "must look like key.path=value");
+  const std::string path = text.substr(0, eq);
+  YAML::Node value;
+  try {
+    value = YAML::Load(text.substr(eq + 1));
+  } catch (const YAML::Exception& e) {
+    throw SceneError("--set", path, text.substr(eq + 1), std::string("is not valid YAML: ") + e.what());
+  }
+  YAML::Node node = root;
+  std::stringstream ss(path);
+  std::string part, last;
+  std::vector<std::string> parts;
+  while (std::getline(ss, part, '.')) parts.push_back(part);
+  for (size_t i = 0; i + 1 < parts.size(); ++i) {
+    YAML::Node next = node[parts[i]];
+    if (!next.IsDefined() || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    node.reset(node[parts[i]]);
+    if (!node.IsMap())
+      throw SceneError("--set", path, text.substr(eq + 1), "'" + parts[i] + "' is not a section");
+  }
+  node[parts.back()] = value;
+}
+
+}  // namespace
+
+SceneError::SceneError(const std::string& file, const std::string& key, const std::string& value,
+                       const std::string& rule)
+    : std::runtime_error(fmt::format("{}: {}{}: {}", file, key, value.empty() ? "" : " = " + value, rule)) {}
+
+SceneError::SceneError(const std::string& file, const std::string& key, double value, const std::string& rule)
+    : SceneError(file, key, fmt_num(value), rule) {}
+
+Params parse_scene(const std::string& text, const std::string& source, const std::vector<std::string>& overrides) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw SceneError(source, "(file)", "", std::string("is not valid YAML: ") + e.what());
+  }
+  if (root.IsNull()) root = YAML::Node(YAML::NodeType::Map);
+  if (!root.IsMap()) throw SceneError(source, "(top level)", "", "must be a map of sections");
+  for (const auto& o : overrides) apply_override(root, o);
+  const std::string where = overrides.empty() ? source : source + " (with --set)";
+
+  Params p;
+  p.source = where;
+  const Reader reader(where);
+  std::vector<Field> table = fields(p);
+  std::vector<std::string> sections, top;
+  for (const auto& f : table) {
+    const auto dot = f.key.find('.');
+    const std::string s = dot == std::string::npos ? f.key : f.key.substr(0, dot);
+    if (std::find(sections.begin(), sections.end(), s) == sections.end()) sections.push_back(s);
+  }
+  sections.push_back("bodies");
+  sections.push_back("walls");
+  for (const auto& kv : root) {
+    const std::string key = kv.first.as<std::string>();
+    if (key == "bodies") {
+      reader.read_list(kv.second, key, kBodyKeys, p.bodies, body_slot);
+      continue;
+    }
+    if (key == "walls") {
+      reader.read_list(kv.second, key, kWallKeys, p.walls, wall_slot);
+      continue;
+    }
+    const Field* direct = nullptr;
+    for (const auto& f : table) direct = f.key == key ? &f : direct;
+    if (direct) {
+      reader.read(*direct, kv.second);
+      continue;
+    }
+    if (std::find(sections.begin(), sections.end(), key) == sections.end())
+      throw SceneError(where, key, "", "unknown key; allowed: " + join(sections));
+    if (!kv.second.IsMap()) throw SceneError(where, key, scalar_text(kv.second), "must be a map");
+    std::vector<std::string> allowed;
+    for (const auto& f : table)
+      if (f.key.rfind(key + ".", 0) == 0) allowed.push_back(f.key.substr(key.size() + 1));
+    for (const auto& sub : kv.second) {
+      const std::string full = key + "." + sub.first.as<std::string>();
+      const Field* f = nullptr;
+      for (const auto& c : table) f = c.key == full ? &c : f;
+      if (!f) throw SceneError(where, full, scalar_text(sub.second), "unknown key; allowed in '" + key + "': " + join(allowed));
+      reader.read(*f, sub.second);
+    }
+  }
+  validate(p);
+  return p;
+}
+
+Params load_scene(const std::string& path, const std::vector<std::string>& overrides) {
+  std::ifstream in(path);
+  if (!in) throw SceneError(path, "(file)", "", "cannot be read");
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return parse_scene(ss.str(), path, overrides);
+}
+
+void validate(const Params& p) {
+  const std::string& f = p.source;
+  const auto& pp = p.particles;
+  const auto& b = p.bunker;
+  if (pp.diameter_max > 0 || pp.diameter_min > 0) {
+    if (pp.diameter_min <= 0)
+      throw SceneError(f, "particles.diameter_min", pp.diameter_min, "must be > 0 when diameter_max is set");
+    if (pp.diameter_max < pp.diameter_min)
+      throw SceneError(f, "particles.diameter_max", pp.diameter_max,
+                       fmt::format("must be in [diameter_min = {}, 100] m", pp.diameter_min));
+  }
+  if (p.kind == "bunker") {
+    if (b.exit_width <= 0 || b.exit_width >= b.width)
+      throw SceneError(f, "bunker.exit_width", b.exit_width, fmt::format("must be in (0, bunker.width = {}) m", b.width));
+  }
+  if (p.kind != "explicit" && b.reinject_height >= b.height)
+    throw SceneError(f, "bunker.reinject_height", b.reinject_height,
+                     fmt::format("must be in [0, bunker.height = {}) m", b.height));
+  if (p.kind == "explicit" && p.bodies.empty())
+    throw SceneError(f, "bodies", "[]", "kind: explicit needs at least one body");
+}
+
+std::string to_yaml(const Params& const_p) {
+  Params p = const_p;
+  YAML::Emitter e;
+  e.SetDoublePrecision(17);
+  e << YAML::BeginMap;
+  std::string open;
+  for (const Field& fd : fields(p)) {
+    const auto dot = fd.key.find('.');
+    const std::string section = dot == std::string::npos ? "" : fd.key.substr(0, dot);
+    const std::string name = dot == std::string::npos ? fd.key : fd.key.substr(dot + 1);
+    if (section != open) {
+      if (!open.empty()) e << YAML::EndMap;
+      if (!section.empty()) e << YAML::Key << section << YAML::Value << YAML::BeginMap;
+      open = section;
+    }
+    e << YAML::Key << name << YAML::Value;
+    std::visit(
+        [&](auto* ptr) {
+          using T = std::remove_pointer_t<decltype(ptr)>;
+          if constexpr (std::is_same_v<T, std::vector<double>>) {
+            e << YAML::Flow << YAML::BeginSeq;
+            for (double v : *ptr) e << v;
+            e << YAML::EndSeq;
+          } else {
+            e << *ptr;
+          }
+        },
+        fd.ptr);
+  }
+  if (!open.empty()) e << YAML::EndMap;
+  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
+  for (const auto& bd : p.bodies)
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << bd.x << YAML::Key << "y" << YAML::Value
+      << bd.y << YAML::Key << "theta" << YAML::Value << bd.theta << YAML::Key << "vx" << YAML::Value << bd.vx
+      << YAML::Key << "vy" << YAML::Value << bd.vy << YAML::Key << "omega" << YAML::Value << bd.omega << YAML::Key
+      << "diameter" << YAML::Value << bd.diameter << YAML::Key << "aspect_ratio" << YAML::Value << bd.aspect_ratio
+      << YAML::Key << "fixed_rotation" << YAML::Value << bd.fixed_rotation << YAML::EndMap;
+  e << YAML::EndSeq;
+  e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
+  for (const auto& w : p.walls)
+    e << YAML::Flow << YAML::BeginMap << YAML::Key << "x1" << YAML::Value << w.x1 << YAML::Key << "y1"
+      << YAML::Value << w.y1 << YAML::Key << "x2" << YAML::Value << w.x2 << YAML::Key << "y2" << YAML::Value
+      << w.y2 << YAML::Key << "radius" << YAML::Value << w.radius << YAML::EndMap;
+  e << YAML::EndSeq << YAML::EndMap;
+  return std::string(e.c_str()) + "\n";
+}
+
+std::string sha256_hex(const std::string& text) {
+  unsigned char digest[EVP_MAX_MD_SIZE];
+  unsigned int len = 0;
+  EVP_Digest(text.data(), text.size(), digest, &len, EVP_sha256(), nullptr);
+  std::string hex;
+  for (unsigned int i = 0; i < len; ++i) hex += fmt::format("{:02x}", digest[i]);
+  return hex;
+}
+
+}  // namespace exitflow

@@ -1,0 +1,182 @@
+// The time step. See world.hpp for the stage list.
+#include "exitflow/world.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "exitflow/scene.hpp"
+
+namespace exitflow {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
+
+bool all_disks(const Bodies& b) {
+  return std::all_of(b.h.begin(), b.h.end(), [](double h) { return h == 0; });
+}
+
+// Verlet skin: a quarter of the smallest particle diameter.
+double skin_for(const Bodies& b) {
+  double rmin = 1e300;
+  for (double r : b.r) rmin = std::min(rmin, r);
+  return b.size() ? 0.5 * rmin : 0.01;
+}
+
+}  // namespace
+
+TimeStepInfo timestep_info(const Params& p, const Bodies& b, const Integrator& scheme) {
+  // Inverse effective masses of a body pushed along the normal (lever arm at most h for a stadium)
+  // and along the tangent (lever arm at most h + r).
+  double inv_n = 0, inv_t = 0, inv_m = 0;
+  for (int i = 0; i < b.size(); ++i) {
+    const double R = b.h[i] + b.r[i];
+    inv_n = std::max(inv_n, b.inv_m[i] + b.h[i] * b.h[i] * b.inv_I[i]);
+    inv_t = std::max(inv_t, b.inv_m[i] + R * R * b.inv_I[i]);
+    inv_m = std::max(inv_m, b.inv_m[i]);
+  }
+  const double pair = b.size() > 1 ? 2.0 : 1.0;  // two of the lightest bodies, or one against a wall
+  const auto& c = p.contact;
+  TimeStepInfo ts{};
+  ts.omega_max = std::sqrt(std::max(c.k_n * pair * inv_n, c.k_t * pair * inv_t));
+  const double wd2 = ts.omega_max * ts.omega_max - 0.25 * c.gamma_n * c.gamma_n;
+  ts.t_c = M_PI / std::sqrt(wd2 > 0 ? wd2 : ts.omega_max * ts.omega_max);
+  ts.dt_auto = ts.t_c / p.integration.steps_per_tc;
+  ts.dt_limit = scheme.stability_omega_dt() / ts.omega_max;
+  if (c.gamma_n > 0) ts.dt_limit = std::min(ts.dt_limit, 2.0 / c.gamma_n);  // explicit dashpot
+  ts.m_pair = 1.0 / (pair * inv_m);
+  const Collision col = c.clamp_normal ? collision_closed_form_clamped(c.k_n, c.gamma_n, ts.m_pair)
+                                       : collision_closed_form(c.k_n, c.gamma_n, ts.m_pair);
+  ts.restitution = col.restitution;
+  return ts;
+}
+
+World::World(const Params& p)
+    : p_(p),
+      rng_(p.seed),
+      scene_(build_scene(p_, rng_)),
+      contacts_(p.contact, p.measure.max_overlap, all_disks(scene_.bodies)),
+      neighbours_(skin_for(scene_.bodies), contacts_.friction()) {
+  drive_.g = p.driving.g;
+  drive_.gamma = std::isinf(p.driving.v0) ? 0.0 : p.driving.g / p.driving.v0;
+  drive_.half_exit = scene_.half_exit;
+  drive_.ped = p.pedestrian;
+  drive_fn_ = drive_function(p.model);
+  integrator_ = make_integrator(p.integration.scheme, scene_.bodies);
+  ts_ = timestep_info(p_, scene_.bodies, *integrator_);
+  dt_ = p.integration.dt > 0 ? p.integration.dt : ts_.dt_auto;
+  if (dt_ > ts_.dt_limit)
+    throw SceneError(p.source, "integration.dt", dt_,
+                     fmt::format("is above the stability limit of '{}' for this scene: must be <= {:.4g} s "
+                                 "(omega_max = {:.4g} 1/s, t_c = {:.4g} s)",
+                                 p.integration.scheme, ts_.dt_limit, ts_.omega_max, ts_.t_c));
+  // Forces of the initial state, so the first step starts from a(0) (springs are not advanced).
+  Bodies& b = scene_.bodies;
+  neighbours_.update(b, scene_.walls, true);
+  contacts_.compute(b, scene_.walls, neighbours_.list(), 0.0, nullptr);
+  drive_fn_(drive_, b);
+}
+
+void World::step() { advance(nullptr); }
+
+void World::step_recording(std::vector<ContactRecord>& contacts) { advance(&contacts); }
+
+bool World::bookkeeping() {
+  bool changed = parked_now_;
+  parked_now_ = false;
+  if (scene_.lid >= 0 && scene_.walls[scene_.lid].enabled && t_ >= p_.bunker.settle_time) {
+    scene_.walls[scene_.lid].enabled = false;
+    changed = true;
+  }
+  Bodies& b = scene_.bodies;
+  for (auto it = parked_.begin(); it != parked_.end();) {
+    if (reinject(p_, scene_, b, *it, rng_)) {
+      integrator_->reset_body(b, *it);
+      it = parked_.erase(it);
+      changed = true;
+    } else {
+      ++it;
+    }
+  }
+  return changed;
+}
+
+void World::advance(std::vector<ContactRecord>* record) {
+  Bodies& b = scene_.bodies;
+  const auto t0 = Clock::now();
+  integrator_->before_forces(b, dt_);
+  const bool changed = bookkeeping();
+  const auto t1 = Clock::now();
+  neighbours_.update(b, scene_.walls, changed);  // 1. neighbour search
+  const auto t2 = Clock::now();
+  contacts_.compute(b, scene_.walls, neighbours_.list(), dt_, record);  // 2. contacts
+  const auto t3 = Clock::now();
+  drive_fn_(drive_, b);  // 3. driving forces
+  const auto t4 = Clock::now();
+  integrator_->after_forces(b, dt_);  // 4. integration
+  t_ = (steps_ + 1) * dt_;
+  ++steps_;
+  const auto t5 = Clock::now();
+  check(steps_);  // 5. measurement
+  const auto t6 = Clock::now();
+  times_.integrate += seconds(t0, t1) + seconds(t4, t5);
+  times_.neighbours += seconds(t1, t2);
+  times_.contacts += seconds(t2, t3);
+  times_.driving += seconds(t3, t4);
+  times_.measure += seconds(t5, t6);
+}
+
+void World::check(long step) {
+  const OverlapViolation& v = contacts_.violation();
+  if (v.found)
+    throw InstabilityError(fmt::format("overlap of particle {} with {} {} reached {:.3g} of the smaller radius "
+                                       "(limit measure.max_overlap = {}) at step {}, t = {:.6g} s",
+                                       v.i, v.j < 0 ? "wall" : "particle", v.j < 0 ? -1 - v.j : v.j, v.ratio,
+                                       p_.measure.max_overlap, step, t_),
+                           v.i, step, t_);
+  Bodies& b = scene_.bodies;
+  const int n = b.size();
+  const double remove = -p_.bunker.remove_depth;
+  for (int i = 0; i < n; ++i) {
+    if (!b.active[i]) continue;
+    if (!std::isfinite(b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]))
+      throw InstabilityError(fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s",
+                                         i, step, t_),
+                             i, step, t_);
+    if (!scene_.has_exit || b.y[i] >= 0) continue;
+    if (!b.exited[i]) {
+      exits_.push_back({t_, i, b.x[i]});
+      b.exited[i] = 1;
+    }
+    if (b.y[i] < remove) {
+      b.active[i] = 0;
+      parked_now_ = true;
+      if (p_.bunker.reinject) parked_.push_back(i);
+    }
+  }
+}
+
+std::vector<ContactRecord> World::contacts_now() {
+  Bodies& b = scene_.bodies;
+  PairList& list = neighbours_.list();
+  const std::vector<double> fx = b.fx, fy = b.fy, tq = b.tq, xi = list.xi;
+  std::vector<ContactRecord> rec;
+  contacts_.compute(b, scene_.walls, list, 0.0, &rec);
+  b.fx = fx;
+  b.fy = fy;
+  b.tq = tq;
+  list.xi = xi;
+  return rec;
+}
+
+Energy World::energy() {
+  Energy e;
+  e.kinetic = kinetic_energy(scene_.bodies);
+  e.elastic = elastic_energy(contacts_now(), p_.contact.k_n, p_.contact.k_t);
+  return e;
+}
+
+}  // namespace exitflow
