@@ -1,0 +1,260 @@
+// The engine against closed forms: collisions, terminal speed, inclines, rolling, conservation laws,
+// pedestrian alignment.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "exitflow/contact_law.hpp"
+#include "helpers.hpp"
+
+using namespace exitflow;
+using exitflow::test::run_for;
+
+namespace {
+
+struct Measured {
+  double e, t_c;
+};
+
+// Two equal disks (d = 0.36 m) meet head on at relative speed 1 m/s, no gravity. The contact starts
+// and ends where the overlap delta = d - |x1 - x2| changes sign (linear interpolation between steps).
+Measured head_on(bool clamp, const std::string& scheme = "verlet") {
+  World w(test::scene(fmt::format(R"(
+kind: explicit
+driving: {{g: 0, v0: .inf}}
+contact: {{clamp_normal: {}, mu: 0.3}}
+integration: {{scheme: {}}}
+bodies:
+  - {{x: -0.2031, y: 0, vx: 0.5, diameter: 0.36}}
+  - {{x: 0.2, y: 0, vx: -0.5, diameter: 0.36}}
+)",
+                                  clamp ? "true" : "false", scheme)));
+  Bodies& b = w.bodies();
+  const double d = 0.36;
+  double t_on = -1, t_off = -1, prev = d - (b.x[1] - b.x[0]);
+  for (int k = 0; k < 200000 && t_off < 0; ++k) {
+    w.step();
+    const double delta = d - (b.x[1] - b.x[0]);
+    const double t = w.time();
+    if (prev <= 0 && delta > 0) t_on = t - w.dt() * delta / (delta - prev);
+    if (t_on >= 0 && prev > 0 && delta <= 0) t_off = t - w.dt() * delta / (delta - prev);
+    prev = delta;
+  }
+  run_for(w, 0.01);
+  return {(b.vx[1] - b.vx[0]) / 1.0, t_off - t_on};
+}
+
+void place_on_incline(double angle_deg, bool fixed_rotation, double& x, double& y, std::string& yaml) {
+  // Incline through the origin going down to the right; the disk rests on it at its equilibrium
+  // overlap m g cos(theta) / k_n.
+  const double th = angle_deg * M_PI / 180, r = 0.18, m = 1000 * M_PI * r * r;
+  const double delta = m * 1.0 * std::cos(th) / 1.0e6;
+  const Vec2 normal{std::sin(th), std::cos(th)};
+  x = (r - delta) * normal.x;
+  y = (r - delta) * normal.y;
+  yaml = fmt::format(R"(
+kind: explicit
+driving: {{g: 1.0, v0: .inf}}
+contact: {{mu: 0.3}}
+walls:
+  - {{x1: {}, y1: {}, x2: {}, y2: {}}}
+bodies:
+  - {{x: {}, y: {}, diameter: 0.36, fixed_rotation: {}}}
+)",
+                     -20 * std::cos(th), 20 * std::sin(th), 20 * std::cos(th), -20 * std::sin(th), x, y,
+                     fixed_rotation ? "true" : "false");
+}
+
+double distance_down_slope(const World& w, double x0, double y0, double angle_deg) {
+  const double th = angle_deg * M_PI / 180;
+  return (w.bodies().x[0] - x0) * std::cos(th) - (w.bodies().y[0] - y0) * std::sin(th);
+}
+
+}  // namespace
+
+TEST(Collision, HeadOnRestitutionAndContactTimeMatchClosedForm) {
+  const double m_ij = 0.5 * 1000 * M_PI * 0.18 * 0.18;
+  const Collision cf = collision_closed_form(1e6, 40, m_ij);
+  const Measured got = head_on(false);
+  EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution);
+  EXPECT_NEAR(got.t_c, cf.t_c, 0.01 * cf.t_c);
+  // The paper's claim e = 0.3 is not what k_n = 1e6 N/m, gamma_n = 40 1/s give for these masses.
+  EXPECT_GT(cf.restitution, 0.6);
+  EXPECT_LT(cf.restitution, 0.7);
+}
+
+TEST(Collision, ClampedNormalForceMatchesItsClosedForm) {
+  const double m_ij = 0.5 * 1000 * M_PI * 0.18 * 0.18;
+  const Collision cf = collision_closed_form_clamped(1e6, 40, m_ij);
+  const Collision plain = collision_closed_form(1e6, 40, m_ij);
+  EXPECT_GT(cf.restitution, plain.restitution);  // no attractive phase: a little more elastic
+  const Measured got = head_on(true);
+  EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution);
+}
+
+TEST(Driving, TerminalSpeedAndRelaxationTime) {
+  World w(test::scene(R"(
+kind: explicit
+driving: {g: 1.0, v0: 6.0}
+bodies: [{x: 0, y: 0, diameter: 0.36}]
+)"));
+  run_for(w, 6.0);  // one relaxation time tau = v0/g
+  EXPECT_NEAR(-w.bodies().vy[0], 6.0 * (1 - std::exp(-1.0)), 1e-4);
+  run_for(w, 60.0);
+  EXPECT_NEAR(-w.bodies().vy[0], 6.0, 1e-3);
+  EXPECT_NEAR(w.bodies().vx[0], 0.0, 1e-12);
+}
+
+TEST(Incline, NonRotatingBlockSticksBelowFrictionAngle) {
+  double x0, y0;
+  std::string yaml;
+  place_on_incline(10.0, true, x0, y0, yaml);  // tan 10 deg = 0.18 < mu = 0.3
+  World w(test::scene(yaml));
+  // With gamma_t = 0 the block rings on its tangential spring (amplitude m g sin(theta) / k_t, about
+  // 0.2 mm) without creeping: the displacement stays bounded and does not grow.
+  run_for(w, 3.0);
+  const double s3 = distance_down_slope(w, x0, y0, 10.0);
+  EXPECT_LT(std::abs(s3), 1e-3);
+  run_for(w, 3.0);
+  EXPECT_LT(std::abs(distance_down_slope(w, x0, y0, 10.0)), 1e-3);
+  EXPECT_LT(std::hypot(w.bodies().vx[0], w.bodies().vy[0]), 1e-2);
+}
+
+TEST(Incline, NonRotatingBlockSlidesAboveFrictionAngle) {
+  double x0, y0;
+  std::string yaml;
+  place_on_incline(30.0, true, x0, y0, yaml);
+  World w(test::scene(yaml));
+  // The tangential spring needs a fraction of a millimetre of slip to reach the Coulomb limit, so the
+  // acceleration is measured from the velocities at 1 s and 3 s, after that start.
+  const double th = 30.0 * M_PI / 180;
+  const Vec2 down{std::cos(th), -std::sin(th)};
+  run_for(w, 1.0);
+  const double v1 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  run_for(w, 2.0);
+  const double v3 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  const double a = 1.0 * (std::sin(th) - 0.3 * std::cos(th));
+  EXPECT_NEAR((v3 - v1) / 2.0, a, 0.01 * a);
+  EXPECT_GT(distance_down_slope(w, x0, y0, 30.0), 0.5 * a * 9 * 0.99);
+}
+
+TEST(Incline, DiskRollsWithoutSlip) {
+  double x0, y0;
+  std::string yaml;
+  place_on_incline(10.0, false, x0, y0, yaml);  // tan 10 deg < 3 mu: rolling without slip
+  World w(test::scene(yaml));
+  const double t = 3.0;
+  run_for(w, t);
+  const double a = 2.0 / 3.0 * std::sin(10.0 * M_PI / 180);
+  EXPECT_NEAR(distance_down_slope(w, x0, y0, 10.0), 0.5 * a * t * t, 0.01 * 0.5 * a * t * t);
+  // no slip: v = -omega r
+  const double v = std::hypot(w.bodies().vx[0], w.bodies().vy[0]);
+  EXPECT_NEAR(v, -w.bodies().w[0] * 0.18, 0.01 * v);
+}
+
+namespace {
+std::string cluster_yaml(double mu, const std::string& extra) {
+  // 25 disks on a 5 x 5 grid, all moving towards the centre: many collisions, no walls.
+  std::string bodies;
+  for (int i = 0; i < 5; ++i)
+    for (int j = 0; j < 5; ++j) {
+      const double x = 0.4 * (i - 2), y = 0.4 * (j - 2);
+      bodies += fmt::format("  - {{x: {}, y: {}, vx: {}, vy: {}, omega: {}, diameter: {}}}\n", x, y, -x + 0.1 * j,
+                            -y - 0.05 * i, 0.3 * (i - j), 0.3 + 0.01 * ((i * 7 + j * 3) % 5));
+    }
+  return fmt::format("kind: explicit\ndriving: {{g: 0, v0: .inf}}\ncontact: {{mu: {}}}\n{}bodies:\n{}", mu, extra,
+                     bodies);
+}
+}  // namespace
+
+TEST(Conservation, MomentumInAFrictionlessCluster) {
+  World w(test::scene(cluster_yaml(0.0, "")));
+  const Bodies& b = w.bodies();
+  auto momentum = [&](double& px, double& py) {
+    px = py = 0;
+    for (int i = 0; i < b.size(); ++i) {
+      px += b.m[i] * b.vx[i];
+      py += b.m[i] * b.vy[i];
+    }
+  };
+  double px0, py0, px, py;
+  momentum(px0, py0);
+  long touching = 0;
+  for (int k = 0; k < 4000; ++k) {
+    w.step();
+    if (k % 100 == 0) touching += static_cast<long>(w.contacts_now().size());
+  }
+  momentum(px, py);
+  EXPECT_GT(touching, 10);  // the test is not vacuous: bodies did collide
+  EXPECT_NEAR(px, px0, 1e-9 * 100);
+  EXPECT_NEAR(py, py0, 1e-9 * 100);
+}
+
+TEST(Conservation, EnergyNeverIncreasesInADissipativeClosedBox) {
+  World w(test::scene(R"(
+kind: box
+driving: {g: 0, v0: .inf}
+particles: {count: 120, diameter: 0.36, initial_speed: 2.0}
+bunker: {width: 4.0, height: 7.0}
+)"));
+  double prev = w.energy().total();
+  const double e0 = prev;
+  for (int k = 0; k < 300; ++k) {
+    run_for(w, 0.01);
+    const double e = w.energy().total();
+    // Verlet's energy fluctuates by O(dt^2) around the shadow energy; the tolerance is far below
+    // the dissipation per sample.
+    EXPECT_LE(e, prev + 1e-4 * e0) << "t = " << w.time();
+    prev = e;
+  }
+  EXPECT_LT(prev, 0.5 * e0);  // and it did dissipate
+}
+
+TEST(Pedestrian, FreePedestrianAlignsWithoutOvershootOrRunaway) {
+  // Desired direction straight down (target below, x = 0): shoulders must turn to horizontal.
+  World w(test::scene(R"(
+kind: explicit
+model: pedestrian
+driving: {g: 1.0, v0: 6.0}
+pedestrian: {omega_rot: 4.0, zeta: 1.0}
+bodies: [{x: 0, y: 10, theta: 1.0, diameter: 0.36, aspect_ratio: 2.0}]
+)"));
+  const Bodies& b = w.bodies();
+  double first = wrap_half_turn(b.th[0]);
+  bool sign_changed = false;
+  for (int k = 0; k < 100; ++k) {
+    run_for(w, 0.03);
+    const double err = wrap_half_turn(b.th[0]);
+    sign_changed = sign_changed || (err * first < 0 && std::abs(err) > 1e-6);
+  }
+  EXPECT_FALSE(sign_changed);  // critically damped: no overshoot
+  EXPECT_LT(std::abs(wrap_half_turn(b.th[0])), 1e-3);
+  EXPECT_LT(std::abs(b.w[0]), 1e-3);
+  EXPECT_LT(b.vy[0], -1.0);  // and it walks towards the exit
+}
+
+TEST(Guards, NonFiniteStateStopsWithParticleAndStep) {
+  World w(test::scene("kind: explicit\ndriving: {g: 0, v0: .inf}\nbodies: [{x: 0, y: 0}, {x: 1, y: 0}]\n"));
+  w.step();
+  w.bodies().vx[1] = NAN;
+  try {
+    w.step();
+    FAIL() << "no error";
+  } catch (const InstabilityError& e) {
+    EXPECT_EQ(e.particle, 1);
+    EXPECT_EQ(e.step, 2);
+    EXPECT_NE(std::string(e.what()).find("particle 1"), std::string::npos);
+  }
+}
+
+TEST(Guards, ExcessiveOverlapStops) {
+  World w(test::scene(R"(
+kind: explicit
+driving: {g: 0, v0: .inf}
+measure: {max_overlap: 0.05}
+bodies: [{x: 0, y: 0, vx: 20}, {x: 0.4, y: 0, vx: -20}]
+)"));
+  EXPECT_THROW(run_for(w, 0.05), InstabilityError);
+}

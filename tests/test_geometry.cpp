@@ -1,0 +1,186 @@
+// Narrow phase against brute force, crossings, contact counting, shapes.
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include <fmt/format.h>
+
+#include "exitflow/bodies.hpp"
+#include "exitflow/bunker.hpp"
+#include "exitflow/geometry.hpp"
+#include "helpers.hpp"
+
+using namespace exitflow;
+
+namespace {
+
+double brute_distance(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  double best = 1e300;
+  const int n = 400;
+  for (int i = 0; i <= n; ++i) {
+    const Vec2 p = a0 + (double(i) / n) * (a1 - a0);
+    // exact point-segment distance on the other side keeps the brute force tight
+    best = std::min(best, closest_point_segment(p, b0, b1).distance);
+  }
+  for (int i = 0; i <= n; ++i) {
+    const Vec2 p = b0 + (double(i) / n) * (b1 - b0);
+    best = std::min(best, closest_point_segment(p, a0, a1).distance);
+  }
+  return best;
+}
+
+bool segments_cross(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+  const double d1 = cross(a1 - a0, b0 - a0), d2 = cross(a1 - a0, b1 - a0);
+  const double d3 = cross(b1 - b0, a0 - b0), d4 = cross(b1 - b0, a1 - b0);
+  return d1 * d2 < 0 && d3 * d4 < 0;
+}
+
+}  // namespace
+
+TEST(Geometry, PointSegmentBasics) {
+  const Closest c = closest_point_segment({0.5, 2}, {0, 0}, {1, 0});
+  EXPECT_DOUBLE_EQ(c.distance, 2);
+  EXPECT_DOUBLE_EQ(c.pb.x, 0.5);
+  EXPECT_DOUBLE_EQ(c.normal.y, 1);
+  const Closest end = closest_point_segment({3, 4}, {0, 0}, {0, 0});  // degenerate segment
+  EXPECT_DOUBLE_EQ(end.distance, 5);
+}
+
+TEST(Geometry, SegmentDistanceMatchesBruteForceOnRandomPairs) {
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int k = 0; k < 3000; ++k) {
+    const Vec2 a0{u(rng), u(rng)}, a1{u(rng), u(rng)}, b0{u(rng), u(rng)};
+    // every 5th pair has a point skeleton (disk) on one side
+    const Vec2 b1 = k % 5 == 0 ? b0 : Vec2{u(rng), u(rng)};
+    const Closest c = closest_segment_segment(a0, a1, b0, b1);
+    if (segments_cross(a0, a1, b0, b1)) {
+      EXPECT_TRUE(c.crossed) << k;
+      EXPECT_LT(c.distance, 0) << k;
+      continue;
+    }
+    const double brute = brute_distance(a0, a1, b0, b1);
+    // brute force is an upper bound that converges from above; the exact value cannot exceed it
+    ASSERT_LE(c.distance, brute + 1e-12) << k;
+    ASSERT_GE(c.distance, brute - 1e-4) << k;
+    // the reported points are on the segments and realise the distance
+    EXPECT_NEAR(norm(c.pa - c.pb), c.distance, 1e-12);
+    EXPECT_NEAR(closest_point_segment(c.pa, a0, a1).distance, 0, 1e-12);
+    EXPECT_NEAR(closest_point_segment(c.pb, b0, b1).distance, 0, 1e-12);
+    ++checked;
+  }
+  EXPECT_GT(checked, 1000);
+}
+
+TEST(Geometry, CrossingSkeletonsAreDetectedWithAnUncrossingNormal) {
+  // An X: A horizontal, B vertical but mostly above A. Cheapest uncrossing: move A down by 0.1
+  // (B's lower end pokes 0.1 below A's line) -> normal from B to A is -y, depth 0.1.
+  const Closest c = closest_segment_segment({-1, 0}, {1, 0}, {0.2, -0.1}, {0.2, 1.0});
+  EXPECT_TRUE(c.crossed);
+  EXPECT_NEAR(c.distance, -0.1, 1e-12);
+  EXPECT_NEAR(c.normal.y, -1, 1e-12);
+}
+
+TEST(Geometry, ParallelStadiaTouchAtTheMiddleOfTheCommonStretch) {
+  const Closest c = closest_segment_segment({0, 0.3}, {2, 0.3}, {1, 0}, {4, 0});
+  EXPECT_NEAR(c.distance, 0.3, 1e-12);
+  EXPECT_NEAR(c.pa.x, 1.5, 1e-12);  // common stretch is x in [1, 2]
+  EXPECT_NEAR(c.normal.y, 1, 1e-12);
+}
+
+TEST(Shapes, AspectRatioEqualAreaAndEqualWidth) {
+  const Shape s = shape_from_diameter(0.36, 2.0, true);
+  EXPECT_NEAR(area(s), M_PI * 0.18 * 0.18, 1e-12);
+  EXPECT_NEAR((2 * s.h + 2 * s.r) / (2 * s.r), 2.0, 1e-12);
+  const Shape w = shape_from_diameter(0.36, 2.0, false);
+  EXPECT_DOUBLE_EQ(w.r, 0.18);
+  EXPECT_NEAR(w.h, 0.18, 1e-12);
+  const Shape d = shape_from_diameter(0.36, 1.0, true);
+  EXPECT_DOUBLE_EQ(d.h, 0);
+  EXPECT_DOUBLE_EQ(d.r, 0.18);
+}
+
+TEST(Shapes, MomentOfInertiaMatchesNumericalIntegration) {
+  for (double alpha : {1.0, 1.1, 2.0, 5.0}) {
+    const Shape s = shape_from_diameter(0.36, alpha, true);
+    // midpoint rule over a fine grid of the bounding box
+    const int n = 1500;
+    const double X = s.h + s.r, Y = s.r, hx = 2 * X / n, hy = 2 * Y / n;
+    double I = 0, A = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Vec2 p{-X + (i + 0.5) * hx, -Y + (j + 0.5) * hy};
+        if (closest_point_segment(p, {-s.h, 0}, {s.h, 0}).distance > s.r) continue;
+        A += hx * hy;
+        I += hx * hy * dot(p, p);
+      }
+    EXPECT_NEAR(A, area(s), 2e-3 * area(s)) << alpha;
+    EXPECT_NEAR(1000 * I, moment_of_inertia(s, 1000), 3e-3 * moment_of_inertia(s, 1000)) << alpha;
+  }
+}
+
+// Contact counting: one contact per pair, stiffness k_n side-to-side and cap-to-side.
+namespace {
+std::vector<ContactRecord> pair_contacts(double xb, double yb, double thb) {
+  World w(test::scene(fmt::format(R"(
+kind: explicit
+driving: {{g: 0, v0: .inf}}
+particles: {{size_rule: equal_width}}
+bodies:
+  - {{x: 0, y: 0, theta: 0, diameter: 0.3, aspect_ratio: 3}}
+  - {{x: {}, y: {}, theta: {}, diameter: 0.3, aspect_ratio: 3}}
+)",
+                                                  xb, yb, thb)));
+  return w.contacts_now();
+}
+}  // namespace
+
+TEST(ContactCounting, ParallelSideBySideIsOneContactOfStiffnessKn) {
+  // equal_width, d = 0.3, alpha = 3: r = 0.15, h = 0.3; overlap 0.01
+  const auto c = pair_contacts(0.2, 0.29, 0.0);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].delta, 0.01, 1e-12);
+  EXPECT_NEAR(c[0].fn, 1.0e6 * 0.01, 1e-6);
+  EXPECT_NEAR(c[0].cx, 0.5 * (-0.1 + 0.3), 1e-12);  // middle of the common stretch [-0.1, 0.3]
+}
+
+TEST(ContactCounting, NormalForceIsContinuousWhenSlidingFromSideOntoCap) {
+  // B slides along A's axis at a lateral offset of 0.29 m (side overlap 0.01 m). Once B's end passes
+  // A's end (xb > 0.6) the contact is cap-to-cap. One contact per pair means F_n = k_n (0.3 - gap)
+  // with the skeleton gap, continuous everywhere; a per-vertex-edge sum would give 2 k_n delta while
+  // the sides are parallel and drop to k_n delta at the end.
+  for (double xb = 0.0; xb <= 0.75; xb += 0.005) {
+    const auto c = pair_contacts(xb, 0.29, 0.0);
+    const double gap = xb <= 0.6 ? 0.29 : std::hypot(xb - 0.6, 0.29);
+    const double expected = std::max(0.0, 1.0e6 * (0.3 - gap));
+    ASSERT_LE(c.size(), 1u);
+    EXPECT_NEAR(c.empty() ? 0.0 : c[0].fn, expected, 1e-6) << xb;
+  }
+}
+
+TEST(ContactCounting, CapOnSideHasTheSameStiffness) {
+  // B perpendicular, its cap pressing on A's side with overlap 0.01.
+  const auto c = pair_contacts(0.0, 0.15 + 0.3 + 0.15 - 0.01, M_PI / 2);
+  ASSERT_EQ(c.size(), 1u);
+  EXPECT_NEAR(c[0].fn, 1.0e6 * 0.01, 1e-6);
+}
+
+TEST(Neighbours, ContactHistorySurvivesRebuilds) {
+  Bodies b;
+  for (int i = 0; i < 4; ++i) b.add({0.1, 0}, 1000, 0.19 * i, 0, 0, false);
+  Neighbours nb(0.05, true);
+  nb.update(b, {}, true);
+  auto& l = nb.list();
+  ASSERT_EQ(l.j.size(), l.xi.size());
+  for (size_t k = 0; k < l.xi.size(); ++k) l.xi[k] = 1e-3 * (k + 1) + 1e-4 * l.j[k];
+  const PairList before = l;
+  b.x[3] += 10;  // move one body away: its pair disappears, the others keep their springs
+  nb.update(b, {}, true);
+  EXPECT_EQ(nb.rebuilds(), 2);
+  for (int i = 0; i < 4; ++i)
+    for (int k = l.start[i]; k < l.start[i + 1]; ++k)
+      for (int o = before.start[i]; o < before.start[i + 1]; ++o)
+        if (before.j[o] == l.j[k]) EXPECT_DOUBLE_EQ(l.xi[k], before.xi[o]);
+  for (int k = l.start[2]; k < l.start[3]; ++k) EXPECT_NE(l.j[k], 3);
+}

@@ -1,0 +1,155 @@
+// Scene files: every class of bad input is an error naming file, key, value and range; resolved
+// scenes round-trip; runs are deterministic; a short silo discharges steadily.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "exitflow/run.hpp"
+#include "helpers.hpp"
+
+using namespace exitflow;
+
+namespace {
+
+// The error message of parsing `yaml` (with overrides), or "" when it parses.
+std::string error_of(const std::string& yaml, const std::vector<std::string>& sets = {}) {
+  try {
+    const Params p = parse_scene(yaml, "bad.yaml", sets);
+    World w(p);  // some checks (fit of the population, dt limit) need the built scene
+    return "";
+  } catch (const SceneError& e) {
+    return e.what();
+  }
+}
+
+void expect_error(const std::string& yaml, const std::vector<std::string>& parts,
+                  const std::vector<std::string>& sets = {}) {
+  const std::string msg = error_of(yaml, sets);
+  ASSERT_FALSE(msg.empty()) << yaml;
+  for (const auto& part : parts) EXPECT_NE(msg.find(part), std::string::npos) << "'" << part << "' not in: " << msg;
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  return ss.str();
+}
+
+const char* kSmallSilo = R"(
+kind: bunker
+particles: {count: 150, diameter: 0.36}
+bunker: {width: 5.0, height: 9.0, exit_width: 1.8, settle_time: 1.0}
+measure: {transient: 3.0, window: 8.0, blocks: 4}
+)";
+
+}  // namespace
+
+TEST(SceneValidation, UnknownKeys) {
+  expect_error("contact: {k_nn: 1}\n", {"bad.yaml", "contact.k_nn", "unknown key", "k_n"});
+  expect_error("contakt: {k_n: 1}\n", {"bad.yaml", "contakt", "unknown key", "contact"});
+  expect_error("kind: explicit\nbodies: [{x: 0, z: 1}]\n", {"bodies[0].z", "unknown key"});
+}
+
+TEST(SceneValidation, WrongTypes) {
+  expect_error("contact: {k_n: stiff}\n", {"bad.yaml", "contact.k_n", "stiff", "must be a number"});
+  expect_error("contact: {clamp_normal: 3}\n", {"contact.clamp_normal", "true or false"});
+  expect_error("particles: {count: 10.5}\n", {"particles.count", "whole number"});
+  expect_error("contact: 5\n", {"contact", "must be a map"});
+  expect_error("measure: {force_times: 3}\n", {"measure.force_times", "list"});
+}
+
+TEST(SceneValidation, OutOfRangeValuesNameTheRange) {
+  expect_error("contact: {k_n: -5}\n", {"bad.yaml", "contact.k_n = -5", "(0, inf) N/m"});
+  expect_error("contact: {mu: 11}\n", {"contact.mu = 11", "[0, 10]"});
+  expect_error("particles: {aspect_ratio: 0.5}\n", {"particles.aspect_ratio = 0.5", "[1, 20]"});
+  expect_error("bunker: {hopper_angle: 80}\n", {"bunker.hopper_angle = 80", "[0, 80)"});
+  expect_error("measure: {force_times: [1, -2]}\n", {"measure.force_times[1] = -2"});
+  expect_error("model: walker\n", {"model = walker", "granular, pedestrian"});
+}
+
+TEST(SceneValidation, CrossFieldRules) {
+  expect_error("bunker: {width: 3, exit_width: 4}\n", {"bunker.exit_width = 4", "(0, bunker.width = 3)"});
+  expect_error("particles: {diameter_min: 0.4, diameter_max: 0.2}\n", {"particles.diameter_max = 0.2"});
+  expect_error("particles: {count: 5000}\nbunker: {width: 4, height: 5, exit_width: 1}\n",
+               {"bunker.height = 5", "too low", "5000"});
+  expect_error("kind: explicit\n", {"bodies", "at least one body"});
+}
+
+TEST(SceneValidation, TimeStepAboveTheStabilityLimitIsRefusedWithTheLimit) {
+  expect_error("integration: {dt: 0.05}\n", {"integration.dt = 0.05", "stability limit", "must be <="});
+}
+
+TEST(SceneValidation, OverridesAreCheckedAndNamed) {
+  expect_error("", {"--set", "contact.mu = -1"}, {"contact.mu=-1"});
+  expect_error("", {"--set", "must look like key.path=value"}, {"contact.mu"});
+  const Params p = parse_scene("contact: {mu: 0.3}\n", "ok.yaml", {"contact.mu=0.5", "bunker.exit_width=3"});
+  EXPECT_DOUBLE_EQ(p.contact.mu, 0.5);
+  EXPECT_DOUBLE_EQ(p.bunker.exit_width, 3.0);
+}
+
+TEST(SceneFiles, ResolvedSceneRoundTrips) {
+  const Params p = parse_scene(kSmallSilo, "a.yaml", {"contact.mu=0.25", "driving.v0=.inf"});
+  const std::string text = to_yaml(p);
+  const Params q = parse_scene(text, "b.yaml");
+  EXPECT_EQ(to_yaml(q), text);
+  EXPECT_TRUE(std::isinf(q.driving.v0));
+  EXPECT_EQ(sha256_hex(text), sha256_hex(to_yaml(q)));
+}
+
+TEST(SceneFiles, ExampleScenesLoad) {
+  for (const auto& entry : std::filesystem::directory_iterator("scenes")) {
+    if (entry.path().extension() != ".yaml") continue;
+    EXPECT_NO_THROW(World w(load_scene(entry.path().string()))) << entry.path();
+  }
+}
+
+TEST(Run, DeterministicOutputsAndASteadyDischarge) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "exitflow_test_run";
+  fs::remove_all(dir);
+  Params p = parse_scene(kSmallSilo, "silo.yaml");
+  p.measure.force_times = {5.0};
+  for (const char* name : {"a", "b"}) run_scene(p, {(dir / name).string(), false});
+  for (const char* f : {"exits.csv", "scene.yaml", "forces_0.csv", "particle_forces_0.csv"})
+    EXPECT_EQ(slurp((dir / "a" / f).string()), slurp((dir / "b" / f).string())) << f;
+  auto ja = nlohmann::json::parse(slurp((dir / "a" / "summary.json").string()));
+  auto jb = nlohmann::json::parse(slurp((dir / "b" / "summary.json").string()));
+  for (const char* wall : {"wall_seconds", "particle_steps_per_second", "stage_seconds"}) {
+    ja.erase(wall);
+    jb.erase(wall);
+  }
+  EXPECT_EQ(ja, jb);
+  // The discharge is steady: every block of the window saw particles leave at a similar rate.
+  EXPECT_EQ(ja["status"], "ok");
+  EXPECT_FALSE(ja["clogged"].get<bool>());
+  EXPECT_GT(ja["flow_rate"].get<double>(), 1.0);
+  for (double q : ja["block_rates"]) EXPECT_GT(q, 0.4 * ja["flow_rate"].get<double>());
+  EXPECT_LT(ja["flow_rate_stderr"].get<double>(), 0.3 * ja["flow_rate"].get<double>());
+  EXPECT_EQ(ja["particles"], 150);
+  EXPECT_FALSE(fs::exists(dir / "a" / "summary.json.tmp"));
+  // A different seed gives a different run.
+  p.seed = 2;
+  run_scene(p, {(dir / "c").string(), false});
+  EXPECT_NE(slurp((dir / "a" / "exits.csv").string()), slurp((dir / "c" / "exits.csv").string()));
+  fs::remove_all(dir);
+}
+
+TEST(Run, NarrowExitClogsAndIsReported) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "exitflow_test_clog";
+  fs::remove_all(dir);
+  // D = 1.5 d with friction: an arch forms at once; the run stops early instead of running to t_end.
+  Params p = parse_scene(kSmallSilo, "clog.yaml", {"bunker.exit_width=0.54", "measure.clog_time=2.0",
+                                                   "measure.window=60"});
+  run_scene(p, {dir.string(), false});
+  const auto j = nlohmann::json::parse(slurp((dir / "summary.json").string()));
+  EXPECT_TRUE(j["clogged"].get<bool>());
+  EXPECT_EQ(j["status"], "clogged");
+  EXPECT_LT(j["sim_time"].get<double>(), 1.0 + 3.0 + 60.0 - 1.0);
+  fs::remove_all(dir);
+}
