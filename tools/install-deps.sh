@@ -1,0 +1,30 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages exitflow needs, when run as root; otherwise prints what to install.
+# Why each is there: README.md, "Dependencies".
+set -euo pipefail
+packages=(
+  # build and libraries of the simulator
+  git cmake make g++ pkg-config
+  libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
+  googletest libgtest-dev libbenchmark-dev libbox2d-dev
+  # workflow, figures, paper
+  snakemake python3-yaml gnuplot-nox
+  latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
+  poppler-utils
+  # the SLURM test of the cluster profile
+  slurm-wlm munge
+)
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+[ ${#missing[@]} -eq 0 ] && exit 0
+if [ "$(id -u)" -ne 0 ]; then
+  echo "exitflow: missing Debian packages; install them with:" >&2
+  echo "  sudo apt-get install -y ${missing[*]}" >&2
+  exit 1
+fi
+echo "exitflow: installing ${missing[*]}" >&2
+export DEBIAN_FRONTEND=noninteractive
+apt-get update -qq
+apt-get install -y -qq --no-install-recommends "${missing[@]}" >/dev/null
