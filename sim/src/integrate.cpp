@@ -1,7 +1,9 @@
 // Stage 4, time integration. See integrate.hpp for the schemes and where forces are evaluated.
 #include "exitflow/integrate.hpp"
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <stdexcept>
 #include <vector>
 
@@ -23,6 +25,11 @@ class Verlet final : public Integrator {
   void after_forces(Bodies& b, double dt) override { kick(b, 0.5 * dt); }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 2; }
+  const char* name() const override { return "verlet"; }
+  // State carried between steps, per degree of freedom: x, v and the force of the last evaluation.
+  static constexpr int kState = 3;
+  void get(const Bodies& b, double* s) const { s[0] = b.x[0], s[1] = b.vx[0], s[2] = b.fx[0]; }
+  void set(Bodies& b, const double* s) { b.x[0] = s[0], b.vx[0] = s[1], b.fx[0] = s[2]; }
 
  private:
   static void kick(Bodies& b, double h) {
@@ -53,6 +60,10 @@ class Euler final : public Integrator {
   }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 1; }
+  const char* name() const override { return "euler"; }
+  static constexpr int kState = 2;  // x, v
+  void get(const Bodies& b, double* s) const { s[0] = b.x[0], s[1] = b.vx[0]; }
+  void set(Bodies& b, const double* s) { b.x[0] = s[0], b.vx[0] = s[1]; }
 };
 
 // Gear 6-value predictor-corrector. For each degree of freedom q (x, y, theta) it keeps the scaled
@@ -111,10 +122,26 @@ class Gear5 final : public Integrator {
       }
     }
   }
-  // Measured by the stability study (study/): undamped spring, 6-value Gear, alpha0 = 3/20.
+  // Largest stable omega0 dt of the undamped spring: stable_omega_dt("gear5", 0) (the spectral
+  // radius of this class's own step; study/stability_map prints it, test_stability checks it).
+  // With alpha0 = 3/20 the undamped spring is weakly unstable at every dt: the radius exceeds 1 by
+  // ~1e-7 at omega0 dt = 0.186, 4e-6 at 0.3, 2e-4 at 0.5, 0.08 at 0.9. "Stable" here means a growth
+  // below 1e-7 per step (a factor e in 1e7 steps). A little damping removes it: with zeta = 0.01 the
+  // limit is 0.80, with the paper's zeta = 0.14 it is 0.43, with zeta = 1 only 0.081.
   double stability_omega_dt() const override { return kGearStability; }
   int order() const override { return 5; }
-  static constexpr double kGearStability = 0.9;
+  const char* name() const override { return "gear5"; }
+  static constexpr double kGearStability = 0.1857;
+  static constexpr int kState = 6;  // x, dt v, dt^2 a/2, ... (the velocity is d1/dt)
+  void get(const Bodies& b, double* s) const {
+    s[0] = b.x[0];
+    for (int k = 1; k <= 5; ++k) s[k] = d_[0][k][0];
+  }
+  void set(Bodies& b, const double* s) {
+    b.x[0] = s[0];
+    for (int k = 1; k <= 5; ++k) d_[0][k][0] = s[k];
+    first_ = false;
+  }
 
  private:
   static std::vector<double>& pos(Bodies& b, int q) { return q == 0 ? b.x : q == 1 ? b.y : b.th; }
@@ -136,7 +163,112 @@ class Gear5 final : public Integrator {
   bool first_ = true;
 };
 
+// Spectral radius of an n x n matrix (row-major) from the growth of its powers: A^(2^k) by repeated
+// squaring, renormalised at every squaring, rho = lim |A^N|^(1/N).
+double spectral_radius(std::vector<double> a, int n) {
+  double log_scale = 0;  // log of the factor divided out so far, per power 2^k
+  double power = 1;
+  std::vector<double> c(n * n);
+  for (int k = 0; k < 40; ++k) {
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        double s = 0;
+        for (int l = 0; l < n; ++l) s += a[i * n + l] * a[l * n + j];
+        c[i * n + j] = s;
+      }
+    double m = 0;
+    for (double v : c) m = std::max(m, std::abs(v));
+    if (m == 0 || !std::isfinite(m)) return m == 0 ? 0.0 : INFINITY;
+    for (int i = 0; i < n * n; ++i) a[i] = c[i] / m;
+    power *= 2;
+    log_scale = 2 * log_scale + std::log(m);
+  }
+  return std::exp(log_scale / power);
+}
+
+// One step of scheme S on one body with the force -W^2 x - G v (dt = 1, m = 1), applied to each unit
+// state: the columns of the amplification matrix.
+template <class S>
+double radius_of(S& scheme, double W, double G) {
+  Bodies b;
+  b.add(Shape{0.1, 0.0}, 1.0, 0, 0, 0, true);
+  b.m[0] = b.inv_m[0] = 1.0;
+  constexpr int n = S::kState;
+  std::vector<double> a(n * n);
+  for (int j = 0; j < n; ++j) {
+    double s[6] = {0, 0, 0, 0, 0, 0};
+    s[j] = 1;
+    scheme.set(b, s);
+    scheme.before_forces(b, 1.0);
+    b.fx[0] = -W * W * b.x[0] - G * b.vx[0];
+    b.fy[0] = b.tq[0] = 0;
+    scheme.after_forces(b, 1.0);
+    scheme.get(b, s);
+    for (int i = 0; i < n; ++i) a[i * n + j] = s[i];
+  }
+  return spectral_radius(a, n);
+}
+
 }  // namespace
+
+double amplification_radius(const std::string& scheme, double omega_dt, double gamma_dt) {
+  Bodies one;
+  one.add(Shape{0.1, 0.0}, 1.0, 0, 0, 0, true);
+  if (scheme == "verlet") {
+    Verlet s;
+    return radius_of(s, omega_dt, gamma_dt);
+  }
+  if (scheme == "euler") {
+    Euler s;
+    return radius_of(s, omega_dt, gamma_dt);
+  }
+  if (scheme == "gear5") {
+    Gear5 s(one);
+    return radius_of(s, omega_dt, gamma_dt);
+  }
+  throw std::invalid_argument("unknown integration scheme '" + scheme + "'");
+}
+
+double stable_omega_dt(const std::string& scheme, double zeta) {
+  constexpr double tol = 1e-7;
+  const auto stable = [&](double x) { return amplification_radius(scheme, x, 2 * zeta * x) <= 1 + tol; };
+  // Scan for the first unstable omega0 dt (the stable set need not be an interval), then bisect.
+  const double step = 0.01;
+  double lo = 0, hi = 0;
+  for (double x = step; x < 10; x += step) {
+    if (!stable(x)) {
+      hi = x;
+      break;
+    }
+    lo = x;
+  }
+  if (hi == 0) return 10;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (stable(mid) ? lo : hi) = mid;
+  }
+  return lo;
+}
+
+double Integrator::stable_dt(double omega0, double gamma) const {
+  if (omega0 > 0) return stable_omega_dt(name(), 0.5 * gamma / omega0) / omega0;
+  if (gamma <= 0) return INFINITY;
+  // A dashpot without a spring: scan gamma dt.
+  double lo = 0, hi = 0;
+  for (double x = 0.01; x < 10; x += 0.01) {
+    if (amplification_radius(name(), 0, x) > 1 + 1e-7) {
+      hi = x;
+      break;
+    }
+    lo = x;
+  }
+  if (hi == 0) return 10 / gamma;
+  for (int k = 0; k < 40; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    (amplification_radius(name(), 0, mid) <= 1 + 1e-7 ? lo : hi) = mid;
+  }
+  return lo / gamma;
+}
 
 std::unique_ptr<Integrator> make_integrator(const std::string& scheme, const Bodies& b) {
   if (scheme == "verlet") return std::make_unique<Verlet>();
