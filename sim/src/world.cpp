@@ -41,12 +41,14 @@ TimeStepInfo timestep_info(const Params& p, const Bodies& b, const Integrator& s
   const double pair = b.size() > 1 ? 2.0 : 1.0;  // two of the lightest bodies, or one against a wall
   const auto& c = p.contact;
   TimeStepInfo ts{};
-  ts.omega_max = std::sqrt(std::max(c.k_n * pair * inv_n, c.k_t * pair * inv_t));
+  const double omega_n = std::sqrt(c.k_n * pair * inv_n), omega_t = std::sqrt(c.k_t * pair * inv_t);
+  ts.omega_max = std::max(omega_n, omega_t);
   const double wd2 = ts.omega_max * ts.omega_max - 0.25 * c.gamma_n * c.gamma_n;
   ts.t_c = M_PI / std::sqrt(wd2 > 0 ? wd2 : ts.omega_max * ts.omega_max);
   ts.dt_auto = ts.t_c / p.integration.steps_per_tc;
-  ts.dt_limit = scheme.stability_omega_dt() / ts.omega_max;
-  if (c.gamma_n > 0) ts.dt_limit = std::min(ts.dt_limit, 2.0 / c.gamma_n);  // explicit dashpot
+  // The scheme's limit for each spring with its own dashpot (the dashpot acts on the relative velocity
+  // with m_ij, so its rate is gamma), from the spectral radius of one step (integrate.hpp).
+  ts.dt_limit = std::min(scheme.stable_dt(omega_n, c.gamma_n), scheme.stable_dt(omega_t, c.gamma_t));
   ts.m_pair = 1.0 / (pair * inv_m);
   const Collision col = c.clamp_normal ? collision_closed_form_clamped(c.k_n, c.gamma_n, ts.m_pair)
                                        : collision_closed_form(c.k_n, c.gamma_n, ts.m_pair);
