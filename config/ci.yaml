@@ -1,0 +1,88 @@
+# ci: tiny, for CI (.ci/run) and the SLURM test: the whole graph (every rule, figure and the paper)
+# with few particles, short windows, three exit widths and one or two seeds. Its numbers mean
+# nothing physically; they prove that the pipeline runs.
+#
+# Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
+# order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
+# see docs/pipeline.md.
+profile: ci
+published: ../shared/reference/published.yaml
+
+fit: {bootstrap: 200, seed: 1}
+
+defaults:                      # every run: settle 3 s (exit closed), then transient + window;
+  measure.transient: 2.0       # s   the run ends at settle + transient + window (t_end 0 = auto)
+  measure.window: 5.0          # s
+  measure.blocks: 4
+  bunker.settle_time: 1.0      # s
+  particles.count: 200
+
+experiments:
+  fig2a:
+    title: "Friction (granular, monodisperse d = 0.36 m)"
+    scene: scenes/granular_silo.yaml
+    param: mu
+    label: "μ"
+    key: contact.mu
+    values: [0, 0.5]
+    d: 0.36
+    D_over_d: [4, 6, 8]
+    seeds: 2
+    set: {particles.diameter: 0.36}
+    figure: fig2a
+
+  fig2b:
+    title: "Polydispersity (granular)"
+    scene: scenes/granular_silo.yaml
+    param: size
+    label: "size"
+    variants:
+      mono: {set: {particles.diameter: 0.36}}
+      poly: {set: {particles.diameter_min: 0.2, particles.diameter_max: 0.44}}
+    d: 0.36
+    D_over_d: [4, 6, 8]
+    seeds: 2
+    figure: fig2b
+
+  fig2c:
+    title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
+    scene: scenes/granular_silo.yaml
+    param: v0
+    label: "v_0 (m/s)"
+    key: driving.v0
+    values: [2, 6]
+    d: 0.36
+    D_over_d: [4, 6, 8]
+    seeds: 2
+    set: {particles.diameter: 0.36}
+    figure: fig2c
+
+  pedexp:
+    title: "Pedestrian exponent (pedestrian model)"
+    scene: scenes/pedestrian_room_aspect2.yaml
+    param: aspect
+    label: "aspect ratio"
+    key: particles.aspect_ratio
+    values: [2.0]
+    d: 0.36
+    D_over_d: [4, 6, 8]
+    seeds: 2
+
+  table1:
+    title: "Table 1: exit width 2.73 m"
+    param: model
+    variants:
+      granular-1.1:   {scene: scenes/granular_silo_aspect1.1.yaml}
+      granular-2.0:   {scene: scenes/granular_silo_aspect2.yaml}
+      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
+      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
+    exit_width: [2.73]
+    seeds: 2
+    fit: false
+    set:
+      measure.force_times: [3.5, 4.0, 4.5, 5.0, 5.5, 6.0, 6.5, 7.0, 7.5, 8.0]  # s, in the window
+      measure.snapshot_times: [6.0]
+
+table1: {experiment: table1}
+fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
+fig2d: {seed: 1}

@@ -1,0 +1,85 @@
+# full: paper-quality statistics (more seeds, more exit widths, the scenes' own 10 s transient and
+# longer windows). Same rules and experiments as config/quick.yaml; measured time: docs/pipeline.md.
+#
+# Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
+# order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
+# see docs/pipeline.md.
+profile: full
+published: ../shared/reference/published.yaml
+
+fit: {bootstrap: 2000, seed: 1}
+
+defaults:                      # every run: settle 3 s (exit closed), then transient + window;
+  measure.transient: 10.0      # s   the run ends at settle + transient + window (t_end 0 = auto)
+  measure.window: 60.0         # s
+  measure.blocks: 10
+
+experiments:
+  fig2a:
+    title: "Friction (granular, monodisperse d = 0.36 m)"
+    scene: scenes/granular_silo.yaml
+    param: mu
+    label: "μ"
+    key: contact.mu
+    values: [0, 0.25, 0.5]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8, 10, 12]
+    seeds: 8
+    set: {particles.diameter: 0.36}
+    figure: fig2a
+
+  fig2b:
+    title: "Polydispersity (granular)"
+    scene: scenes/granular_silo.yaml
+    param: size
+    label: "size"
+    variants:
+      mono: {set: {particles.diameter: 0.36}}
+      poly: {set: {particles.diameter_min: 0.2, particles.diameter_max: 0.44}}
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8, 10, 12]
+    seeds: 8
+    figure: fig2b
+
+  fig2c:
+    title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
+    scene: scenes/granular_silo.yaml
+    param: v0
+    label: "v_0 (m/s)"
+    key: driving.v0
+    values: [1, 2, 4, 6, 12]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8, 10, 12]
+    seeds: 8
+    set: {particles.diameter: 0.36}
+    figure: fig2c
+
+  pedexp:
+    title: "Pedestrian exponent (pedestrian model)"
+    scene: scenes/pedestrian_room_aspect2.yaml
+    param: aspect
+    label: "aspect ratio"
+    key: particles.aspect_ratio
+    values: [1.1, 2.0]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8, 10, 12]
+    seeds: 6
+
+  table1:
+    title: "Table 1: exit width 2.73 m"
+    param: model
+    variants:
+      granular-1.1:   {scene: scenes/granular_silo_aspect1.1.yaml}
+      granular-2.0:   {scene: scenes/granular_silo_aspect2.yaml}
+      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
+      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
+    exit_width: [2.73]
+    seeds: 10
+    fit: false
+    set:
+      measure.force_times: [20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0]  # s, in the window
+      measure.snapshot_times: [40.0]
+
+table1: {experiment: table1}
+fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
+fig2d: {seed: 1}

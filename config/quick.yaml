@@ -1,0 +1,86 @@
+# quick: the default profile. Regenerates every figure, table and the paper in <= 15 min on a
+# 2-core machine (measured times: docs/pipeline.md). Few seeds and short measurement windows: the
+# error bars are honest and therefore wide. Paper-quality statistics: config/full.yaml.
+#
+# Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
+# order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
+# see docs/pipeline.md.
+profile: quick
+published: ../shared/reference/published.yaml
+
+fit: {bootstrap: 1000, seed: 1}
+
+defaults:                      # every run: settle 3 s (exit closed), then transient + window;
+  measure.transient: 5.0       # s   the run ends at settle + transient + window (t_end 0 = auto)
+  measure.window: 25.0         # s
+  measure.blocks: 5
+
+experiments:
+  fig2a:
+    title: "Friction (granular, monodisperse d = 0.36 m)"
+    scene: scenes/granular_silo.yaml
+    param: mu
+    label: "μ"
+    key: contact.mu
+    values: [0, 0.25, 0.5]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8]
+    seeds: 3
+    set: {particles.diameter: 0.36}
+    figure: fig2a
+
+  fig2b:
+    title: "Polydispersity (granular)"
+    scene: scenes/granular_silo.yaml
+    param: size
+    label: "size"
+    variants:
+      mono: {set: {particles.diameter: 0.36}}
+      poly: {set: {particles.diameter_min: 0.2, particles.diameter_max: 0.44}}
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8]
+    seeds: 3
+    figure: fig2b
+
+  fig2c:
+    title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
+    scene: scenes/granular_silo.yaml
+    param: v0
+    label: "v_0 (m/s)"
+    key: driving.v0
+    values: [2, 4, 6]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8]
+    seeds: 3
+    set: {particles.diameter: 0.36}
+    figure: fig2c
+
+  pedexp:
+    title: "Pedestrian exponent (pedestrian model)"
+    scene: scenes/pedestrian_room_aspect2.yaml
+    param: aspect
+    label: "aspect ratio"
+    key: particles.aspect_ratio
+    values: [2.0]
+    d: 0.36
+    D_over_d: [4, 5, 6, 7, 8]
+    seeds: 2
+
+  table1:
+    title: "Table 1: exit width 2.73 m"
+    param: model
+    variants:
+      granular-1.1:   {scene: scenes/granular_silo_aspect1.1.yaml}
+      granular-2.0:   {scene: scenes/granular_silo_aspect2.yaml}
+      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
+      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
+    exit_width: [2.73]
+    seeds: 3
+    fit: false
+    set:
+      measure.force_times: [10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5]  # s, in the window
+      measure.snapshot_times: [20.0]
+
+table1: {experiment: table1}
+fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
+fig2d: {seed: 1}

@@ -1,0 +1,151 @@
+# JSON Schema of a pipeline config (config/quick.yaml, full.yaml, ci.yaml); the Snakefile
+# validates the config against it before building the DAG, and fills in the defaults.
+$schema: "http://json-schema.org/draft-07/schema#"
+description: exitflow pipeline configuration
+type: object
+required: [profile, experiments]
+additionalProperties: false
+
+definitions:
+  overrides:
+    description: "scene key path (as in sim/include/exitflow/params.hpp) -> value, passed as --set key=value"
+    type: object
+    propertyNames: {pattern: "^[a-z_]+(\\.[a-z_0-9]+)*$"}
+    additionalProperties:
+      type: [number, string, boolean, array]
+  variant:
+    type: object
+    additionalProperties: false
+    properties:
+      scene: {type: string, description: "base scene file (default: the experiment's scene)"}
+      set: {$ref: "#/definitions/overrides"}
+  experiment:
+    type: object
+    additionalProperties: false
+    required: [param, seeds]
+    properties:
+      title: {type: string, description: "one line, used in figure titles and tables"}
+      scene: {type: string, description: "base scene file, relative to the repository root"}
+      param:
+        type: string
+        pattern: "^[A-Za-z][A-Za-z0-9_]*$"
+        description: "name of the swept parameter in run paths (mu in .../mu~0.25/...)"
+      label: {type: string, description: "how the figure key names the parameter (default: param)"}
+      key: {type: string, pattern: "^[a-z_]+(\\.[a-z_0-9]+)*$", description: "scene key set to each of values"}
+      values:
+        type: array
+        minItems: 1
+        items: {type: [number, string]}
+      variants:
+        type: object
+        minProperties: 1
+        propertyNames: {pattern: "^[A-Za-z0-9][A-Za-z0-9._-]*$"}
+        additionalProperties: {$ref: "#/definitions/variant"}
+      d: {type: number, exclusiveMinimum: 0, description: "reference diameter d (m): exit width = D/d * d"}
+      D_over_d:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+      exit_width:
+        type: array
+        minItems: 1
+        items: {type: number, exclusiveMinimum: 0}
+        description: "exit widths in metres (instead of D_over_d)"
+      seeds:
+        description: "N (seeds 1..N) or an explicit list of seeds"
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+      set: {$ref: "#/definitions/overrides"}
+      figure:
+        type: string
+        pattern: "^[A-Za-z0-9_]+$"
+        default: sweep
+        description: "figures/<figure>.gp draws Q vs D/d of this experiment; sweep = the generic one"
+      fit: {type: boolean, description: "fit power laws (default: true with 3 or more exit widths)"}
+    oneOf:
+      - required: [key, values]
+        not: {required: [variants]}
+      - required: [variants]
+        not: {anyOf: [{required: [key]}, {required: [values]}]}
+    anyOf:
+      - required: [D_over_d, d]
+        not: {required: [exit_width]}
+      - required: [exit_width]
+        not: {required: [D_over_d]}
+
+properties:
+  profile:
+    type: string
+    pattern: "^[A-Za-z0-9_-]+$"
+    description: "name written into every CSV, figure and the paper"
+  published:
+    type: string
+    default: "../shared/reference/published.yaml"
+    description: "the published values, relative to the repository root"
+  build:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      dir: {type: string, default: build}
+      type: {type: string, default: Release}
+      jobs: {type: integer, minimum: 1, default: 2}
+  resources:
+    type: object
+    default: {}
+    additionalProperties: false
+    description: "per-rule resources for cluster execution (profiles/slurm)"
+    properties:
+      simulate_mem_mb: {type: integer, minimum: 100, default: 1000}
+      simulate_runtime: {type: integer, minimum: 1, default: 30, description: "minutes"}
+  fit:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      bootstrap: {type: integer, minimum: 0, default: 1000}
+      seed: {type: integer, minimum: 0, default: 1}
+  defaults:
+    $ref: "#/definitions/overrides"
+    default: {}
+    description: "--set overrides applied to every run (measurement window etc.)"
+  table1:
+    type: object
+    default: {}
+    additionalProperties: false
+    description: "which experiment is Table 1 (and gives Fig. 1 and Fig. 2d)"
+    properties:
+      experiment: {type: string, default: table1}
+  fig1:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      variant: {type: string, default: "pedestrian-2.0", description: "a variant of the table1 experiment"}
+      seed: {type: integer, default: 1}
+      snapshot: {type: integer, minimum: 0, default: 0, description: "index K of snapshot_K.csv"}
+  fig2d:
+    type: object
+    default: {}
+    additionalProperties: false
+    properties:
+      seed: {type: integer, default: 1, description: "the run whose force files are drawn"}
+  claims:
+    type: object
+    default: {}
+    additionalProperties: false
+    description: "which experiments the claims C1-C7 are judged on"
+    properties:
+      friction: {type: string, default: fig2a}
+      polydispersity: {type: string, default: fig2b}
+      speed: {type: string, default: fig2c}
+      pedestrian: {type: string, default: pedexp}
+      sigmas: {type: number, exclusiveMinimum: 0, default: 2.0, description: "a difference is significant beyond this many combined standard errors"}
+      similar: {type: number, exclusiveMinimum: 0, default: 0.1, description: "two flow rates are similar below this relative difference"}
+      majority: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "fraction of exit widths on which a comparison must hold"}
+  experiments:
+    type: object
+    minProperties: 1
+    propertyNames: {pattern: "^[A-Za-z][A-Za-z0-9_]*$"}
+    additionalProperties: {$ref: "#/definitions/experiment"}

@@ -1,0 +1,96 @@
+# Aggregation of each experiment, power-law fits, force statistics and the claims C1-C8.
+
+
+rule aggregate:
+    input:
+        summaries=lambda w: sweeps.summaries(config, w.exp),
+        script=f"{SCRIPTS}/aggregate.py",
+    output:
+        means="data/{exp}.csv",
+        runs="data/{exp}_runs.csv",
+    params:
+        python=PYTHON,
+        profile=config["profile"],
+        d=lambda w: sweeps.experiment(config, w.exp).get("d", 0),
+    log:
+        "logs/aggregate/{exp}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} --experiment {wildcards.exp} --profile {params.profile}"
+        " --d {params.d} --means {output.means} --runs {output.runs} {input.summaries} > {log} 2>&1"
+
+
+rule fit:
+    input:
+        runs="data/{exp}_runs.csv",
+        tool=EXITFLOW_FIT,
+    output:
+        json="data/{exp}_fit.json",
+        csv="data/{exp}_fit.csv",
+    params:
+        boot=config["fit"]["bootstrap"],
+        seed=config["fit"]["seed"],
+    log:
+        "logs/fit/{exp}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{input.tool} --in {input.runs} --json {output.json} --csv {output.csv}"
+        " --bootstrap {params.boot} --seed {params.seed} > {log} 2>&1"
+
+
+rule forces:
+    input:
+        summaries=sweeps.summaries(config, TABLE1),
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/forces.py",
+    output:
+        stats="data/forces.csv",
+        cdf="data/forces_cdf.csv",
+        bands="data/forces_bands.csv",
+    params:
+        python=PYTHON,
+        seed=config["fig2d"]["seed"],
+    log:
+        "logs/forces.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} --published {input.published} --cdf-seed {params.seed}"
+        " --stats {output.stats} --cdf {output.cdf} --bands {output.bands}"
+        " {input.summaries} > {log} 2>&1"
+
+
+rule claims:
+    input:
+        friction="data/{}.csv".format(config["claims"]["friction"]),
+        poly="data/{}.csv".format(config["claims"]["polydispersity"]),
+        speed="data/{}.csv".format(config["claims"]["speed"]),
+        table1=f"data/{TABLE1}.csv",
+        forces="data/forces.csv",
+        fits=expand("data/{exp}_fit.json", exp=FITTED),
+        means=expand("data/{exp}.csv", exp=FITTED),
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/claims.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        json="data/claims.json",
+        tex="paper/generated/claims.tex",
+        vars="paper/generated/claims_vars.tex",
+    params:
+        python=PYTHON,
+        pedestrian=config["claims"]["pedestrian"],
+        sigmas=config["claims"]["sigmas"],
+        majority=config["claims"]["majority"],
+        similar=config["claims"]["similar"],
+    log:
+        "logs/claims.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} --friction {input.friction} --poly {input.poly}"
+        " --speed {input.speed} --table1 {input.table1} --forces {input.forces}"
+        " --pedestrian {params.pedestrian} --published {input.published}"
+        " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
+        " --json {output.json} --tex {output.tex} --vars {output.vars} {input.fits} > {log} 2>&1"

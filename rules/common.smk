@@ -1,0 +1,98 @@
+# Shared definitions: the sweep expansion, the Python that runs the scripts, the target lists.
+import glob
+import os
+import shlex
+import sys
+
+sys.path.insert(0, os.path.join(workflow.basedir, "workflow", "scripts"))
+import sweeps  # noqa: E402  (workflow/scripts/sweeps.py)
+
+# The scripts run with the interpreter that runs Snakemake: it has PyYAML (a Snakemake dependency).
+PYTHON = sys.executable
+SCRIPTS = "workflow/scripts"
+EXPERIMENTS = sweeps.experiment_names(config)
+FITTED = [e for e in EXPERIMENTS if sweeps.fitted(config, e)]
+TABLE1 = config["table1"]["experiment"]
+PUBLISHED = config["published"]
+
+
+wildcard_constraints:
+    exp="[A-Za-z][A-Za-z0-9_]*",
+    param="[A-Za-z][A-Za-z0-9_]*",
+    value="[A-Za-z0-9][A-Za-z0-9._-]*",
+    wkind="D|W",
+    width="[0-9][0-9.e+-]*",
+    seed="[0-9]+",
+
+
+def figure_name(exp):
+    name = sweeps.experiment(config, exp).get("figure", "sweep")
+    return exp if name == "sweep" else name
+
+
+ALL_DATA = [
+    *expand("data/{exp}.csv", exp=EXPERIMENTS),
+    *expand("data/{exp}_fit.json", exp=FITTED),
+    "data/claims.json",
+    "data/forces.csv",
+]
+ALL_FIGURES = expand(
+    "figures/out/{fig}.{ext}",
+    fig=[*[figure_name(e) for e in FITTED], "fig1", "fig2d"],
+    ext=["pdf", "png"],
+)
+
+# Build (rules/build.smk).
+BUILD = config["build"]["dir"]
+EXITFLOW = f"{BUILD}/exitflow"
+EXITFLOW_FIT = f"{BUILD}/analysis/exitflow-fit"
+
+
+def sources(*dirs):
+    """The files a CMake target is built from: the top-level CMakeLists.txt and everything in dirs."""
+    files = ["CMakeLists.txt"]
+    for d in dirs:
+        files.extend(
+            p
+            for p in glob.glob(os.path.join(d, "**", "*"), recursive=True)
+            if os.path.isfile(p) and not p.endswith("~")
+        )
+    return sorted(files)
+
+
+# Figures (rules/figures.smk).
+
+
+# Q vs D/d figures: figure name -> experiment (fig2a, fig2b, fig2c from the config; an experiment
+# with `figure: sweep` gets figures/out/<experiment>.* drawn by figures/sweep.gp).
+QVSD = {figure_name(e): e for e in FITTED}
+T1 = sweeps.experiment(config, TABLE1)
+
+
+def qvsd_script(fig):
+    name = sweeps.experiment(config, QVSD[fig]).get("figure", "sweep")
+    return f"figures/{name}.gp"
+
+
+def gp_args(**kw):
+    """-e 'a="..."; b="..."' for gnuplot, every value a string."""
+    body = "; ".join('{}="{}"'.format(k, str(v).replace('"', "'")) for k, v in kw.items())
+    return f"-e {shlex.quote(body)}"
+
+
+def qvsd_args(w, input, output):
+    exp = sweeps.experiment(config, QVSD[w.fig])
+    n_seeds = len(sweeps.seeds(exp))
+    return gp_args(
+        datafile=input.data,
+        curvefile=input.curves,
+        series=" ".join(sweeps.param_values(exp)),
+        label=exp.get("label", exp["param"]),
+        plottitle="{} [{} profile, {} seed{} per point]".format(
+            exp.get("title", QVSD[w.fig]), config["profile"], n_seeds, "s" if n_seeds > 1 else ""
+        ),
+        pdf=output.pdf,
+        png=output.png,
+    )
+
+

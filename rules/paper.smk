@@ -1,0 +1,131 @@
+# The paper: every number in its text comes from paper/generated/*.tex, written by the rules below
+# (and by rules/crosscheck.smk and rules/numerics.smk); latexmk builds paper/paper.pdf.
+
+# Experiments drawn by the generic figures/sweep.gp get a figure in the paper automatically.
+SWEEP_FIGS = [e for e in FITTED if sweeps.experiment(config, e).get("figure", "sweep") == "sweep"]
+# The resolved scenes that the paper's table of modelling choices is made from: first seed of every run.
+FIRST_SEED_RUNS = [
+    s
+    for e in EXPERIMENTS
+    for s in sweeps.summaries(config, e, seed=sweeps.seeds(sweeps.experiment(config, e))[0])
+]
+
+
+rule table1_tex:
+    input:
+        data=f"data/{TABLE1}.csv",
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/table1.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        table="paper/generated/table1.tex",
+        vars="paper/generated/table1_vars.tex",
+    params:
+        python=PYTHON,
+    log:
+        "logs/paper/table1.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} {input.data} {input.published} {output.table} {output.vars}"
+        " > {log} 2>&1"
+
+
+rule exponents_tex:
+    input:
+        fits=expand("data/{exp}_fit.json", exp=FITTED),
+        means=expand("data/{exp}.csv", exp=FITTED),
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/exponents.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        table="paper/generated/exponents.tex",
+        vars="paper/generated/exponents_vars.tex",
+    params:
+        python=PYTHON,
+    log:
+        "logs/paper/exponents.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} {input.published} {output.table} {output.vars} {input.fits}"
+        " > {log} 2>&1"
+
+
+rule provenance_tex:
+    input:
+        means=expand("data/{exp}.csv", exp=EXPERIMENTS),
+        summaries=FIRST_SEED_RUNS,
+        params="sim/include/exitflow/params.hpp",
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/provenance.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        vars="paper/generated/vars.tex",
+        runtime="paper/generated/runtime.tex",
+        choices="paper/generated/choices.tex",
+        restitution="paper/generated/restitution.tex",
+    params:
+        python=PYTHON,
+        profile=config["profile"],
+    log:
+        "logs/paper/provenance.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} --profile {params.profile} --params {input.params}"
+        " --published {input.published} --vars {output.vars} --runtime {output.runtime}"
+        " --choices {output.choices} --restitution {output.restitution}"
+        " --means {input.means} --summaries {input.summaries} > {log} 2>&1"
+
+
+rule sweep_figures_tex:
+    input:
+        figs=expand("figures/out/{exp}.pdf", exp=SWEEP_FIGS),
+        script=f"{SCRIPTS}/sweep_figures.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        "paper/generated/sweep_figures.tex",
+    params:
+        python=PYTHON,
+        specs=" ".join(
+            shlex.quote(f"{e}={sweeps.experiment(config, e).get('title', e)}") for e in SWEEP_FIGS
+        ),
+    log:
+        "logs/paper/sweep_figures.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} {output} {params.specs} > {log} 2>&1"
+
+
+rule paper:
+    input:
+        tex="paper/paper.tex",
+        sections=sorted(glob.glob("paper/sections/*.tex")),
+        generated=[
+            "paper/generated/table1.tex",
+            "paper/generated/table1_vars.tex",
+            "paper/generated/exponents.tex",
+            "paper/generated/exponents_vars.tex",
+            "paper/generated/claims.tex",
+            "paper/generated/claims_vars.tex",
+            "paper/generated/vars.tex",
+            "paper/generated/runtime.tex",
+            "paper/generated/choices.tex",
+            "paper/generated/restitution.tex",
+            "paper/generated/sweep_figures.tex",
+        ],
+        figures=expand(
+            "figures/out/{fig}.pdf", fig=["fig1", "fig2d"] + [figure_name(e) for e in FITTED]
+        ),
+        crosscheck=CROSSCHECK_OUTPUTS,
+        numerics=NUMERICS_OUTPUTS,
+    output:
+        "paper/paper.pdf",
+    log:
+        "logs/paper/latexmk.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "latexmk -pdf -cd -interaction=nonstopmode -halt-on-error {input.tex} > {log} 2>&1"

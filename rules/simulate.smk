@@ -1,0 +1,27 @@
+# One job per simulation run: experiment x parameter value x exit width x seed.
+# The run directory names its parameters (workflow/scripts/sweeps.py); the simulator writes
+# summary.json last, so summary.json is the output that marks a complete run directory.
+
+
+rule simulate:
+    input:
+        exitflow=EXITFLOW,
+        scene=lambda w: sweeps.scene_of(config, w.exp, w.value, w.param),
+    output:
+        "data/runs/{exp}/{param}~{value}/{wkind}~{width}/seed~{seed}/summary.json",
+    params:
+        out=lambda w, output: os.path.dirname(output[0]),
+        sets=lambda w: sweeps.set_args(
+            sweeps.overrides(config, w.exp, w.value, w.wkind, w.width)
+        ),
+    threads: 1
+    resources:
+        mem_mb=config["resources"]["simulate_mem_mb"],
+        runtime=config["resources"]["simulate_runtime"],
+    log:
+        "logs/runs/{exp}/{param}~{value}/{wkind}~{width}/seed~{seed}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
+    shell:
+        "{input.exitflow} run {input.scene} --out {params.out} {params.sets}"
+        " --seed {wildcards.seed} --quiet > {log} 2>&1"

@@ -1,0 +1,165 @@
+#!/usr/bin/env python3
+"""Aggregate the runs of one experiment into two CSV files.
+
+    aggregate.py --experiment EXP --profile P --d D --means data/EXP.csv --runs data/EXP_runs.csv
+                 data/runs/EXP/<param>~<value>/<D|W>~<width>/seed~<s>/summary.json ...
+
+runs:  one row per run (the input of exitflow-fit).
+means: one row per (value, exit width) with
+    Q_mean           mean flow rate over the runs with status ok (1/s)
+    Q_stderr_seeds   standard error of that mean from the scatter across seeds, s/sqrt(n)
+    Q_stderr_within  within-run error of the mean, sqrt(mean(flow_rate_stderr^2)/n)
+    Q_err            the error bar used everywhere: the larger of the two
+    n_runs, n_ok, n_clogged, n_unstable, wall_seconds (sum over runs), sim_time (mean)
+and the provenance of every row: profile, git commit of the work tree, the simulator version and
+the scene_sha256 of every run (space separated). Clogged and unstable runs are counted but left out
+of Q_mean (Q is the steady flow rate of an open exit).
+"""
+
+import argparse
+import csv
+import json
+import math
+import os
+import re
+import subprocess
+import sys
+
+import yaml
+
+RUN_RE = re.compile(
+    r"data/runs/(?P<exp>[^/]+)/(?P<param>[^/~]+)~(?P<value>[^/]+)/"
+    r"(?P<wkind>[DW])~(?P<width>[^/]+)/seed~(?P<seed>\d+)/summary\.json$"
+)
+
+
+def git_commit():
+    try:
+        head = subprocess.run(
+            ["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, check=True
+        ).stdout.strip()
+        dirty = subprocess.run(
+            ["git", "status", "--porcelain", "--untracked-files=no"],
+            capture_output=True, text=True, check=True,
+        ).stdout.strip()
+        return head + ("-dirty" if dirty else "")
+    except (OSError, subprocess.CalledProcessError):
+        return "unknown"
+
+
+def get(d, path, default=None):
+    for k in path.split("."):
+        if not isinstance(d, dict) or k not in d:
+            return default
+        d = d[k]
+    return d
+
+
+def fnum(x):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return ""
+    return "%.10g" % x
+
+
+def read_run(path, d_ref):
+    m = RUN_RE.search(path.replace(os.sep, "/"))
+    if not m:
+        sys.exit(f"aggregate.py: {path} is not a run path data/runs/EXP/P~V/D~W/seed~S/summary.json")
+    with open(path) as f:
+        s = json.load(f)
+    scene_path = os.path.join(os.path.dirname(path), "scene.yaml")
+    scene = {}
+    if os.path.exists(scene_path):
+        with open(scene_path) as f:
+            scene = yaml.safe_load(f) or {}
+    exit_width = get(scene, "bunker.exit_width")
+    width = float(m["width"])
+    d_over_d = width if m["wkind"] == "D" else (
+        width / d_ref if d_ref > 0 else width / float(get(scene, "particles.diameter", 1.0)))
+    return {
+        "experiment": m["exp"], "param": m["param"], "value": m["value"],
+        "width_kind": m["wkind"], "width": m["width"], "D_over_d": d_over_d,
+        "exit_width": exit_width if exit_width is not None else "",
+        "seed": int(m["seed"]), "status": s.get("status", "missing"),
+        "clogged": int(bool(s.get("clogged", False))),
+        "flow_rate": s.get("flow_rate"), "flow_rate_stderr": s.get("flow_rate_stderr"),
+        "exits_in_window": s.get("exits_in_window"),
+        "window_start": s.get("window_start"), "window_end": s.get("window_end"),
+        "wall_seconds": s.get("wall_seconds"), "sim_time": s.get("sim_time"),
+        "particles": s.get("particles"), "model": get(scene, "model", ""),
+        "aspect_ratio": get(scene, "particles.aspect_ratio", ""),
+        "restitution": s.get("restitution"), "t_c": s.get("t_c"), "dt": s.get("dt"),
+        "version": s.get("version", ""), "scene_sha256": s.get("scene_sha256", ""),
+    }
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--experiment", required=True)
+    ap.add_argument("--profile", required=True)
+    ap.add_argument("--d", type=float, default=0.0, help="reference diameter (m) for W~ widths")
+    ap.add_argument("--means", required=True)
+    ap.add_argument("--runs", required=True)
+    ap.add_argument("summaries", nargs="+")
+    a = ap.parse_args()
+
+    runs = [read_run(p, a.d) for p in a.summaries]
+    commit = git_commit()
+
+    run_cols = ["experiment", "param", "value", "width_kind", "width", "D_over_d", "exit_width",
+                "seed", "status", "clogged", "flow_rate", "flow_rate_stderr", "exits_in_window",
+                "window_start", "window_end", "wall_seconds", "sim_time", "particles", "model",
+                "aspect_ratio", "restitution", "t_c", "dt", "version", "scene_sha256"]
+    os.makedirs(os.path.dirname(a.runs) or ".", exist_ok=True)
+    with open(a.runs + ".tmp", "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(run_cols)
+        for r in runs:
+            w.writerow([fnum(r[c]) if isinstance(r[c], float) else r[c] for c in run_cols])
+    os.replace(a.runs + ".tmp", a.runs)
+
+    # Group by (value, width) in the order of the inputs (= the config's order).
+    groups = {}
+    for r in runs:
+        groups.setdefault((r["value"], r["width_kind"], r["width"]), []).append(r)
+    rows = []
+    for (value, wkind, width), rs in groups.items():
+        ok = [r for r in rs if r["status"] == "ok" and r["flow_rate"] is not None]
+        n = len(ok)
+        q = [float(r["flow_rate"]) for r in ok]
+        mean = sum(q) / n if n else None
+        se_seeds = math.sqrt(sum((x - mean) ** 2 for x in q) / (n - 1) / n) if n >= 2 else None
+        se_within = (math.sqrt(sum(float(r["flow_rate_stderr"] or 0) ** 2 for r in ok) / n / n)
+                     if n else None)
+        err = max(x for x in (se_seeds, se_within, 0.0) if x is not None) if n else None
+        first = rs[0]
+        rows.append({
+            "experiment": a.experiment, "param": first["param"], "value": value,
+            "width_kind": wkind, "width": width, "D_over_d": first["D_over_d"],
+            "exit_width": first["exit_width"], "model": first["model"],
+            "aspect_ratio": first["aspect_ratio"], "n_runs": len(rs), "n_ok": n,
+            "n_clogged": sum(r["status"] == "clogged" for r in rs),
+            "n_unstable": sum(r["status"] not in ("ok", "clogged") for r in rs),
+            "Q_mean": mean, "Q_err": err, "Q_stderr_seeds": se_seeds,
+            "Q_stderr_within": se_within,
+            "Q_min": min(q) if q else None, "Q_max": max(q) if q else None,
+            "wall_seconds": sum(float(r["wall_seconds"] or 0) for r in rs),
+            "sim_time": sum(float(r["sim_time"] or 0) for r in rs) / len(rs),
+            "particles": first["particles"], "restitution": first["restitution"],
+            "t_c": first["t_c"], "profile": a.profile, "git_commit": commit,
+            "sim_version": first["version"],
+            "scene_sha256": " ".join(r["scene_sha256"] for r in rs),
+        })
+    cols = list(rows[0].keys())
+    with open(a.means + ".tmp", "w", newline="") as f:
+        w = csv.writer(f, lineterminator="\n")
+        w.writerow(cols)
+        for r in rows:
+            w.writerow([fnum(r[c]) if isinstance(r[c], float) or r[c] is None else r[c]
+                        for c in cols])
+    os.replace(a.means + ".tmp", a.means)
+    print(f"{a.experiment}: {len(runs)} runs, {len(rows)} points -> {a.means}")
+
+
+if __name__ == "__main__":
+    main()

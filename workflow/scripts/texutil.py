@@ -1,0 +1,90 @@
+"""Small helpers shared by the scripts that write paper/generated/*.tex (stdlib only)."""
+
+import csv
+import math
+import os
+
+
+def read_csv(path):
+    with open(path, newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def num(s):
+    """float of a CSV field, NaN when empty."""
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def esc(text):
+    """Escape plain text for LaTeX (also turns +- and != into symbols)."""
+    text = str(text)
+    out = []
+    for ch in text:
+        out.append({"&": r"\&", "%": r"\%", "$": r"\$", "#": r"\#", "_": r"\_", "{": r"\{",
+                    "}": r"\}", "~": r"\textasciitilde{}", "^": r"\textasciicircum{}",
+                    "\\": r"\textbackslash{}", "<": r"$<$", ">": r"$>$",
+                    "|": r"$|$"}.get(ch, ch))
+    s = "".join(out)
+    return s.replace("+-", r"$\pm$").replace("!=", r"$\neq$").replace("μ", r"$\mu$")
+
+
+def f(x, digits=3):
+    """A number for the text: NaN -> '--', otherwise `digits` significant digits."""
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "--"
+    if x == 0:
+        return "0"
+    mag = math.floor(math.log10(abs(x)))
+    decimals = max(0, digits - 1 - mag)
+    return f"{x:.{decimals}f}"
+
+
+def g(x):
+    """A parameter value as given: 0.3 -> 0.3, 1e6 -> $10^{6}$, 2.5e5 -> $2.5\times10^{5}$."""
+    if isinstance(x, bool):
+        return "true" if x else "false"
+    if isinstance(x, (int, float)) and math.isfinite(x) and x != 0 and abs(x) >= 1e5:
+        e = int(math.floor(math.log10(abs(x))))
+        m = x / 10 ** e
+        return (f"\\ensuremath{{10^{{{e}}}}}" if abs(m - 1) < 1e-12
+                else f"\\ensuremath{{{m:g}\\times10^{{{e}}}}}")
+    if isinstance(x, float):
+        return "%g" % x
+    return esc(x)
+
+
+def range_text(lo, hi, fmt):
+    """'a' when both ends agree, else 'a--b'."""
+    a, b = fmt(lo), fmt(hi)
+    return a if a == b else f"{a}--{b}"
+
+
+def fd(x, decimals=2):
+    if x is None or (isinstance(x, float) and not math.isfinite(x)):
+        return "--"
+    return f"{x:.{decimals}f}"
+
+
+def macro_name(*parts):
+    """A LaTeX macro name from arbitrary parts: letters only (digits spelled out)."""
+    digits = "Zero One Two Three Four Five Six Seven Eight Nine".split()
+    name = ""
+    for p in parts:
+        for ch in str(p):
+            if ch.isalpha():
+                name += ch
+            elif ch.isdigit():
+                name += digits[int(ch)]
+            elif ch == ".":
+                name += "p"
+    return name
+
+
+def write(path, text):
+    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
+    with open(path + ".tmp", "w") as fh:
+        fh.write(text)
+    os.replace(path + ".tmp", path)
