@@ -1,0 +1,214 @@
+// exitflow-bench: the performance suite of issue 6. Prints a table and appends one CSV row per case.
+//
+//   build/exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]
+//   (normally through `bash bench/run.sh`, which writes bench/results/<host>.csv)
+//
+// Each case builds a World from a scene file plus overrides, steps it through a warm-up (so that the
+// silo is discharging, or the wide silo has settled into contact), then times `steps` further steps.
+// Reported: particle-steps per second by wall clock AND by process CPU time (the development machine is
+// shared; CPU time is the steadier number), the World's per-stage wall times (neighbours, contacts,
+// driving, integrate incl. bunker bookkeeping, measure) as fractions, contacts per particle at the end,
+// and the resident memory added by the case per particle (VmRSS after warm-up minus before the World).
+//
+// Suite (issue 6, item 1):
+//   (a) silo_disks         Table 1 granular silo, 600 disks
+//   (b) silo_stadia_1.1/2  the same with aspect-1.1 and aspect-2.0 stadia
+//   (c) room_stadia_1.1/2  pedestrian room: stadia with orientation torque
+//   (d) silo_disks_mu0     mu = 0: no friction history (specialised path); and, to show the other
+//       specialisations' gain: silo_disks_general (disks through the stadium kernel, aspect 1 + 1e-9),
+//       silo_disks_record (force recording on every step)
+//   (e) wide_silo_N        N = 1e3 .. 1e6 disks in a silo 25 rows high and N/25 columns wide (g = 10 m/s^2
+//       so the rows settle into contact within the 0.3 s warm-up; the cost per contact is what is
+//       measured, and every N has the same rows, so time per particle-step must stay flat: O(N)).
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstring>
+#include <ctime>
+#include <fstream>
+#include <iostream>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "exitflow/scene.hpp"
+#include "exitflow/world.hpp"
+
+#ifndef EXITFLOW_VERSION
+#define EXITFLOW_VERSION "unknown"
+#endif
+#ifndef EXITFLOW_COMPILER
+#define EXITFLOW_COMPILER "unknown"
+#endif
+#ifndef EXITFLOW_SOURCE_DIR
+#define EXITFLOW_SOURCE_DIR "."
+#endif
+
+namespace {
+
+struct Case {
+  std::string name, scene;
+  std::vector<std::string> sets;
+  double warmup_time;  // s of simulated time before timing
+  long steps;          // timed steps
+  bool record = false; // use step_recording on every step
+};
+
+double cpu_seconds() {
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+long rss_bytes() {
+  std::ifstream in("/proc/self/statm");
+  long pages = 0, resident = 0;
+  in >> pages >> resident;
+  return resident * sysconf(_SC_PAGESIZE);
+}
+
+struct Result {
+  int n = 0;
+  long steps = 0;
+  double wall = 0, cpu = 0, contacts_per_particle = 0, bytes_per_particle = 0;
+  exitflow::StageTimes st;
+};
+
+Result run_case(const Case& c, int threads) {
+  std::vector<std::string> sets = c.sets;
+  sets.push_back("measure.clog_time=1e6");
+  if (threads > 0) sets.push_back(fmt::format("integration.threads={}", threads));
+  const exitflow::Params p = exitflow::load_scene(std::string(EXITFLOW_SOURCE_DIR) + "/" + c.scene, sets);
+  const long rss0 = rss_bytes();
+  exitflow::World w(p);
+  std::vector<exitflow::ContactRecord> rec;
+  const long warm = static_cast<long>(std::ceil(c.warmup_time / w.dt()));
+  for (long s = 0; s < warm; ++s) w.step();
+  const long rss1 = rss_bytes();
+  const exitflow::StageTimes before = w.stage_times();
+  const double cpu0 = cpu_seconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < c.steps; ++s) {
+    if (c.record)
+      w.step_recording(rec);
+    else
+      w.step();
+  }
+  Result r;
+  r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+  r.cpu = cpu_seconds() - cpu0;
+  r.n = w.bodies().size();
+  r.steps = c.steps;
+  const exitflow::StageTimes& a = w.stage_times();
+  r.st = {a.neighbours - before.neighbours, a.contacts - before.contacts, a.driving - before.driving,
+          a.integrate - before.integrate, a.measure - before.measure};
+  r.contacts_per_particle = static_cast<double>(w.contacts_now().size()) / r.n;
+  r.bytes_per_particle = static_cast<double>(rss1 - rss0) / r.n;
+  return r;
+}
+
+std::vector<Case> suite(bool quick) {
+  const double warm = 5.0;  // s: the lid opens at 3 s; at 5 s the silo discharges steadily
+  const long steps = quick ? 4000 : 20000;
+  std::vector<Case> v = {
+      {"silo_disks", "scenes/granular_silo.yaml", {}, warm, steps},
+      {"silo_disks_mu0", "scenes/granular_silo.yaml", {"contact.mu=0"}, warm, steps},
+      {"silo_disks_general", "scenes/granular_silo.yaml", {"particles.aspect_ratio=1.000000001"}, warm, steps},
+      {"silo_disks_record", "scenes/granular_silo.yaml", {}, warm, steps / 4, true},
+      {"silo_stadia_1.1", "scenes/granular_silo_aspect1.1.yaml", {}, warm, steps},
+      {"silo_stadia_2", "scenes/granular_silo_aspect2.yaml", {}, warm, steps},
+      {"room_stadia_1.1", "scenes/pedestrian_room_aspect1.1.yaml", {}, warm, steps},
+      {"room_stadia_2", "scenes/pedestrian_room_aspect2.yaml", {}, warm, steps},
+  };
+  // (e) wide silo: 25 rows of pitch 1.05 d, N/25 columns.
+  const double pitch = 1.05 * 0.36;
+  for (int e = 3; e <= (quick ? 5 : 6); ++e) {
+    const long n = std::lround(std::pow(10.0, e));
+    const long cols = n / 25;
+    const double width = (cols + 0.5) * pitch;
+    const long ps_target = quick ? 20'000'000L : 100'000'000L;  // particle-steps timed
+    v.push_back({fmt::format("wide_silo_1e{}", e),
+                 "scenes/granular_silo.yaml",
+                 {fmt::format("particles.count={}", n), fmt::format("bunker.width={}", width),
+                  "bunker.height=12", "driving.g=10", "bunker.settle_time=100"},
+                 0.3,
+                 std::max(50L, ps_target / n)});
+  }
+  return v;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  bool quick = false;
+  std::string only, csv, commit = EXITFLOW_VERSION;
+  int threads = 0;
+  for (int a = 1; a < argc; ++a) {
+    const std::string s = argv[a];
+    auto next = [&]() -> std::string {
+      if (a + 1 >= argc) throw std::invalid_argument(s + " needs a value");
+      return argv[++a];
+    };
+    if (s == "--quick") quick = true;
+    else if (s == "--only") only = next();
+    else if (s == "--csv") csv = next();
+    else if (s == "--commit") commit = next();
+    else if (s == "--threads") threads = std::stoi(next());
+    else {
+      std::cerr << "usage: exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]\n";
+      return 2;
+    }
+  }
+  char host[256] = "unknown";
+  gethostname(host, sizeof host);
+  std::FILE* out = nullptr;
+  if (!csv.empty()) {
+    const bool fresh = !std::ifstream(csv).good();
+    out = std::fopen(csv.c_str(), "a");
+    if (!out) {
+      std::cerr << "cannot write " << csv << "\n";
+      return 1;
+    }
+    if (fresh)
+      std::fprintf(out,
+                   "date,host,commit,compiler,threads,case,particles,steps,wall_s,cpu_s,psteps_per_s_wall,"
+                   "psteps_per_s_cpu,ns_per_pstep_cpu,frac_neighbours,frac_contacts,frac_driving,"
+                   "frac_integrate,frac_measure,contacts_per_particle,rss_bytes_per_particle\n");
+  }
+  char date[32];
+  const std::time_t now = std::time(nullptr);
+  std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::localtime(&now));
+  fmt::print("exitflow-bench  commit {}  compiler {}  host {}  threads {}\n", commit, EXITFLOW_COMPILER, host,
+             threads > 0 ? threads : 1);
+  fmt::print("{:<20} {:>8} {:>7} {:>10} {:>10} {:>8}  {:>5} {:>5} {:>5} {:>5} {:>5}  {:>6} {:>7}\n", "case", "N",
+             "steps", "M ps/s", "M ps/s", "ns/ps", "neigh", "cont", "drive", "integ", "meas", "cont/N",
+             "B/part");
+  fmt::print("{:<20} {:>8} {:>7} {:>10} {:>10} {:>8}  {:^29}\n", "", "", "", "(wall)", "(cpu)", "(cpu)",
+             "stage fractions (wall)");
+  for (const Case& c : suite(quick)) {
+    if (!only.empty() && c.name.find(only) == std::string::npos) continue;
+    const Result r = run_case(c, threads);
+    const double ps = static_cast<double>(r.n) * r.steps;
+    const double tot = r.st.neighbours + r.st.contacts + r.st.driving + r.st.integrate + r.st.measure;
+    const double f[5] = {r.st.neighbours / tot, r.st.contacts / tot, r.st.driving / tot, r.st.integrate / tot,
+                         r.st.measure / tot};
+    fmt::print("{:<20} {:>8} {:>7} {:>10.2f} {:>10.2f} {:>8.1f}  {:>5.2f} {:>5.2f} {:>5.2f} {:>5.2f} {:>5.2f}  {:>6.2f} {:>7.0f}\n",
+               c.name, r.n, r.steps, ps / r.wall / 1e6, ps / r.cpu / 1e6, 1e9 * r.cpu / ps, f[0], f[1], f[2], f[3],
+               f[4], r.contacts_per_particle, r.bytes_per_particle);
+    std::fflush(stdout);
+    if (out) {
+      std::fprintf(out, "%s,%s,%s,%s,%d,%s,%d,%ld,%.4f,%.4f,%.0f,%.0f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.0f\n",
+                   date, host, commit.c_str(), EXITFLOW_COMPILER, threads > 0 ? threads : 1, c.name.c_str(),
+                   r.n, r.steps, r.wall, r.cpu, ps / r.wall, ps / r.cpu, 1e9 * r.cpu / ps, f[0], f[1], f[2], f[3],
+                   f[4], r.contacts_per_particle, r.bytes_per_particle);
+      std::fflush(out);
+    }
+  }
+  if (out) std::fclose(out);
+  return 0;
+}
