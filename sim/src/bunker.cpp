@@ -56,7 +56,7 @@ void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::st
   s.pitch = pitch;
   s.fill_top = y0 + rows * pitch;
   s.reinject_y = bp.reinject_height > 0 ? bp.reinject_height : s.fill_top + pitch;
-  const double need = std::max(s.fill_top, s.reinject_y + pitch);
+  const double need = std::max(s.fill_top, s.reinject_y + 2 * pitch);  // band >= one pitch
   if (need > bp.height)
     throw SceneError(file, "bunker.height", bp.height,
                      "too low for " + std::to_string(pp.count) + " particles and the re-injection band: >= " +
@@ -100,14 +100,17 @@ bool reinject(const Params& p, const Scene& s, Bodies& b, int i, std::mt19937_64
   const double hw = 0.5 * p.bunker.width;
   const double ri = b.h[i] + b.r[i];
   const int n = b.size();
-  for (int attempt = 0; attempt < 20; ++attempt) {
+  const double band = std::max(0.0, p.bunker.height - s.pitch - s.reinject_y - 2 * ri);
+  for (int attempt = 0; attempt < 8; ++attempt) {
     const double x = -hw + ri + (2 * hw - 2 * ri) * uniform01(rng);
-    const double y = s.reinject_y + ri + (s.pitch - 2 * ri) * uniform01(rng);
+    const double y = s.reinject_y + ri + band * uniform01(rng);
     bool free = true;
     for (int j = 0; j < n && free; ++j) {
       if (!b.active[j] || j == i) continue;
       const double reach = ri + b.h[j] + b.r[j];
-      const double dx = b.x[j] - x, dy = b.y[j] - y;
+      const double dy = b.y[j] - y;
+      if (dy >= reach || dy <= -reach) continue;
+      const double dx = b.x[j] - x;
       free = dx * dx + dy * dy >= reach * reach;
     }
     if (!free) continue;

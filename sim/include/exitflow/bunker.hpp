@@ -6,8 +6,9 @@
 //   s = 1.05 * 2 R_max (R = bounding radius) starting just above the floor, each jittered at random
 //   within its lattice cell and given a random orientation: no overlaps by construction; they then
 //   settle under the driving force with the lid closed. A particle that falls below
-//   y = -remove_depth is parked and re-injected at a random free position in a band one pitch high
-//   at reinject_height (default: one pitch above the initial filling), at rest.
+//   y = -remove_depth is parked and re-injected, at rest, at a random free position between
+//   reinject_height (default: one pitch above the initial filling) and one pitch below the ceiling
+//   (8 tries per step; a particle that finds no room waits for the next step).
 // box: the same walls without exit (the floor is closed), random velocities of initial_speed.
 // explicit: only bodies and walls listed in the scene.
 // Polydisperse: equal-area diameters uniform in [diameter_min, diameter_max].
@@ -31,7 +32,7 @@ struct Scene {
   bool has_exit = false;      // bunker: exits are counted and particles re-injected
   double half_exit = 0;       // m
   double fill_top = 0;        // m, top of the initial lattice
-  double reinject_y = 0;      // m, bottom of the re-injection band
+  double reinject_y = 0;      // m, bottom of the re-injection band (top: height - pitch)
   double pitch = 0;           // m, lattice pitch s
 };
 

@@ -66,7 +66,7 @@ struct BunkerParams {
   double exit_width = 2.73;     // m, exit width D
   double hopper_angle = 0.0;    // deg, floor inclination (0 = flat floor)
   double settle_time = 3.0;     // s, exit closed by a lid while the initial filling settles
-  double reinject_height = 0.0; // m, particles leaving are re-injected at this height; 0 = auto (just above fill)
+  double reinject_height = 0.0; // m, bottom of the re-injection band (up to the ceiling); 0 = auto (above the fill)
   double remove_depth = 1.0;    // m, a particle below y = -remove_depth is removed and re-injected
   bool reinject = true;         // re-inject particles that left (steady discharge)
 };
