@@ -55,10 +55,16 @@ int main(int argc, char** argv) {
     const int code = exitflow::run_scene(p, opt);
     std::ifstream in(out + "/summary.json");
     const auto j = nlohmann::json::parse(in);
-    fmt::print("{}: flow rate Q = {:.4g} +- {:.2g} particles/s ({} exits in [{:.4g}, {:.4g}] s), status {}\n",
+    if (p.kind != "bunker") {
+      fmt::print("{}: {} steps to t = {:.4g} s, energy {:.6g} J -> {} J, status {}\n", scene, j["steps"].get<long>(),
+                 j["sim_time"].get<double>(), j["energy_initial"].get<double>(), j["energy_final"].dump(),
+                 j["status"].get<std::string>());
+    } else {
+      fmt::print("{}: flow rate Q = {:.4g} +- {:.2g} particles/s ({} exits in [{:.4g}, {:.4g}] s), status {}\n",
                scene, j["flow_rate"].get<double>(), j["flow_rate_stderr"].get<double>(),
                j["exits_in_window"].get<int>(), j["window_start"].get<double>(), j["window_end"].get<double>(),
                j["status"].get<std::string>());
+    }
     if (code == 3) std::cerr << "exitflow: " << j["error"].get<std::string>() << "\n";
     return code;
   } catch (const exitflow::SceneError& e) {
