@@ -84,3 +84,21 @@ experiments:
 table1: {experiment: table1}
 fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
 fig2d: {seed: 1}
+
+# Numerics study (issue 5, rules/numerics.smk): small enough for the quick profile.
+numerics:
+  collisions: {phases: 20, ref_steps: 20000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
+  stability: {kn: [1.0e5, 1.0e7, 1.0e9], zeta: [0, 0.14, 1, 2], count: 100, tc: 300, min_time: 2.0, iters: 6}
+  result:
+    scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
+    steps_per_tc: [10, 25, 50]   # Verlet; 50 = the default
+    default: 50
+    reference: 100
+    seeds: 2
+    transient: 5.0
+    window: 25.0
+    blocks: 5
+  extreme:
+    cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
+    transient: 3.0
+    window: 10.0

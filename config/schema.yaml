@@ -144,6 +144,60 @@ properties:
       sigmas: {type: number, exclusiveMinimum: 0, default: 2.0, description: "a difference is significant beyond this many combined standard errors"}
       similar: {type: number, exclusiveMinimum: 0, default: 0.1, description: "two flow rates are similar below this relative difference"}
       majority: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "fraction of exit widths on which a comparison must hold"}
+  numerics:
+    type: object
+    description: "the numerics study (rules/numerics.smk, issue 5)"
+    additionalProperties: false
+    default:
+      collisions: {phases: 5, ref_steps: 5000, steps: [10, 30, 100]}
+      stability: {kn: [1.0e6], zeta: [0, 1], count: 100, tc: 100, min_time: 0.5, iters: 3}
+      result:
+        scenes: {granular: scenes/granular_silo_aspect1.1.yaml}
+        steps_per_tc: [25, 50]
+        default: 50
+        reference: 100
+        seeds: 1
+        transient: 2.0
+        window: 5.0
+        blocks: 5
+      extreme: {cases: [narrow_exit, dense_overlap60], transient: 1.0, window: 3.0}
+    properties:
+      collisions:
+        type: object
+        additionalProperties: false
+        properties:
+          phases: {type: integer, minimum: 1, description: "random contact onsets per point"}
+          ref_steps: {type: number, minimum: 100, description: "steps per t_c of the oblique reference (Verlet)"}
+          steps: {type: array, minItems: 2, items: {type: number, exclusiveMinimum: 0}}
+      stability:
+        type: object
+        additionalProperties: false
+        properties:
+          kn: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          zeta: {type: array, minItems: 1, items: {type: number, minimum: 0}}
+          count: {type: integer, minimum: 2}
+          tc: {type: number, exclusiveMinimum: 0, description: "run length in contact times"}
+          min_time: {type: number, minimum: 0, description: "s, at least this long (the pile settles)"}
+          iters: {type: integer, minimum: 1, description: "bisection steps"}
+      result:
+        type: object
+        additionalProperties: false
+        properties:
+          scenes: {type: object, minProperties: 1, additionalProperties: {type: string}}
+          steps_per_tc: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+          default: {type: number, exclusiveMinimum: 0, description: "the steps per t_c whose bias is quoted"}
+          reference: {type: number, exclusiveMinimum: 0, description: "the fine-dt reference"}
+          seeds: {type: integer, minimum: 1}
+          transient: {type: number, minimum: 0}
+          window: {type: number, exclusiveMinimum: 0}
+          blocks: {type: integer, minimum: 2}
+      extreme:
+        type: object
+        additionalProperties: false
+        properties:
+          cases: {type: array, items: {type: string, pattern: "^[A-Za-z0-9_]+$"}, description: "scenes/numerics/<case>.yaml"}
+          transient: {type: number, minimum: 0}
+          window: {type: number, exclusiveMinimum: 0}
   experiments:
     type: object
     minProperties: 1
