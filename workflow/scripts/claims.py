@@ -126,6 +126,9 @@ def main():
                           f"{f(a.similar * 100, 2)}\\% at {sum(r < a.similar for r in rel)} of {len(rel)} widths"
                           if rel else "no common widths")
         parts.append(all(sims))
+    else:
+        parts.append(False)
+        ev.append("similarity of $\\mu\\neq0$ series not testable (fewer than two such values)")
     if zero and nonzero:
         highs = []
         for v in nonzero:
