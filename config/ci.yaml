@@ -104,3 +104,15 @@ numerics:
     cases: [narrow_exit, dense_overlap60]
     transient: 1.0
     window: 2.0
+
+# Box2D cross-check (issue 4): tiny, only to run the graph end to end.
+crosscheck:
+  cases: scenes/crosscheck
+  scene: scenes/crosscheck/silo.yaml
+  d: 0.36
+  D_over_d: [5, 6, 8]
+  seeds: 1
+  set: {particles.count: 200, bunker.width: 6.0, bunker.height: 10.0, bunker.settle_time: 1.0,
+        measure.transient: 2.0, measure.window: 5.0, measure.blocks: 4}
+  box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
+  tolerance: 0.1

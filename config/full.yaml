@@ -101,3 +101,14 @@ numerics:
     cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
     transient: 5.0
     window: 25.0
+
+# Box2D cross-check (issue 4, rules/crosscheck.smk): more seeds, more widths, longer windows.
+crosscheck:
+  cases: scenes/crosscheck
+  scene: scenes/crosscheck/silo.yaml
+  d: 0.36
+  D_over_d: [4, 5, 6, 7, 8, 10, 12]
+  seeds: 8
+  set: {measure.transient: 10.0, measure.window: 60.0, measure.blocks: 10}
+  box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
+  tolerance: 0.1

@@ -94,7 +94,7 @@ numerics:
     steps_per_tc: [10, 25, 50]   # Verlet; 50 = the default
     default: 50
     reference: 100
-    seeds: 2
+    seeds: 4
     transient: 5.0
     window: 25.0
     blocks: 5
@@ -102,3 +102,14 @@ numerics:
     cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
     transient: 3.0
     window: 10.0
+
+# Box2D cross-check (issue 4, rules/crosscheck.smk): simple cases and the disk silo in both engines.
+crosscheck:
+  cases: scenes/crosscheck              # the simple cases (a)-(e), one scene file each
+  scene: scenes/crosscheck/silo.yaml    # the disk silo, run by exitflow and exitflow-box2d
+  d: 0.36
+  D_over_d: [4, 5, 6, 7, 8]
+  seeds: 3
+  set: {measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5}
+  box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
+  tolerance: 0.1                        # relative difference of Q the two engines should meet

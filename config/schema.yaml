@@ -198,6 +198,38 @@ properties:
           cases: {type: array, items: {type: string, pattern: "^[A-Za-z0-9_]+$"}, description: "scenes/numerics/<case>.yaml"}
           transient: {type: number, minimum: 0}
           window: {type: number, exclusiveMinimum: 0}
+  crosscheck:
+    type: object
+    description: "the Box2D cross-check (rules/crosscheck.smk, issue 4)"
+    additionalProperties: false
+    default:
+      cases: scenes/crosscheck
+      scene: scenes/crosscheck/silo.yaml
+      d: 0.36
+      D_over_d: [5, 6, 8]
+      seeds: 1
+      set: {measure.transient: 2.0, measure.window: 5.0, measure.blocks: 4}
+      box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
+      tolerance: 0.1
+    properties:
+      cases: {type: string, description: "directory of the simple-case scenes"}
+      scene: {type: string, description: "the disk-silo scene that both engines run"}
+      d: {type: number, exclusiveMinimum: 0, description: "disk diameter d (m): exit width = D/d * d"}
+      D_over_d: {type: array, minItems: 3, items: {type: number, exclusiveMinimum: 0}}
+      seeds:
+        description: "N (seeds 1..N) or an explicit list of seeds, the same for both engines"
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+      set: {$ref: "#/definitions/overrides"}
+      box2d:
+        type: object
+        additionalProperties: false
+        properties:
+          dt: {type: number, exclusiveMinimum: 0, description: "s, Box2D time step"}
+          velocity_iterations: {type: integer, minimum: 1}
+          position_iterations: {type: integer, minimum: 0}
+      tolerance: {type: number, exclusiveMinimum: 0, description: "relative difference of Q the engines should meet"}
   experiments:
     type: object
     minProperties: 1
