@@ -90,7 +90,7 @@ fig2d: {seed: 1}
 # Numerics study (issue 5): tiny, only to run the graph end to end.
 numerics:
   collisions: {phases: 3, ref_steps: 2000, steps: [10, 30, 100]}
-  stability: {kn: [1.0e6], zeta: [0, 1], count: 50, tc: 50, min_time: 0.3, iters: 2}
+  stability: {kn: [1.0e+6], zeta: [0, 1], count: 50, tc: 50, min_time: 0.3, iters: 2}
   result:
     scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
     steps_per_tc: [25]

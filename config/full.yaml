@@ -87,7 +87,7 @@ fig2d: {seed: 1}
 # Numerics study (issue 5, rules/numerics.smk): the full stability map and longer result-level runs.
 numerics:
   collisions: {phases: 100, ref_steps: 50000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
-  stability: {kn: [1.0e5, 1.0e6, 1.0e7, 1.0e8, 1.0e9], zeta: [0, 0.05, 0.14, 0.3, 0.5, 1, 2], count: 100, tc: 500, min_time: 3.0, iters: 8}
+  stability: {kn: [1.0e+5, 1.0e+6, 1.0e+7, 1.0e+8, 1.0e+9], zeta: [0, 0.05, 0.14, 0.3, 0.5, 1, 2], count: 100, tc: 500, min_time: 3.0, iters: 8}
   result:
     scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
     steps_per_tc: [10, 15, 25, 50]

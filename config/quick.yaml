@@ -88,7 +88,7 @@ fig2d: {seed: 1}
 # Numerics study (issue 5, rules/numerics.smk): small enough for the quick profile.
 numerics:
   collisions: {phases: 20, ref_steps: 20000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
-  stability: {kn: [1.0e5, 1.0e7, 1.0e9], zeta: [0, 0.14, 1, 2], count: 100, tc: 300, min_time: 2.0, iters: 6}
+  stability: {kn: [1.0e+5, 1.0e+7, 1.0e+9], zeta: [0, 0.14, 1, 2], count: 100, tc: 300, min_time: 2.0, iters: 6}
   result:
     scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
     steps_per_tc: [10, 25, 50]   # Verlet; 50 = the default

@@ -150,7 +150,7 @@ properties:
     additionalProperties: false
     default:
       collisions: {phases: 5, ref_steps: 5000, steps: [10, 30, 100]}
-      stability: {kn: [1.0e6], zeta: [0, 1], count: 100, tc: 100, min_time: 0.5, iters: 3}
+      stability: {kn: [1.0e+6], zeta: [0, 1], count: 100, tc: 100, min_time: 0.5, iters: 3}
       result:
         scenes: {granular: scenes/granular_silo_aspect1.1.yaml}
         steps_per_tc: [25, 50]
