@@ -49,6 +49,10 @@ TimeStepInfo timestep_info(const Params& p, const Bodies& b, const Integrator& s
   // The scheme's limit for each spring with its own dashpot (the dashpot acts on the relative velocity
   // with m_ij, so its rate is gamma), from the spectral radius of one step (integrate.hpp).
   ts.dt_limit = std::min(scheme.stable_dt(omega_n, c.gamma_n), scheme.stable_dt(omega_t, c.gamma_t));
+  // The automatic step never exceeds 0.4 of that limit: in a dense pile contacts act together and the
+  // measured limit is 0.44-0.8 of the one-contact limit (study/stability_map). Matters only for gear5
+  // with strong damping; Verlet's default (t_c/50) is 0.04 of its limit.
+  ts.dt_auto = std::min(ts.dt_auto, 0.4 * ts.dt_limit);
   ts.m_pair = 1.0 / (pair * inv_m);
   const Collision col = c.clamp_normal ? collision_closed_form_clamped(c.k_n, c.gamma_n, ts.m_pair)
                                        : collision_closed_form(c.k_n, c.gamma_n, ts.m_pair);
