@@ -1,4 +1,176 @@
-# PLACEHOLDER (written by the pipeline helper; the numerics helper replaces this file).
-# Contract with the Snakefile: define NUMERICS_OUTPUTS, a list of files (figures, generated .tex)
-# that paper/sections/numerics.tex needs; `rule all` and the paper rule depend on them.
-NUMERICS_OUTPUTS = []
+# The numerics study (issue 5): integrator work-precision at the contact level, the stability map,
+# result-level work-precision of the flow rate (dt and window), and the extreme scenes. Settings:
+# the `numerics:` section of the config (config/schema.yaml). The study programs are built from
+# study/ in the same CMake tree, after the fit tool (one configure at a time).
+NUM = config["numerics"]
+NUM_BIN = f"{BUILD}/study"
+NUM_RES = NUM["result"]
+NUM_MODELS = list(NUM_RES["scenes"])
+NUM_SPT = sorted(set(NUM_RES["steps_per_tc"] + [NUM_RES["reference"]]))
+NUM_SEEDS = list(range(1, NUM_RES["seeds"] + 1))
+NUM_CASES = NUM["extreme"]["cases"]
+
+
+def num_list(xs):
+    return ",".join(str(x) for x in xs)
+
+
+rule build_numerics:
+    input:
+        sources("sim", "study"),
+        EXITFLOW_FIT,
+    output:
+        collisions=f"{NUM_BIN}/numerics_collisions",
+        stability=f"{NUM_BIN}/numerics_stability_map",
+    params:
+        build=BUILD,
+        type=config["build"]["type"],
+    threads: config["build"]["jobs"]
+    log:
+        "logs/build/numerics.log",
+    shell:
+        "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
+        " && cmake --build {params.build} --target numerics_collisions numerics_stability_map"
+        " -j{threads}) > {log} 2>&1"
+
+
+rule numerics_collisions:
+    input:
+        f"{NUM_BIN}/numerics_collisions",
+    output:
+        "data/numerics_collisions.csv",
+    params:
+        steps=num_list(NUM["collisions"]["steps"]),
+        phases=NUM["collisions"]["phases"],
+        ref=NUM["collisions"]["ref_steps"],
+    log:
+        "logs/numerics/collisions.log",
+    shell:
+        "{input} out={output} steps={params.steps} phases={params.phases} ref_steps={params.ref}"
+        " > {log} 2>&1"
+
+
+rule numerics_stability:
+    input:
+        f"{NUM_BIN}/numerics_stability_map",
+    output:
+        "data/numerics_stability.csv",
+    params:
+        kn=num_list(NUM["stability"]["kn"]),
+        zeta=num_list(NUM["stability"]["zeta"]),
+        s=NUM["stability"],
+    log:
+        "logs/numerics/stability.log",
+    shell:
+        "{input} out={output} kn={params.kn} zeta={params.zeta} count={params.s[count]}"
+        " tc={params.s[tc]} min_time={params.s[min_time]} iters={params.s[iters]} > {log} 2>&1"
+
+
+# Result level: the Table 1 aspect-1.1 scenes at several steps per t_c (Verlet), and a fine reference.
+rule numerics_result_run:
+    input:
+        exitflow=EXITFLOW,
+        scene=lambda w: NUM_RES["scenes"][w.model],
+    output:
+        "data/runs/numerics/result/{model}/spt~{spt}/seed~{seed}/summary.json",
+    params:
+        out=lambda w, output: os.path.dirname(output[0]),
+        r=NUM_RES,
+    log:
+        "logs/numerics/result/{model}/spt~{spt}/seed~{seed}.log",
+    shell:
+        "{input.exitflow} run {input.scene} --out {params.out} --seed {wildcards.seed} --quiet"
+        " --set integration.steps_per_tc={wildcards.spt} --set measure.transient={params.r[transient]}"
+        " --set measure.window={params.r[window]} --set measure.blocks={params.r[blocks]} > {log} 2>&1"
+
+
+# Extreme scenes: a run that stops unstable (exit code 3) is a result here, with its summary.json.
+rule numerics_extreme_run:
+    input:
+        exitflow=EXITFLOW,
+        scene="scenes/numerics/{case}.yaml",
+    output:
+        "data/runs/numerics/extreme/{case}/summary.json",
+    params:
+        out=lambda w, output: os.path.dirname(output[0]),
+        e=NUM["extreme"],
+    log:
+        "logs/numerics/extreme/{case}.log",
+    shell:
+        "rc=0; {input.exitflow} run {input.scene} --out {params.out} --quiet"
+        " --set measure.transient={params.e[transient]} --set measure.window={params.e[window]}"
+        " > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
+
+
+rule numerics_tables:
+    input:
+        collisions="data/numerics_collisions.csv",
+        stability="data/numerics_stability.csv",
+        result=expand(
+            "data/runs/numerics/result/{model}/spt~{spt}/seed~{seed}/summary.json",
+            model=NUM_MODELS, spt=NUM_SPT, seed=NUM_SEEDS,
+        ),
+        extreme=expand("data/runs/numerics/extreme/{case}/summary.json", case=NUM_CASES),
+        table1=f"data/{TABLE1}.csv",
+        published=PUBLISHED,
+        script=f"{SCRIPTS}/numerics_tables.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        result="data/numerics_result.csv",
+        vars="paper/generated/numerics_vars.tex",
+        orders="paper/generated/numerics_orders.tex",
+        extreme="paper/generated/numerics_extreme.tex",
+        comparisons="paper/generated/numerics_comparisons.tex",
+    params:
+        reference=NUM_RES["reference"],
+        default=NUM_RES["default"],
+        profile=config["profile"],
+    log:
+        "logs/numerics/tables.log",
+    shell:
+        "{PYTHON} {input.script} --collisions {input.collisions} --stability {input.stability}"
+        " --table1 {input.table1} --published {input.published} --reference {params.reference}"
+        " --default {params.default} --profile {params.profile} --result-out {output.result}"
+        " --vars {output.vars} --orders {output.orders} --extreme-out {output.extreme}"
+        " --comparisons {output.comparisons} --result {input.result} --extreme {input.extreme}"
+        " > {log} 2>&1"
+
+
+rule numerics_figure:
+    input:
+        data=lambda w: {
+            "contact_steps": "data/numerics_collisions.csv",
+            "contact_wall": "data/numerics_collisions.csv",
+            "stability": "data/numerics_stability.csv",
+            "result": "data/numerics_result.csv",
+        }[w.name],
+        script=lambda w: "figures/numerics_{}.gp".format(
+            "contact" if w.name.startswith("contact") else w.name
+        ),
+    output:
+        pdf="figures/out/numerics_{name}.pdf",
+        png="figures/out/numerics_{name}.png",
+    wildcard_constraints:
+        name="contact_steps|contact_wall|stability|result",
+    params:
+        args=lambda w, input, output: gp_args(
+            datafile=input.data,
+            xaxis="wall" if w.name == "contact_wall" else "steps",
+            profile=config["profile"],
+            pdf=output.pdf,
+            png=output.png,
+        ),
+    log:
+        "logs/figures/numerics_{name}.log",
+    shell:
+        "gnuplot {params.args} {input.script} > {log} 2>&1"
+
+
+NUMERICS_OUTPUTS = expand(
+    "figures/out/numerics_{name}.pdf", name=["contact_steps", "contact_wall", "stability", "result"]
+) + [
+    "paper/generated/numerics_vars.tex",
+    "paper/generated/numerics_orders.tex",
+    "paper/generated/numerics_extreme.tex",
+    "paper/generated/numerics_comparisons.tex",
+]

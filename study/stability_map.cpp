@@ -114,7 +114,7 @@ int main(int argc, char** argv) try {
         const double w0 = std::sqrt(2 * kn / m);
         const double gamma = 2 * z * w0;
         // t_c and the guard's dt limit of this scene.
-        Params p = parse_scene(box_scene(kn, gamma, s, count, 0.0, 1.0, seed), "stability_map");
+        Params p = parse_scene(box_scene(kn, gamma, s, count, 0.0, 1.0, seed), "stability_map");  // dt auto (capped)
         const World probe(p);
         const double tc = probe.timestep().t_c, lim = probe.timestep().dt_limit;
         const double t_end = std::max(tcs * tc, min_time);

@@ -114,11 +114,9 @@ def extreme_table(paths):
         elif s["status"] == "clogged":
             what = (f"clog detected and reported: no exit for the clog time, stopped at t = "
                     f"{f(s['sim_time'])} s after {s['exits']} exits")
-        elif s["exits"] >= n and s.get("exits_in_window", 0) >= 0 and "wide" in case:
-            what = f"ran to the end; all {n} particles left"
         else:
-            what = (f"ran to the end: Q = {fd(s['flow_rate'], 1)} +- {fd(s['flow_rate_stderr'], 1)} 1/s, "
-                    f"{s['exits']} exits, dt = {f(s['dt'])} s")
+            what = (f"ran to the end: {s['exits']} exits (N = {n}), Q = {fd(s['flow_rate'], 1)} +- "
+                    f"{fd(s['flow_rate_stderr'], 1)} 1/s, dt = {f(s['dt'])} s")
         e0, e1 = s.get("energy_initial"), s.get("energy_final")
         de = (e1 - e0) / n if isinstance(e1, (int, float)) and isinstance(e0, (int, float)) else float("nan")
         lines.append(f"{esc(case)} & {esc(what)} & {s['steps']} & {fd(s['wall_seconds'], 1)} & {f(de)} \\\\")
