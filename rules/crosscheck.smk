@@ -1,4 +1,193 @@
-# PLACEHOLDER (written by the pipeline helper; the cross-check helper replaces this file).
-# Contract with the Snakefile: define CROSSCHECK_OUTPUTS, a list of files (figures, generated .tex)
-# that paper/sections/crosscheck.tex needs; `rule all` and the paper rule depend on them.
-CROSSCHECK_OUTPUTS = []
+# The Box2D cross-check (issue 4; crosscheck/, paper/sections/crosscheck.tex).
+#
+#   simple cases   exitflow-box2d cases scenes/crosscheck -> data/crosscheck/cases.csv
+#                  (closed form | exitflow | Box2D per case, both engines in one program)
+#   disk silo      the same scene, exit widths and seeds in both engines:
+#                  data/crosscheck/silo/engine~<exitflow|box2d>/D~<D/d>/seed~<s>/summary.json
+#                  -> data/crosscheck/silo.csv (means), silo_runs.csv -> exitflow-fit per engine
+#   paper          figures/out/crosscheck.{pdf,png}, paper/generated/crosscheck_{cases,silo,vars}.tex
+#
+# Config: the `crosscheck:` section (config/schema.yaml). Engines' settings: the scene file for both,
+# crosscheck.box2d for Box2D's step and iterations.
+CC = config["crosscheck"]
+CC_ENGINES = ["exitflow", "box2d"]
+CC_WIDTHS = [sweeps.fmt(x) for x in CC["D_over_d"]]
+CC_SEEDS = list(range(1, CC["seeds"] + 1)) if isinstance(CC["seeds"], int) else list(CC["seeds"])
+CC_RUNS = expand(
+    "data/crosscheck/silo/engine~{engine}/D~{width}/seed~{seed}/summary.json",
+    engine=CC_ENGINES,
+    width=CC_WIDTHS,
+    seed=CC_SEEDS,
+)
+EXITFLOW_BOX2D = f"{BUILD}/exitflow-box2d"
+CC_BOX2D_ARGS = "--dt {dt} --velocity-iterations {velocity_iterations} --position-iterations {position_iterations}".format(
+    **CC["box2d"]
+)
+
+CROSSCHECK_OUTPUTS = [
+    "figures/out/crosscheck.pdf",
+    "paper/generated/crosscheck_cases.tex",
+    "paper/generated/crosscheck_silo.tex",
+    "paper/generated/crosscheck_vars.tex",
+]
+
+
+# After the fit tool: one CMake build tree must not be configured by two jobs at once.
+rule build_exitflow_box2d:
+    input:
+        sources("crosscheck", "sim"),
+        EXITFLOW_FIT,
+    output:
+        EXITFLOW_BOX2D,
+    params:
+        build=BUILD,
+        type=config["build"]["type"],
+    threads: config["build"]["jobs"]
+    resources:
+        mem_mb=2000,
+        runtime=20,
+    log:
+        "logs/build/exitflow-box2d.log",
+    shell:
+        "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
+        " && cmake --build {params.build} --target exitflow-box2d -j{threads}) > {log} 2>&1"
+
+
+rule crosscheck_cases:
+    input:
+        tool=EXITFLOW_BOX2D,
+        scenes=sorted(glob.glob(f"{CC['cases']}/*.yaml")),
+    output:
+        "data/crosscheck/cases.csv",
+    params:
+        dir=CC["cases"],
+        box2d=CC_BOX2D_ARGS,
+    log:
+        "logs/crosscheck/cases.log",
+    shell:
+        "{input.tool} cases {params.dir} --out {output} {params.box2d} > {log} 2>&1"
+
+
+def cc_overrides(w):
+    sets = dict(CC.get("set", {}) or {})
+    sets["bunker.exit_width"] = float(w.width) * float(CC["d"])
+    return sweeps.set_args(sets)
+
+
+rule crosscheck_silo:
+    input:
+        tool=lambda w: EXITFLOW if w.engine == "exitflow" else EXITFLOW_BOX2D,
+        scene=CC["scene"],
+    output:
+        "data/crosscheck/silo/engine~{engine}/D~{width}/seed~{seed}/summary.json",
+    wildcard_constraints:
+        engine="exitflow|box2d",
+    params:
+        out=lambda w, output: os.path.dirname(output[0]),
+        sets=cc_overrides,
+        box2d=lambda w: CC_BOX2D_ARGS if w.engine == "box2d" else "",
+    threads: 1
+    resources:
+        mem_mb=config["resources"]["simulate_mem_mb"],
+        runtime=config["resources"]["simulate_runtime"],
+    log:
+        "logs/crosscheck/silo/{engine}/D~{width}/seed~{seed}.log",
+    shell:
+        "{input.tool} run {input.scene} --out {params.out} {params.sets} --seed {wildcards.seed}"
+        " {params.box2d} --quiet > {log} 2>&1"
+
+
+rule crosscheck_aggregate:
+    input:
+        summaries=CC_RUNS,
+        script=f"{SCRIPTS}/crosscheck_aggregate.py",
+    output:
+        means="data/crosscheck/silo.csv",
+        runs="data/crosscheck/silo_runs.csv",
+    params:
+        d=CC["d"],
+    log:
+        "logs/crosscheck/aggregate.log",
+    shell:
+        "{PYTHON} {input.script} --d {params.d} --means {output.means} --runs {output.runs}"
+        " {input.summaries} > {log} 2>&1"
+
+
+# One fit per engine, on the exit widths where both engines have an open (not clogged) run.
+rule crosscheck_fit:
+    input:
+        runs="data/crosscheck/silo_runs.csv",
+        tool=EXITFLOW_FIT,
+    output:
+        json="data/crosscheck/silo_fit.json",
+        csv="data/crosscheck/silo_fit.csv",
+    params:
+        boot=config["fit"]["bootstrap"],
+        seed=config["fit"]["seed"],
+    log:
+        "logs/crosscheck/fit.log",
+    shell:
+        "{input.tool} --in {input.runs} --json {output.json} --csv {output.csv} --group value"
+        " --status-col fit_status --keep ok --bootstrap {params.boot} --seed {params.seed} > {log} 2>&1"
+
+
+rule crosscheck_fitcurves:
+    input:
+        fit="data/crosscheck/silo_fit.csv",
+        script=f"{SCRIPTS}/fit_curves.py",
+    output:
+        "data/crosscheck/silo_fitcurves.csv",
+    log:
+        "logs/crosscheck/fitcurves.log",
+    shell:
+        "{PYTHON} {input.script} {input.fit} {output} > {log} 2>&1"
+
+
+rule crosscheck_figure:
+    input:
+        data="data/crosscheck/silo.csv",
+        curves="data/crosscheck/silo_fitcurves.csv",
+        script="figures/crosscheck.gp",
+        lib="figures/lib/qvsd.gp",
+    output:
+        pdf="figures/out/crosscheck.pdf",
+        png="figures/out/crosscheck.png",
+    params:
+        args=lambda w, input, output: gp_args(
+            datafile=input.data,
+            curvefile=input.curves,
+            series=" ".join(CC_ENGINES),
+            label="engine",
+            plottitle="Disk silo in both engines [{} profile, {} seed{} per point]".format(
+                config["profile"], len(CC_SEEDS), "s" if len(CC_SEEDS) > 1 else ""
+            ),
+            pdf=output.pdf,
+            png=output.png,
+        ),
+    log:
+        "logs/figures/crosscheck.log",
+    shell:
+        "gnuplot {params.args} {input.script} > {log} 2>&1"
+
+
+rule crosscheck_tex:
+    input:
+        cases="data/crosscheck/cases.csv",
+        means="data/crosscheck/silo.csv",
+        fit="data/crosscheck/silo_fit.json",
+        box2d=f"data/crosscheck/silo/engine~box2d/D~{CC_WIDTHS[-1]}/seed~{CC_SEEDS[0]}/summary.json",
+        script=f"{SCRIPTS}/crosscheck_tex.py",
+        lib=f"{SCRIPTS}/texutil.py",
+    output:
+        cases="paper/generated/crosscheck_cases.tex",
+        silo="paper/generated/crosscheck_silo.tex",
+        vars="paper/generated/crosscheck_vars.tex",
+    params:
+        tol=CC["tolerance"],
+        profile=config["profile"],
+    log:
+        "logs/crosscheck/tex.log",
+    shell:
+        "{PYTHON} {input.script} --cases {input.cases} --means {input.means} --fit {input.fit}"
+        " --box2d-summary {input.box2d} --tolerance {params.tol} --profile {params.profile}"
+        " --cases-tex {output.cases} --silo-tex {output.silo} --vars {output.vars} > {log} 2>&1"
