@@ -10,7 +10,7 @@ set xlabel "damping ratio {/Symbol z} = {/Symbol g}_n / (2 {/Symbol w}_0)"
 set ylabel "largest stable {/Symbol w}_0 dt"
 schemes = "verlet euler gear5"
 kns = "1e+05 1e+06 1e+07 1e+08 1e+09"
-colour(s) = s == 1 ? "#1f77b4" : s == 2 ? "#ff7f0e" : "#2ca02c"
+colour(s) = (s == 1 ? "#1f77b4" : (s == 2 ? "#ff7f0e" : "#2ca02c"))
 do for [term = 1:2] {
   if (term == 1) {
     set terminal pdfcairo enhanced color size 5in,3.4in font "Helvetica,9"
@@ -20,9 +20,9 @@ do for [term = 1:2] {
     set output png
   }
   set title sprintf("stability map: one contact (lines) and a settling box of disks (points) [%s profile]", profile) noenhanced
-  plot for [s = 1:3] datafile using (strcol("method") eq "linear" && strcol("scheme") eq word(schemes, s) ? column("zeta") : NaN):"omega_dt_max" \
-         with lines lw 2 lc rgb colour(s) title word(schemes, s) . " (one contact)", \
-       for [s = 1:3] for [k = 1:5] datafile using (strcol("method") eq "box" && strcol("scheme") eq word(schemes, s) && abs(column("k_n") - real(word(kns, k))) < 1 ? column("zeta") : NaN):"omega_dt_max" \
-         with points pt (k + 3) ps 0.9 lc rgb colour(s) title (s == 1 ? "box, k_n = " . word(kns, k) . " N/m" : "")
+  plot for [s = 1:3] datafile using (strcol("method") eq "linear" && strcol("scheme") eq word(schemes, s) ? column("zeta") : NaN):(column("omega_dt_max")) \
+         with lines lw 2 lc s title (word(schemes, s) . " (one contact)"), \
+       for [q = 0:14] datafile using ((strcol("method") eq "box") && (strcol("scheme") eq word(schemes, q / 5 + 1)) && (floor(log10(column("k_n")) + 0.5) == q % 5 + 5) ? column("zeta") : NaN):(column("omega_dt_max")) \
+         with points pt (q % 5 + 4) ps 0.9 lc (q / 5 + 1) title (q < 5 ? "box, k_n = " . word(kns, q % 5 + 1) . " N/m" : "")
   set output
 }
