@@ -113,3 +113,6 @@ crosscheck:
   set: {measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5}
   box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
   tolerance: 0.1                        # relative difference of Q the two engines should meet
+  # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
+  # Box2D's exact Coulomb impulses), at these widths and the same seeds
+  probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}

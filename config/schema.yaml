@@ -211,6 +211,7 @@ properties:
       set: {measure.transient: 2.0, measure.window: 5.0, measure.blocks: 4}
       box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
       tolerance: 0.1
+      probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}
     properties:
       cases: {type: string, description: "directory of the simple-case scenes"}
       scene: {type: string, description: "the disk-silo scene that both engines run"}
@@ -230,6 +231,13 @@ properties:
           velocity_iterations: {type: integer, minimum: 1}
           position_iterations: {type: integer, minimum: 0}
       tolerance: {type: number, exclusiveMinimum: 0, description: "relative difference of Q the engines should meet"}
+      probe:
+        type: object
+        additionalProperties: false
+        description: "extra exitflow runs with these overrides (e.g. a stiffer k_t) at these widths, same seeds"
+        properties:
+          set: {$ref: "#/definitions/overrides"}
+          D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
   experiments:
     type: object
     minProperties: 1
