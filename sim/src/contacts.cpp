@@ -7,30 +7,39 @@
 namespace exitflow {
 namespace {
 
+// Body i of the current row, held in registers: its state is read once per row and its force and
+// torque are summed in a local and stored once at the end of the row. The order of the additions into
+// f_i is unchanged (first the earlier rows' contributions as j, already in b.fx[i], then row i's in list
+// order), so the sums are bit-identical to scattering into b.fx[i] pair by pair.
+struct RowBody {
+  double x, y, vx, vy, w, m, r, h;
+  double fx, fy, tq;  // running sums
+};
+
 // Everything the law needs about one touching pair, and the scatter of the result.
 // A is body i; B is body j (or a wall: inv mass 0, velocity 0, not updated).
 template <bool Friction, bool Record>
-inline void apply(const Contacts::Setup& s, Bodies& b, int i, int j, bool wall, Vec2 n, double delta,
-                  Vec2 c, double mu, double dt_xi, double* xi, std::vector<ContactRecord>* rec) {
-  const double cax = c.x - b.x[i], cay = c.y - b.y[i];
-  double vrx = b.vx[i] - b.w[i] * cay, vry = b.vy[i] + b.w[i] * cax;
-  double m_ij = b.m[i];
+inline void apply(const Contacts::Setup& s, Bodies& b, RowBody& a, int i, int j, bool wall, Vec2 n,
+                  double delta, Vec2 c, double mu, double dt_xi, double* xi, std::vector<ContactRecord>* rec) {
+  const double cax = c.x - a.x, cay = c.y - a.y;
+  double vrx = a.vx - a.w * cay, vry = a.vy + a.w * cax;
+  double m_ij = a.m;
   double cbx = 0, cby = 0;
   if (!wall) {
     cbx = c.x - b.x[j];
     cby = c.y - b.y[j];
     vrx -= b.vx[j] - b.w[j] * cby;
     vry -= b.vy[j] + b.w[j] * cbx;
-    m_ij = b.m[i] * b.m[j] / (b.m[i] + b.m[j]);
+    m_ij = a.m * b.m[j] / (a.m + b.m[j]);
   }
   const double vn = vrx * n.x + vry * n.y;
   const double vt = -vrx * n.y + vry * n.x;  // t = (-n_y, n_x)
   double fn, ft, xi_dummy = 0;
   s.law.force<Friction>(delta, vn, vt, m_ij, mu, dt_xi, Friction ? *xi : xi_dummy, fn, ft);
   const double Fx = fn * n.x - ft * n.y, Fy = fn * n.y + ft * n.x;
-  b.fx[i] += Fx;
-  b.fy[i] += Fy;
-  b.tq[i] += cax * Fy - cay * Fx;
+  a.fx += Fx;
+  a.fy += Fy;
+  a.tq += cax * Fy - cay * Fx;
   if (!wall) {
     b.fx[j] -= Fx;
     b.fy[j] -= Fy;
@@ -61,8 +70,11 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
     }
   }
   for (int i = 0; i < n; ++i) {
-    const Vec2 xa{b.x[i], b.y[i]};
-    for (int k = list.start[i]; k < list.start[i + 1]; ++k) {
+    const int k0 = list.start[i], k1 = list.start[i + 1];
+    if (k0 == k1) continue;
+    RowBody a{b.x[i], b.y[i], b.vx[i], b.vy[i], b.w[i], b.m[i], b.r[i], b.h[i], b.fx[i], b.fy[i], b.tq[i]};
+    const Vec2 xa{a.x, a.y};
+    for (int k = k0; k < k1; ++k) {
       const int j = list.j[k];
       double* xi = Friction ? &list.xi[k] : nullptr;
       Closest cl;
@@ -78,10 +90,10 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
           cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
         }
         rb = w.r;
-        rmin = b.r[i];
+        rmin = a.r;
       } else {
-        const double dx = b.x[i] - b.x[j], dy = b.y[i] - b.y[j];
-        const double reach = b.r[i] + b.r[j] + (Disks ? 0.0 : b.h[i] + b.h[j]);
+        const double dx = a.x - b.x[j], dy = a.y - b.y[j];
+        const double reach = a.r + b.r[j] + (Disks ? 0.0 : a.h + b.h[j]);
         if (dx * dx + dy * dy >= reach * reach) {
           if constexpr (Friction) *xi = 0;
           continue;
@@ -98,9 +110,9 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
           cl = closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb);
         }
         rb = b.r[j];
-        rmin = std::min(b.r[i], b.r[j]);
+        rmin = std::min(a.r, b.r[j]);
       }
-      const double delta = b.r[i] + rb - cl.distance;
+      const double delta = a.r + rb - cl.distance;
       if (delta <= 0) {
         if constexpr (Friction) *xi = 0;
         continue;
@@ -108,9 +120,12 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
       check_overlap(viol, delta, rmin, s.max_overlap, i, j);
       // Contact point: middle of the overlap, on the line of the two closest skeleton points.
       const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
-      apply<Friction, Record>(s, b, i, j, wall, cl.normal, delta, c, wall ? s.mu_wall : s.mu, dt_xi,
-                              xi, rec);
+      apply<Friction, Record>(s, b, a, i, j, wall, cl.normal, delta, c, wall ? s.mu_wall : s.mu, dt_xi, xi,
+                              rec);
     }
+    b.fx[i] = a.fx;
+    b.fy[i] = a.fy;
+    b.tq[i] = a.tq;
   }
 }
 

@@ -49,12 +49,6 @@ void uncross_against(Vec2 s0, Vec2 s1, Vec2 l0, Vec2 l1, double& depth, Vec2& di
 
 }  // namespace
 
-Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1) {
-  const double t = project(p, b0, b1);
-  const Vec2 q = b0 + t * (b1 - b0);
-  return make(p, q, {0, 1});
-}
-
 Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   const Vec2 da = a1 - a0, db = b1 - b0;
   const double la2 = dot(da, da), lb2 = dot(db, db);
@@ -101,19 +95,32 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
       return make(pa, pb, dot(a0 - b0, side) >= 0 ? side : -1.0 * side);
     }
   }
-  // Otherwise the closest pair is an endpoint of one against the other segment (vertex-edge).
-  Closest best = closest_point_segment(a0, b0, b1);
-  auto consider = [&](Closest c) {
-    if (c.distance < best.distance) best = c;
-  };
-  consider(closest_point_segment(a1, b0, b1));
-  for (Vec2 pb : {b0, b1}) {
-    Closest c = closest_point_segment(pb, a0, a1);
-    std::swap(c.pa, c.pb);
-    c.normal = -1.0 * c.normal;
-    consider(c);
+  // Otherwise the closest pair is an endpoint of one against the other segment (vertex-edge): pick the
+  // nearest of the four candidates (strict <, in the order a0, a1, b0, b1, so ties go to the earlier
+  // one), normalise only that one. Candidates 0, 1 are
+  // A's endpoints on B (normal from B to A = p - q), 2, 3 are B's endpoints on A (normal q - p).
+  const Vec2 p[4] = {a0, a1, b0, b1};
+  const Vec2 s0[2] = {b0, a0}, sd[2] = {db, da};
+  const double sdd[2] = {lb2, la2};
+  Vec2 q[4];
+  double dist[4];
+  for (int k = 0; k < 4; ++k) {
+    const int o = k >> 1;  // 0: on B, 1: on A
+    const double t = std::min(1.0, std::max(0.0, dot(p[k] - s0[o], sd[o]) / sdd[o]));
+    q[k] = s0[o] + t * sd[o];
+    const Vec2 e = p[k] - q[k];
+    dist[k] = std::sqrt(dot(e, e));
   }
-  return best;
+  int best = 0;
+  for (int k = 1; k < 4; ++k) best = dist[k] < dist[best] ? k : best;
+  Closest c;
+  const bool on_b = best < 2;
+  c.pa = on_b ? p[best] : q[best];
+  c.pb = on_b ? q[best] : p[best];
+  const Vec2 e = c.pa - c.pb;
+  c.distance = dist[best];
+  c.normal = c.distance > 1e-300 ? (1.0 / c.distance) * e : (on_b ? Vec2{0, 1} : Vec2{-0.0, -1});
+  return c;
 }
 
 }  // namespace exitflow

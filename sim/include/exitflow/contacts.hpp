@@ -4,6 +4,10 @@
 // uses"): Friction = false drops the tangential spring and its history, Disks = true replaces the
 // segment-segment test by a centre distance, Record = true (only on steps where forces are written or
 // energies measured) also writes one ContactRecord per touching pair.
+//
+// Performance (issue 6; measured with bench/ and callgrind): body i's state is read once per row of the
+// list and its force is summed in registers, stored once per row (same order of additions, so
+// bit-identical). The narrow phase for stadia is the branch-light vertex-edge test of geometry.hpp.
 #pragma once
 
 #include <vector>

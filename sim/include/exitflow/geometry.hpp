@@ -12,8 +12,14 @@
 // whether the pair touches cap-to-side or side-to-side, and it does not jump when a contact slides from
 // a cap onto a side (a per-vertex-edge sum would double it for parallel stadia). tests/test_geometry.cpp
 // pins this.
+//
+// Performance (issue 6): closest_point_segment is inline and takes one sqrt; in the vertex-edge case of
+// closest_segment_segment the four candidates are computed side by side (no early branches) and only
+// the winner is normalised (one division instead of four). Bit-identical to the plain version (the same
+// candidate wins every tie: tests in bench/ and the silo exits were compared bit for bit).
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 
 namespace exitflow {
@@ -38,8 +44,21 @@ struct Closest {
   bool crossed = false;
 };
 
-// Point p against segment [b0, b1] (b0 == b1 allowed).
-Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1);
+// Point p against segment [b0, b1] (b0 == b1 allowed). Inline: it is the inner loop of the narrow
+// phase (walls, and the four vertex-edge candidates of two stadia). One sqrt gives both the distance
+// and the normal (the same values as norm() and unit vector computed separately).
+inline Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1) {
+  const Vec2 d = b1 - b0;
+  const double dd = dot(d, d);
+  const double t = dd > 0 ? std::min(1.0, std::max(0.0, dot(p - b0, d) / dd)) : 0.0;
+  Closest c;
+  c.pa = p;
+  c.pb = b0 + t * d;
+  const Vec2 e = p - c.pb;
+  c.distance = std::sqrt(dot(e, e));
+  c.normal = c.distance > 1e-300 ? (1.0 / c.distance) * e : Vec2{0, 1};
+  return c;
+}
 
 // Segment [a0, a1] against segment [b0, b1] (either may be degenerate: a point).
 Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
