@@ -20,17 +20,19 @@ struct Measured {
 
 // Two equal disks (d = 0.36 m) meet head on at relative speed 1 m/s, no gravity. The contact starts
 // and ends where the overlap delta = d - |x1 - x2| changes sign (linear interpolation between steps).
-Measured head_on(bool clamp, const std::string& scheme = "verlet") {
+// `phase` in [0, 1) shifts the moment of first contact within a time step.
+Measured head_on(bool clamp, double phase) {
+  // gap 0.0031 m closes at 1 m/s in 3.1 ms; the phase adds up to one default step (t_c / 50 = 0.45 ms)
+  const double gap = 0.0031 + phase * 0.00045;
   World w(test::scene(fmt::format(R"(
 kind: explicit
 driving: {{g: 0, v0: .inf}}
 contact: {{clamp_normal: {}, mu: 0.3}}
-integration: {{scheme: {}}}
 bodies:
-  - {{x: -0.2031, y: 0, vx: 0.5, diameter: 0.36}}
+  - {{x: {}, y: 0, vx: 0.5, diameter: 0.36}}
   - {{x: 0.2, y: 0, vx: -0.5, diameter: 0.36}}
 )",
-                                  clamp ? "true" : "false", scheme)));
+                                  clamp ? "true" : "false", -0.16 - gap)));
   Bodies& b = w.bodies();
   const double d = 0.36;
   double t_on = -1, t_off = -1, prev = d - (b.x[1] - b.x[0]);
@@ -77,9 +79,12 @@ double distance_down_slope(const World& w, double x0, double y0, double angle_de
 TEST(Collision, HeadOnRestitutionAndContactTimeMatchClosedForm) {
   const double m_ij = 0.5 * 1000 * M_PI * 0.18 * 0.18;
   const Collision cf = collision_closed_form(1e6, 40, m_ij);
-  const Measured got = head_on(false);
-  EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution);
-  EXPECT_NEAR(got.t_c, cf.t_c, 0.01 * cf.t_c);
+  // At the default dt, for every onset phase within the step (no lucky phase).
+  for (double phase = 0; phase < 1; phase += 0.1) {
+    const Measured got = head_on(false, phase);
+    EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution) << "phase " << phase;
+    EXPECT_NEAR(got.t_c, cf.t_c, 0.01 * cf.t_c) << "phase " << phase;
+  }
   // The paper's claim e = 0.3 is not what k_n = 1e6 N/m, gamma_n = 40 1/s give for these masses.
   EXPECT_GT(cf.restitution, 0.6);
   EXPECT_LT(cf.restitution, 0.7);
@@ -90,8 +95,10 @@ TEST(Collision, ClampedNormalForceMatchesItsClosedForm) {
   const Collision cf = collision_closed_form_clamped(1e6, 40, m_ij);
   const Collision plain = collision_closed_form(1e6, 40, m_ij);
   EXPECT_GT(cf.restitution, plain.restitution);  // no attractive phase: a little more elastic
-  const Measured got = head_on(true);
-  EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution);
+  for (double phase = 0; phase < 1; phase += 0.1) {
+    const Measured got = head_on(true, phase);
+    EXPECT_NEAR(got.e, cf.restitution, 0.01 * cf.restitution) << "phase " << phase;
+  }
 }
 
 TEST(Driving, TerminalSpeedAndRelaxationTime) {
@@ -100,8 +107,8 @@ kind: explicit
 driving: {g: 1.0, v0: 6.0}
 bodies: [{x: 0, y: 0, diameter: 0.36}]
 )"));
-  run_for(w, 6.0);  // one relaxation time tau = v0/g
-  EXPECT_NEAR(-w.bodies().vy[0], 6.0 * (1 - std::exp(-1.0)), 1e-4);
+  run_for(w, 6.0);  // about one relaxation time tau = v0/g; compared at the time actually reached
+  EXPECT_NEAR(-w.bodies().vy[0], 6.0 * (1 - std::exp(-w.time() / 6.0)), 1e-4);
   run_for(w, 60.0);
   EXPECT_NEAR(-w.bodies().vy[0], 6.0, 1e-3);
   EXPECT_NEAR(w.bodies().vx[0], 0.0, 1e-12);

@@ -27,6 +27,9 @@ struct ContactParams {
   // false: F_n is used as written (Eq. 4-6); true: F_n = max(0, F_n) in the force itself.
   // The friction cap always uses max(0, F_n).
   bool clamp_normal = false;
+  // -, threads of the contact loop (performance only: results are bit-identical for any value; the
+  // workflow runs one single-threaded simulation per core). Worth it from about 10^4 particles.
+  int threads = 1;
 };
 
 // Driving force, Eq. (3): F0 = m (v0 e - v) / tau, i.e. g = v0/tau and drag gamma = g/v0.
@@ -91,7 +94,7 @@ struct WallParams {
 struct IntegrationParams {
   std::string scheme = "verlet";  // verlet | euler (semi-implicit) | gear5 (Gear predictor-corrector)
   double dt = 0.0;                // s, time step; 0 = auto: dt = t_c / steps_per_tc
-  double steps_per_tc = 50.0;     // -, steps per contact duration t_c of the stiffest, lightest contact
+  double steps_per_tc = 70.0;     // -, steps per contact duration t_c of the stiffest, lightest contact
   double t_end = 0.0;             // s, simulated time limit; 0 = auto: settle + transient + window
 };
 

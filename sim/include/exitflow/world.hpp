@@ -45,8 +45,8 @@ class InstabilityError : public std::runtime_error {
 struct TimeStepInfo {
   double omega_max;    // 1/s, largest natural frequency of a contact (normal or tangential)
   double t_c;          // s, contact duration of that contact (damped)
-  double dt_auto;      // s, t_c / steps_per_tc
-  double dt_limit;     // s, stability limit of the scheme: stability_omega_dt / omega_max
+  double dt_auto;      // s, t_c / steps_per_tc, at most 0.4 dt_limit
+  double dt_limit;     // s, stability limit of the scheme for the stiffest spring with its dashpot
   double m_pair;       // kg, reduced mass of the lightest pair (head-on, through the centres)
   double restitution;  // -, normal restitution of that pair from k_n, gamma_n
 };
