@@ -90,8 +90,8 @@ numerics:
   stability: {kn: [1.0e+5, 1.0e+6, 1.0e+7, 1.0e+8, 1.0e+9], zeta: [0, 0.05, 0.14, 0.3, 0.5, 1, 2], count: 100, tc: 500, min_time: 3.0, iters: 8}
   result:
     scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
-    steps_per_tc: [10, 15, 25, 50]
-    default: 50
+    steps_per_tc: [10, 15, 25, 50, 70]   # 70 = the engine's default (params.hpp steps_per_tc)
+    default: 70
     reference: 200
     seeds: 5
     transient: 10.0

@@ -91,9 +91,9 @@ numerics:
   stability: {kn: [1.0e+5, 1.0e+7, 1.0e+9], zeta: [0, 0.14, 1, 2], count: 100, tc: 300, min_time: 2.0, iters: 6}
   result:
     scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
-    steps_per_tc: [10, 25, 50]   # Verlet; 50 = the default
-    default: 50
-    reference: 100
+    steps_per_tc: [10, 25, 70]   # Verlet; 70 = the engine's default (params.hpp steps_per_tc)
+    default: 70
+    reference: 140
     seeds: 4
     transient: 5.0
     window: 25.0
