@@ -19,6 +19,13 @@ CC_RUNS = expand(
     width=CC_WIDTHS,
     seed=CC_SEEDS,
 )
+# The probe: our engine with crosscheck.probe.set (a stiffer k_t) at its widths, same seeds.
+CC_PROBE = CC.get("probe") or {"set": {}, "D_over_d": []}
+CC_PROBE_RUNS = expand(
+    "data/crosscheck/probe/engine~exitflow/D~{width}/seed~{seed}/summary.json",
+    width=[sweeps.fmt(x) for x in CC_PROBE["D_over_d"]],
+    seed=CC_SEEDS,
+)
 EXITFLOW_BOX2D = f"{BUILD}/exitflow-box2d"
 CC_BOX2D_ARGS = "--dt {dt} --velocity-iterations {velocity_iterations} --position-iterations {position_iterations}".format(
     **CC["box2d"]
@@ -68,30 +75,32 @@ rule crosscheck_cases:
         "{input.tool} cases {params.dir} --out {output} {params.box2d} > {log} 2>&1"
 
 
-def cc_overrides(w):
-    sets = dict(CC.get("set", {}) or {})
-    sets["bunker.exit_width"] = float(w.width) * float(CC["d"])
-    return sweeps.set_args(sets)
-
-
 rule crosscheck_silo:
     input:
         tool=lambda w: EXITFLOW if w.engine == "exitflow" else EXITFLOW_BOX2D,
         scene=CC["scene"],
     output:
-        "data/crosscheck/silo/engine~{engine}/D~{width}/seed~{seed}/summary.json",
+        "data/crosscheck/{sweep}/engine~{engine}/D~{width}/seed~{seed}/summary.json",
     wildcard_constraints:
         engine="exitflow|box2d",
+        sweep="silo|probe",
     params:
         out=lambda w, output: os.path.dirname(output[0]),
-        sets=cc_overrides,
+        # the config's overrides (then the probe's), then the exit width D = (D/d) d
+        sets=lambda w: sweeps.set_args(
+            {
+                **(CC.get("set") or {}),
+                **(CC_PROBE["set"] if w.sweep == "probe" else {}),
+                "bunker.exit_width": float(w.width) * float(CC["d"]),
+            }
+        ),
         box2d=lambda w: CC_BOX2D_ARGS if w.engine == "box2d" else "",
     threads: 1
     resources:
         mem_mb=config["resources"]["simulate_mem_mb"],
         runtime=config["resources"]["simulate_runtime"],
     log:
-        "logs/crosscheck/silo/{engine}/D~{width}/seed~{seed}.log",
+        "logs/crosscheck/{sweep}/{engine}/D~{width}/seed~{seed}.log",
     shell:
         "{input.tool} run {input.scene} --out {params.out} {params.sets} --seed {wildcards.seed}"
         " {params.box2d} --quiet > {log} 2>&1"
@@ -99,15 +108,17 @@ rule crosscheck_silo:
 
 rule crosscheck_aggregate:
     input:
-        summaries=CC_RUNS,
+        summaries=lambda w: CC_RUNS if w.sweep == "silo" else CC_PROBE_RUNS,
         script=f"{SCRIPTS}/crosscheck_aggregate.py",
     output:
-        means="data/crosscheck/silo.csv",
-        runs="data/crosscheck/silo_runs.csv",
+        means="data/crosscheck/{sweep}.csv",
+        runs="data/crosscheck/{sweep}_runs.csv",
+    wildcard_constraints:
+        sweep="silo|probe",
     params:
         d=CC["d"],
     log:
-        "logs/crosscheck/aggregate.log",
+        "logs/crosscheck/aggregate_{sweep}.log",
     shell:
         "{PYTHON} {input.script} --d {params.d} --means {output.means} --runs {output.runs}"
         " {input.summaries} > {log} 2>&1"
@@ -174,6 +185,7 @@ rule crosscheck_tex:
     input:
         cases="data/crosscheck/cases.csv",
         means="data/crosscheck/silo.csv",
+        probe="data/crosscheck/probe.csv" if CC_PROBE_RUNS else [],
         fit="data/crosscheck/silo_fit.json",
         box2d=f"data/crosscheck/silo/engine~box2d/D~{CC_WIDTHS[-1]}/seed~{CC_SEEDS[0]}/summary.json",
         script=f"{SCRIPTS}/crosscheck_tex.py",
@@ -185,9 +197,11 @@ rule crosscheck_tex:
     params:
         tol=CC["tolerance"],
         profile=config["profile"],
+        probe=shlex.quote(" ".join(f"{k}={sweeps.fmt(v)}" for k, v in CC_PROBE["set"].items())),
     log:
         "logs/crosscheck/tex.log",
     shell:
         "{PYTHON} {input.script} --cases {input.cases} --means {input.means} --fit {input.fit}"
+        " --probe '{input.probe}' --probe-set {params.probe}"
         " --box2d-summary {input.box2d} --tolerance {params.tol} --profile {params.profile}"
         " --cases-tex {output.cases} --silo-tex {output.silo} --vars {output.vars} > {log} 2>&1"

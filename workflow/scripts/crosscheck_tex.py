@@ -105,11 +105,55 @@ def beta_text(fit):
     return fd(fit["beta"]), (fd(ci[0]) if ci else "--"), (fd(ci[1]) if ci else "--")
 
 
+def fisher_two_sided(a, b, c, d):
+    """Two-sided Fisher exact test of the 2x2 table [[a, b], [c, d]] (sum of tables no likelier)."""
+    n1, n2, k = a + b, c + d, a + c
+    def p(x):
+        return math.comb(n1, x) * math.comb(n2, k - x) / math.comb(n1 + n2, k)
+    p0 = p(a)
+    return min(1.0, sum(p(x) for x in range(max(0, k - n2), min(k, n1) + 1) if p(x) <= p0 * (1 + 1e-9)))
+
+
+def probe_macros(a, pts):
+    """The probe (exitflow with other settings, e.g. a stiffer k_t) against both engines at its widths."""
+    rows = read_csv(a.probe) if a.probe else []
+    diffs, first = [], None
+    for r in rows:
+        x = float(r["D_over_d"])
+        b, e = pts.get(x, {}).get("box2d"), pts.get(x, {}).get("exitflow")
+        qp, sp = num(r["Q_mean"]), num(r["Q_err"])
+        if not (b and e and math.isfinite(qp)):
+            continue
+        qb, qe = num(b["Q_mean"]), num(e["Q_mean"])
+        sb, se = num(b["Q_err"]), num(e["Q_err"])
+        item = {"x": x, "qp": qp, "sp": sp, "qb": qb, "sb": sb, "qe": qe, "se": se,
+                "rel_p": (qb - qp) / qp, "sig_p": math.hypot(sb, sp) / qp,
+                "rel_e": (qb - qe) / qe, "sig_e": math.hypot(sb, se) / qe}
+        first = first or item
+        diffs.append(f"$D/d = {x:g}$: ${item['rel_p']:+.3f} \\pm {item['sig_p']:.3f}$")
+    sets = [esc(kv.replace("=", " = ")) for kv in a.probe_set.split()]
+    out = [macro("CcProbeSet", ", ".join(sets) or "--"),
+           macro("CcProbeList", "; ".join(diffs) or "--")]
+    if first:
+        out += [macro("CcProbeWidth", f"{first['x']:g}"),
+                macro("CcProbeQ", f"{f(first['qp'])} $\\pm$ {f(first['sp'], 2)}"),
+                macro("CcProbeQExitflow", f"{f(first['qe'])} $\\pm$ {f(first['se'], 2)}"),
+                macro("CcProbeQBox", f"{f(first['qb'])} $\\pm$ {f(first['sb'], 2)}"),
+                macro("CcProbeRel", f"${first['rel_p']:+.3f} \\pm {first['sig_p']:.3f}$"),
+                macro("CcProbeRelDefault", f"${first['rel_e']:+.3f} \\pm {first['sig_e']:.3f}$")]
+    else:
+        out += [macro(n, "--") for n in ("CcProbeWidth", "CcProbeQ", "CcProbeQExitflow", "CcProbeQBox",
+                                         "CcProbeRel", "CcProbeRelDefault")]
+    return out
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     for k in ("cases", "means", "fit", "box2d-summary", "profile", "cases-tex", "silo-tex", "vars"):
         ap.add_argument("--" + k, required=True)
     ap.add_argument("--tolerance", type=float, required=True)
+    ap.add_argument("--probe", default="", help="data/crosscheck/probe.csv (empty: no probe)")
+    ap.add_argument("--probe-set", default="", help="the probe's overrides, key=value ...")
     a = ap.parse_args()
 
     cases = read_csv(a.cases)
@@ -127,7 +171,7 @@ def main():
              r"\begin{tabular}{@{}rllllll@{}}",
              r"\toprule $D/d$ & $Q$ exitflow (1/s) & clogged & $Q$ Box2D (1/s) & clogged & "
              r"$(Q_{\rm B} - Q_{\rm e})/Q_{\rm e}$ & agree \\ \midrule"]
-    n_cmp = n_agree = 0
+    n_cmp = n_agree = n_below = 0
     max_rel = 0.0
     for x in sorted(pts):
         e, b = pts[x].get("exitflow"), pts[x].get("box2d")
@@ -140,6 +184,7 @@ def main():
             ok = abs(d) <= a.tolerance * qe + 2 * sig
             n_cmp += 1
             n_agree += ok
+            n_below += d < 0
             max_rel = max(max_rel, abs(d) / qe)
             rel = f"${d / qe:+.3f} \\pm {sig / qe:.3f}$"
             verdict = "yes" if ok else "no"
@@ -166,6 +211,13 @@ def main():
     def clog_widths(eng):
         xs = sorted(float(r["D_over_d"]) for r in means if r["engine"] == eng and int(r["n_clogged"]) > 0)
         return ", ".join(f"{x:g}" for x in xs) or "none"
+
+    # Clogging: the runs at the widths where either engine clogged, one engine against the other.
+    cw = {x for x in pts for e in pts[x].values() if int(e["n_clogged"]) > 0}
+    cl = {eng: [sum(int(pts[x][eng]["n_clogged"]) for x in cw if eng in pts[x]),
+                sum(int(pts[x][eng]["n_runs"]) for x in cw if eng in pts[x])] for eng in ("exitflow", "box2d")}
+    p_clog = (fisher_two_sided(cl["exitflow"][0], cl["exitflow"][1] - cl["exitflow"][0],
+                               cl["box2d"][0], cl["box2d"][1] - cl["box2d"][0]) if cw else math.nan)
 
     dt = {eng: next((num(r["dt"]) for r in means if r["engine"] == eng), math.nan) for eng in ("exitflow", "box2d")}
     common = sorted(float(r["D_over_d"]) for r in means if r["engine"] == "exitflow" and r["common"] == "1")
@@ -195,10 +247,14 @@ def main():
          macro("CcClogExitflow", clog["exitflow"]),
          macro("CcClogBox", clog["box2d"]),
          macro("CcClogWidthsExitflow", clog_widths("exitflow")),
+         macro("CcClogRunsExitflow", cl["exitflow"][1]),
+         macro("CcClogRunsBox", cl["box2d"][1]),
+         macro("CcClogFisherP", f(p_clog, 2)),
          macro("CcClogWidthsBox", clog_widths("box2d")),
          macro("CcNWidths", len(pts)),
          macro("CcNCompared", n_cmp),
          macro("CcNAgree", n_agree),
+         macro("CcNBoxBelow", n_below),
          macro("CcMaxRelDiff", f"{100 * max_rel:.0f}\\,\\%"),
          macro("CcCommonWidths", ", ".join(f"{x:g}" for x in common) or "--"),
          macro("CcBetaExitflow", bp["exitflow"][0]),
@@ -217,6 +273,7 @@ def main():
          macro("CcFloorExitflow", f(num(ef_row["exitflow"]), 3)),
          macro("CcFloorBox", f(num(ef_row["box2d"]), 3)),
          ]
+    m += probe_macros(a, pts)
     write(a.vars, "\n".join(m) + "\n")
     print(f"crosscheck_tex: {len(cases)} case rows, {n_agree}/{n_cmp} widths agree")
 
