@@ -236,7 +236,8 @@ CaseRow row(std::string id, std::string file, std::string title, std::string qua
 // exitflow, collisions: the contact switches on and off between steps, so e and t_c carry an error of
 //   first order in dt / t_c whose size and sign depend on the phase of the impact within a step:
 //   measured from -1.4 % to +1.2 % over phases at 50 steps per t_c, 0.3 / 0.15 / 0.08 % at 100 / 200 /
-//   400 (the test ConvergesInDt checks this order). Tolerance 2 % at the default 50 steps per t_c.
+//   400 (the test ConvergesInDt checks this order). Tolerance 2 % at the default step (50 steps per t_c
+//   when measured; 70 since the engine's commit 6e40df4).
 // Box2D: float32 arithmetic and an exact impulse solve: 1e-3, except where the sequential-impulse
 //   iteration limit enters (the column, 2 %). Its rolling disk sinks g cos(theta) dt^2 ~ 6e-5 m into
 //   the edge on the first step, which shortens its lever arm as our overlap does (~2e-4).
