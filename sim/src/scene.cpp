@@ -64,6 +64,7 @@ std::vector<Field> fields(Params& p) {
       {"contact.gamma_n", "1/s", &c.gamma_n, nonneg, {}},
       {"contact.gamma_t", "1/s", &c.gamma_t, nonneg, {}},
       {"contact.clamp_normal", "", &c.clamp_normal, {}, {}},
+      {"contact.threads", "", &c.threads, closed(1, 256), {}},
       {"driving.g", "m/s^2", &d.g, closed(0, 1e3), {}},
       {"driving.v0", "m/s", &d.v0, {0, kInf, true, false}, {}},
       {"pedestrian.omega_rot", "1/s", &ped.omega_rot, closed(0, 1e3), {}},
