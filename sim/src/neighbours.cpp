@@ -98,6 +98,7 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
     list_.j.insert(list_.j.end(), row.begin(), row.end());
   }
   list_.start[n] = static_cast<int>(list_.j.size());
+  list_.version = old_.version + 1;
 
   // Carry the tangential springs over: rows of i in the old and new list are both sorted by j.
   list_.xi.assign(keep_history_ ? list_.j.size() : 0, 0.0);

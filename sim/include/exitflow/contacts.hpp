@@ -8,6 +8,12 @@
 // Performance (issue 6; measured with bench/ and callgrind): body i's state is read once per row of the
 // list and its force is summed in registers, stored once per row (same order of additions, so
 // bit-identical). The narrow phase for stadia is the branch-light vertex-edge test of geometry.hpp.
+//
+// Threads (contact.threads > 1): the loop is split in two passes, each over contiguous ranges on
+// std::threads. Pass 1 (over rows) evaluates every pair once and stores its force and both torques
+// per list entry; pass 2 (over particles) sums them into f_p in exactly the serial order: first the
+// entries where p is the partner j, by increasing row (a transposed index, rebuilt with the list),
+// then row p's own entries. No order-dependent sums, so results are bit-identical to one thread.
 #pragma once
 
 #include <vector>
@@ -36,6 +42,7 @@ struct OverlapViolation {
 class Contacts {
  public:
   Contacts(const ContactParams& p, double max_overlap, bool all_disks);
+  int threads() const { return threads_; }
   bool friction() const { return friction_; }
 
   // Sets f and tq of every body to the sum of its contact forces and torques. `dt_xi` is the time
@@ -53,9 +60,20 @@ class Contacts {
  private:
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
                           std::vector<ContactRecord>*, OverlapViolation&, std::vector<double>&);
+  using PairPass = void (*)(const Setup&, const Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
+                            OverlapViolation&, const std::vector<double>&, double*, unsigned char*);
+  void compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi);
   Setup setup_;
-  bool friction_;
+  bool friction_, disks_;
+  int threads_;
   Kernel kernel_, kernel_record_;
+  PairPass pass_;
+  // Threaded path: per-entry results (Fx, Fy, torque on i, torque on j), touched flags, and the
+  // transposed index (entries whose partner is p, by increasing row) of list version `tversion_`.
+  std::vector<double> pair_f_;
+  std::vector<unsigned char> touched_;
+  std::vector<int> tstart_, tentry_;
+  long tversion_ = -1;
   OverlapViolation violation_;
   std::vector<double> axis_;  // scratch: h * (cos th, sin th) per body, stadia only
 };

@@ -21,6 +21,7 @@ struct PairList {
   std::vector<int> start;  // row i is [start[i], start[i+1])
   std::vector<int> j;      // partner: j > i a particle, j < 0 the wall -1 - j; sorted within a row
   std::vector<double> xi;  // m, tangential spring of the contact (empty when the scene has no friction)
+  long version = 0;        // incremented at every rebuild (lets users cache structures derived from j)
   int rows() const { return static_cast<int>(start.size()) - 1; }
 };
 
