@@ -143,6 +143,7 @@ properties:
       pedestrian: {type: string, default: pedexp}
       sigmas: {type: number, exclusiveMinimum: 0, default: 2.0, description: "a difference is significant beyond this many combined standard errors"}
       similar: {type: number, exclusiveMinimum: 0, default: 0.1, description: "two flow rates are similar below this relative difference"}
+      max_interval: {type: number, exclusiveMinimum: 0, default: 0.6, description: "an exponent's 95 % interval must be narrower than this to count (conclusive)"}
       majority: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "fraction of exit widths on which a comparison must hold"}
   numerics:
     type: object

@@ -84,6 +84,7 @@ rule claims:
         sigmas=config["claims"]["sigmas"],
         majority=config["claims"]["majority"],
         similar=config["claims"]["similar"],
+        max_interval=config["claims"]["max_interval"],
     log:
         "logs/claims.log",
     conda:
@@ -93,4 +94,5 @@ rule claims:
         " --speed {input.speed} --table1 {input.table1} --forces {input.forces}"
         " --pedestrian {params.pedestrian} --published {input.published}"
         " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
+        " --max-interval {params.max_interval}"
         " --json {output.json} --tex {output.tex} --vars {output.vars} {input.fits} > {log} 2>&1"

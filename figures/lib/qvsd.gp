@@ -2,7 +2,8 @@
 # Needs (strings, from gnuplot -e): datafile (data/<exp>.csv), curvefile (data/<exp>_fitcurves.csv),
 # series (the values of the swept parameter, space separated), label, plottitle, pdf, png.
 # Points: mean flow rate over seeds with error bars Q_err (the larger of the standard error across
-# seeds and within runs); dashed: the weighted plain power-law fit Q = C (D/d)^beta.
+# seeds and within runs); dashed: the weighted plain power-law fit Q = C (D/d)^beta; dotted: the
+# Beverloo form Q = C (D/d - k)^beta.
 set datafile separator comma
 set datafile missing ""
 set logscale xy
@@ -11,6 +12,7 @@ set ylabel "flow rate Q (particles/s)"
 set key top left box opaque
 set grid xtics ytics mxtics mytics lc rgb "#dddddd"
 set xtics (2, 3, 4, 5, 6, 7, 8, 10, 12, 15, 20)
+set ytics (0.5, 1, 2, 3, 5, 7, 10, 15, 20, 30, 50, 70, 100, 150, 200, 300, 500)
 set mytics 10
 set autoscale fix
 set offsets graph 0.05, graph 0.05, graph 0.08, graph 0.08
@@ -32,6 +34,9 @@ do for [term = 1:2] {
          with yerrorbars lc i pt pt_[(i - 1) % 8 + 1] ps 0.8 lw 1.2 title keytitle(i) noenhanced, \
        for [i = 1:n] curvefile \
          using (strcol("group") eq word(series, i) && strcol("model") eq "power" ? column("x") : NaN):"y" \
-         with lines lc i dt 2 lw 1.2 notitle
+         with lines lc i dt 2 lw 1.2 title (i == 1 ? "C (D/d)^β" : "") , \
+       for [i = 1:n] curvefile \
+         using (strcol("group") eq word(series, i) && strcol("model") eq "beverloo" ? column("x") : NaN):"y" \
+         with lines lc i dt 3 lw 1.0 title (i == 1 ? "C (D/d - k)^β" : "")
   set output
 }

@@ -6,7 +6,9 @@ A difference between two flow rates is *significant* when it exceeds SIGMAS comb
 errors, sqrt(err1^2 + err2^2) (Q_err of data/<exp>.csv). A comparison over exit widths *holds*
 when it holds at a fraction MAJORITY of the widths both series share. Two flow rates are *similar*
 when their relative difference is below SIMILAR. An exponent *agrees* with a published range when
-its 95 % interval (bootstrap over seeds where available, else covariance) overlaps the range.
+its 95 % interval (bootstrap over seeds where available, else covariance) is *conclusive* (narrower
+than MAX_INTERVAL, so that it can tell 3/2 from 2) and overlaps the range. Both fitted forms, the
+plain power law and the Beverloo form with k, are judged; the paper does not say which it fitted.
 
 Verdicts: reproduced (every part holds), partly (some parts hold), not reproduced (none holds),
 not tested.
@@ -55,12 +57,20 @@ def interval(fit):
     return ci, kind
 
 
+MAX_WIDTH = [0.6]  # set from --max-interval
+
+
+def conclusive(ci):
+    """An interval narrow enough to tell the published exponents apart."""
+    return ci is not None and ci[1] - ci[0] <= MAX_WIDTH[0]
+
+
 def overlaps(ci, lo, hi):
-    return ci is not None and ci[0] <= hi and ci[1] >= lo
+    return conclusive(ci) and ci[0] <= hi and ci[1] >= lo
 
 
 def load_fits(paths):
-    """[(experiment, group, model, fit)] of the converged plain power-law fits."""
+    """[(experiment, group, model, {"power": fit, "beverloo": fit})] of every fitted series."""
     out = []
     for p in paths:
         exp = os.path.basename(p)[: -len("_fit.json")]
@@ -68,16 +78,28 @@ def load_fits(paths):
             fits = json.load(fh)["fits"]
         means = read_csv(os.path.join(os.path.dirname(p), f"{exp}.csv"))
         model_of = {r["value"]: r["model"] for r in means}
+        groups = {}
         for fit in fits:
-            if fit["model"] == "power" and fit["converged"]:
-                out.append((exp, fit["group"], model_of.get(fit["group"], ""), fit))
+            if fit["converged"]:
+                groups.setdefault(fit["group"], {})[fit["model"]] = fit
+        for g, forms in groups.items():
+            out.append((exp, g, model_of.get(g, ""), forms))
     return out
 
 
-def beta_text(exp, group, fit):
-    ci, kind = interval(fit)
-    ci_s = f"[{f(ci[0])}, {f(ci[1])}]" if ci else "(no interval)"
-    return f"{exp} {group}: $\\beta={f(fit['beta'])}$ {ci_s}"
+FORMS = {"power": "plain $C(D/d)^\\beta$", "beverloo": "Beverloo $C(D/d-k)^\\beta$"}
+
+
+def beta_text(exp, group, forms):
+    parts = []
+    for form in ("power", "beverloo"):
+        fit = forms.get(form)
+        if not fit:
+            continue
+        ci, kind = interval(fit)
+        ci_s = f"[{f(ci[0])}, {f(ci[1])}]" if ci else "(no interval)"
+        parts.append(f"{'plain' if form == 'power' else 'Beverloo'} {f(fit['beta'])} {ci_s}")
+    return f"{exp} {group}: " + ", ".join(parts)
 
 
 def main():
@@ -88,25 +110,39 @@ def main():
     ap.add_argument("--sigmas", type=float, default=2.0)
     ap.add_argument("--majority", type=float, default=0.8)
     ap.add_argument("--similar", type=float, default=0.1)
+    ap.add_argument("--max-interval", type=float, default=0.6)
     ap.add_argument("fits", nargs="*")
     a = ap.parse_args()
     with open(a.published) as fh:
         pub = yaml.safe_load(fh)
     S, M = a.sigmas, a.majority
+    MAX_WIDTH[0] = a.max_interval
     results = {}
 
     fits = load_fits(a.fits)
     gran = [x for x in fits if x[2] == "granular"]
     ped = [x for x in fits if x[0] == a.pedestrian]
 
-    # C1: granular power law with exponent in the published range.
+    # C1: granular power law with exponent in the published range, judged with each form.
     lo, hi = pub["power_law"]["granular_beta_range"]
-    ok = [overlaps(interval(x[3])[0], lo, hi) for x in gran]
+    agree = {form: [overlaps(interval(x[3][form])[0], lo, hi) for x in gran if form in x[3]]
+             for form in FORMS}
+    if not gran:
+        v1 = "not tested"
+    elif any(v and all(v) and len(v) == len(gran) for v in agree.values()):
+        v1 = "reproduced"
+    else:
+        v1 = "partly" if any(any(v) for v in agree.values()) else "not reproduced"
     results["C1"] = {
-        "verdict": verdict(ok) if ok else "not tested",
-        "criterion": f"95\\% interval of the plain power-law exponent of every granular series overlaps [{lo}, {hi}]",
-        "evidence": f"{sum(ok)} of {len(ok)} granular series agree; " + "; ".join(
-            beta_text(e, g, fit) for e, g, _, fit in gran),
+        "verdict": v1,
+        "criterion": f"with one of the two fitted forms, the 95\\% interval of the exponent of every "
+                     f"granular series is narrower than {f(a.max_interval, 2)} and overlaps [{lo}, {hi}] "
+                     f"(partly: some series, or some series with either form)",
+        "evidence": "; ".join(f"{FORMS[form]}: {sum(v)} of {len(v)} series agree, "
+                              f"{sum(conclusive(interval(x[3][form])[0]) for x in gran if form in x[3])}"
+                              f" conclusive"
+                              for form, v in agree.items()) + "; "
+                    + "; ".join(beta_text(e, g, forms) for e, g, _, forms in gran),
     }
 
     # C2: mu != 0 similar to each other; mu = 0 clearly higher.
@@ -257,19 +293,27 @@ def main():
     # C7: pedestrian exponent 1.9 +- 0.1.
     pb = pub["power_law"]["pedestrian_beta"]
     plo, phi = pb["value"] - pb["err"], pb["value"] + pb["err"]
-    parts, ev = [], []
+    ev = []
     if ped:
-        agree = [overlaps(interval(x[3])[0], plo, phi) for x in ped]
-        above = [interval(x[3])[0] is not None and interval(x[3])[0][0] > hi for x in ped]
-        ev += [beta_text(e, g, fit) for e, g, _, fit in ped]
-        v7 = "reproduced" if all(agree) else ("partly" if any(agree) or any(above) else "not reproduced")
+        v7 = "not reproduced"
+        for form in FORMS:
+            cis = [interval(x[3][form])[0] for x in ped if form in x[3]]
+            g_hi = [interval(x[3][form])[0][1] for x in gran
+                    if form in x[3] and conclusive(interval(x[3][form])[0])]
+            if cis and all(overlaps(c, plo, phi) for c in cis):
+                v7 = "reproduced"
+            elif (v7 != "reproduced" and cis and g_hi
+                  and all(conclusive(c) and c[0] > max(g_hi) for c in cis)):
+                v7 = "partly"
+        ev += [beta_text(e, g, forms) for e, g, _, forms in ped]
     else:
         v7 = "not tested"
     results["C7"] = {
         "verdict": v7,
-        "criterion": f"95\\% interval of the pedestrian exponent overlaps [{f(plo)}, {f(phi)}] "
-                     f"(partly: it lies above the granular range, i.e. the deviation from Beverloo "
-                     f"is seen but not its size)",
+        "criterion": f"with one of the two fitted forms, the 95\\% interval of every pedestrian "
+                     f"exponent is narrower than {f(a.max_interval, 2)} and overlaps [{f(plo)}, {f(phi)}] (partly: with one form it lies above the "
+                     f"intervals of all granular series, i.e. the deviation from Beverloo is seen but "
+                     f"not its size)",
         "evidence": "; ".join(ev),
     }
 
@@ -280,7 +324,8 @@ def main():
 
     texts = {c["id"]: c["text"] for c in pub["claims"]}
     out = {k: dict(v, text=texts.get(k, "")) for k, v in results.items()}
-    out["_criteria"] = {"sigmas": S, "majority": M, "similar": a.similar}
+    out["_criteria"] = {"sigmas": S, "majority": M, "similar": a.similar,
+                        "max_interval": a.max_interval}
     with open(a.json, "w") as fh:
         json.dump(out, fh, indent=1)
 
