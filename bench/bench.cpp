@@ -18,8 +18,8 @@
 //       specialisations' gain: silo_disks_general (disks through the stadium kernel, aspect 1 + 1e-9),
 //       silo_disks_record (force recording on every step)
 //   (e) wide_silo_N        N = 1e3 .. 1e6 disks in a silo 25 rows high and N/25 columns wide (g = 10 m/s^2
-//       so the rows settle into contact within the 0.3 s warm-up; the cost per contact is what is
-//       measured, and every N has the same rows, so time per particle-step must stay flat: O(N)).
+//       so the rows settle into contact within the 0.3 s warm-up; then 300 timed steps for every N, so
+//       every N is timed in the same state and time per particle-step must stay flat: O(N)).
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
@@ -82,7 +82,7 @@ struct Result {
 Result run_case(const Case& c, int threads) {
   std::vector<std::string> sets = c.sets;
   sets.push_back("measure.clog_time=1e6");
-  if (threads > 0) sets.push_back(fmt::format("integration.threads={}", threads));
+  if (threads > 0) sets.push_back(fmt::format("contact.threads={}", threads));
   const exitflow::Params p = exitflow::load_scene(std::string(EXITFLOW_SOURCE_DIR) + "/" + c.scene, sets);
   const long rss0 = rss_bytes();
   exitflow::World w(p);
@@ -131,13 +131,12 @@ std::vector<Case> suite(bool quick) {
     const long n = std::lround(std::pow(10.0, e));
     const long cols = n / 25;
     const double width = (cols + 0.5) * pitch;
-    const long ps_target = quick ? 20'000'000L : 100'000'000L;  // particle-steps timed
     v.push_back({fmt::format("wide_silo_1e{}", e),
                  "scenes/granular_silo.yaml",
                  {fmt::format("particles.count={}", n), fmt::format("bunker.width={}", width),
                   "bunker.height=12", "driving.g=10", "bunker.settle_time=100"},
                  0.3,
-                 std::max(50L, ps_target / n)});
+                 quick ? 100L : 300L});  // the same steps for every N: the same state, comparable costs
   }
   return v;
 }

@@ -31,8 +31,10 @@ at the full radius (ours at r - delta/2, the middle of the overlap), projects th
 the tangent plane (ours rotates a 2D scalar exactly), and re-injection differs: exitflow re-injects a
 particle that fell 1 m below the exit at rest at a random place just above the fill; in LAMMPS the box
 is periodic in y, so it re-enters at the top (14 m) with its velocity and falls onto the pile. Q is set
-by the exit and the packing above it, so both flow rates must agree within their statistical errors
-(a few %), not exactly. Exits in LAMMPS are counted from the y image flags (a wrap at y = -1 per exit).
+by the exit and the packing above it, so the two flow rates should agree within a few %, not exactly.
+OPEN (first full run, 2 cores, steps_per_tc 70): LAMMPS Q = 32.0/s, exitflow Q = 24.9 +- 0.4/s, a 29 %
+gap not yet explained (suspects: re-entry from the top at speed vs at rest; check the mass/inertia
+lines of log.lammps with --keep). The throughput comparison does not depend on it. Exits in LAMMPS are counted from the y image flags (a wrap at y = -1 per exit).
 """
 import argparse
 import json
