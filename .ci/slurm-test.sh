@@ -22,7 +22,7 @@ done
 export PATH="$PATH:/usr/sbin"
 
 TMP=$(mktemp -d /tmp/exitflow-slurm.XXXXXX)
-chmod 700 "$TMP"
+chmod 711 "$TMP"
 PIDS=()
 cleanup() {
   local rc=$?
@@ -41,12 +41,12 @@ cleanup() {
 trap cleanup EXIT INT TERM
 
 # munge with its own key and socket (leaves a system munged, if any, alone).
-mkdir -m 700 "$TMP/munge"
+mkdir -m 711 "$TMP/munge"
 dd if=/dev/urandom of="$TMP/munge/munge.key" bs=1024 count=1 status=none
 chmod 400 "$TMP/munge/munge.key"
 munged --foreground --force --key-file="$TMP/munge/munge.key" \
   --socket="$TMP/munge/munge.socket" --pid-file="$TMP/munge/munged.pid" \
-  --log-file="$TMP/munged.log" --seed-file="$TMP/munge/munged.seed" &
+  --log-file="$TMP/munged.log" --seed-file="$TMP/munge/munged.seed" > "$TMP/munged.out" 2>&1 &
 PIDS+=($!)
 for _ in $(seq 50); do [ -S "$TMP/munge/munge.socket" ] && break; sleep 0.1; done
 
