@@ -46,6 +46,11 @@ def g(x):
     """A parameter value as given: 0.3 -> 0.3, 1e6 -> $10^{6}$, 2.5e5 -> $2.5\times10^{5}$."""
     if isinstance(x, bool):
         return "true" if x else "false"
+    if isinstance(x, str):
+        try:  # PyYAML reads 1.0e6 (no exponent sign) as a string
+            x = float(x)
+        except ValueError:
+            return esc(x)
     if isinstance(x, (int, float)) and math.isfinite(x) and x != 0 and abs(x) >= 1e5:
         e = int(math.floor(math.log10(abs(x))))
         m = x / 10 ** e
