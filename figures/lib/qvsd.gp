@@ -34,9 +34,11 @@ do for [term = 1:2] {
          with yerrorbars lc i pt pt_[(i - 1) % 8 + 1] ps 0.8 lw 1.2 title keytitle(i) noenhanced, \
        for [i = 1:n] curvefile \
          using (strcol("group") eq word(series, i) && strcol("model") eq "power" ? column("x") : NaN):"y" \
-         with lines lc i dt 2 lw 1.2 title (i == 1 ? "C (D/d)^β" : "") , \
+         with lines lc i dt 2 lw 1.2 notitle, \
        for [i = 1:n] curvefile \
          using (strcol("group") eq word(series, i) && strcol("model") eq "beverloo" ? column("x") : NaN):"y" \
-         with lines lc i dt 3 lw 1.0 title (i == 1 ? "C (D/d - k)^β" : "")
+         with lines lc i dt 3 lw 1.0 notitle, \
+       NaN with lines lc "black" dt 2 lw 1.2 title "fit C (D/d)^β", \
+       NaN with lines lc "black" dt 3 lw 1.0 title "fit C (D/d - k)^β"
   set output
 }
