@@ -47,7 +47,7 @@ rule build_exitflow_box2d:
     output:
         EXITFLOW_BOX2D,
     params:
-        build=BUILD,
+        build=lambda w: BUILD,
         type=config["build"]["type"],
     threads: config["build"]["jobs"]
     resources:
@@ -55,6 +55,8 @@ rule build_exitflow_box2d:
         runtime=20,
     log:
         "logs/build/exitflow-box2d.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
         " && cmake --build {params.build} --target exitflow-box2d -j{threads}) > {log} 2>&1"
@@ -67,10 +69,12 @@ rule crosscheck_cases:
     output:
         "data/crosscheck/cases.csv",
     params:
-        dir=CC["cases"],
+        dir=lambda w: CC["cases"],
         box2d=CC_BOX2D_ARGS,
     log:
         "logs/crosscheck/cases.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input.tool} cases {params.dir} --out {output} {params.box2d} > {log} 2>&1"
 
@@ -101,6 +105,8 @@ rule crosscheck_silo:
         runtime=config["resources"]["simulate_runtime"],
     log:
         "logs/crosscheck/{sweep}/{engine}/D~{width}/seed~{seed}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input.tool} run {input.scene} --out {params.out} {params.sets} --seed {wildcards.seed}"
         " {params.box2d} --quiet > {log} 2>&1"
@@ -116,11 +122,14 @@ rule crosscheck_aggregate:
     wildcard_constraints:
         sweep="silo|probe",
     params:
+        python=PYTHON,
         d=CC["d"],
     log:
         "logs/crosscheck/aggregate_{sweep}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
-        "{PYTHON} {input.script} --d {params.d} --means {output.means} --runs {output.runs}"
+        "{params.python} {input.script} --d {params.d} --means {output.means} --runs {output.runs}"
         " {input.summaries} > {log} 2>&1"
 
 
@@ -137,6 +146,8 @@ rule crosscheck_fit:
         seed=config["fit"]["seed"],
     log:
         "logs/crosscheck/fit.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input.tool} --in {input.runs} --json {output.json} --csv {output.csv} --group value"
         " --status-col fit_status --keep ok --bootstrap {params.boot} --seed {params.seed} > {log} 2>&1"
@@ -148,10 +159,14 @@ rule crosscheck_fitcurves:
         script=f"{SCRIPTS}/fit_curves.py",
     output:
         "data/crosscheck/silo_fitcurves.csv",
+    params:
+        python=PYTHON,
     log:
         "logs/crosscheck/fitcurves.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
-        "{PYTHON} {input.script} {input.fit} {output} > {log} 2>&1"
+        "{params.python} {input.script} {input.fit} {output} > {log} 2>&1"
 
 
 rule crosscheck_figure:
@@ -177,6 +192,8 @@ rule crosscheck_figure:
         ),
     log:
         "logs/figures/crosscheck.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "gnuplot {params.args} {input.script} > {log} 2>&1"
 
@@ -195,13 +212,16 @@ rule crosscheck_tex:
         silo="paper/generated/crosscheck_silo.tex",
         vars="paper/generated/crosscheck_vars.tex",
     params:
+        python=PYTHON,
         tol=CC["tolerance"],
         profile=config["profile"],
         probe=shlex.quote(" ".join(f"{k}={sweeps.fmt(v)}" for k, v in CC_PROBE["set"].items())),
     log:
         "logs/crosscheck/tex.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
-        "{PYTHON} {input.script} --cases {input.cases} --means {input.means} --fit {input.fit}"
+        "{params.python} {input.script} --cases {input.cases} --means {input.means} --fit {input.fit}"
         " --probe '{input.probe}' --probe-set {params.probe}"
         " --box2d-summary {input.box2d} --tolerance {params.tol} --profile {params.profile}"
         " --cases-tex {output.cases} --silo-tex {output.silo} --vars {output.vars} > {log} 2>&1"

@@ -11,23 +11,22 @@ NUM_SEEDS = list(range(1, NUM_RES["seeds"] + 1))
 NUM_CASES = NUM["extreme"]["cases"]
 
 
-def num_list(xs):
-    return ",".join(str(x) for x in xs)
-
-
 rule build_numerics:
     input:
         sources("sim", "study"),
         EXITFLOW_FIT,
+        EXITFLOW_BOX2D,  # after the cross-check's build: one configure of the build tree at a time
     output:
         collisions=f"{NUM_BIN}/numerics_collisions",
         stability=f"{NUM_BIN}/numerics_stability_map",
     params:
-        build=BUILD,
+        build=lambda w: BUILD,
         type=config["build"]["type"],
     threads: config["build"]["jobs"]
     log:
         "logs/build/numerics.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
         " && cmake --build {params.build} --target numerics_collisions numerics_stability_map"
@@ -45,6 +44,8 @@ rule numerics_collisions:
         ref=NUM["collisions"]["ref_steps"],
     log:
         "logs/numerics/collisions.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input} out={output} steps={params.steps} phases={params.phases} ref_steps={params.ref}"
         " > {log} 2>&1"
@@ -61,6 +62,8 @@ rule numerics_stability:
         s=NUM["stability"],
     log:
         "logs/numerics/stability.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input} out={output} kn={params.kn} zeta={params.zeta} count={params.s[count]}"
         " tc={params.s[tc]} min_time={params.s[min_time]} iters={params.s[iters]} > {log} 2>&1"
@@ -78,6 +81,8 @@ rule numerics_result_run:
         r=NUM_RES,
     log:
         "logs/numerics/result/{model}/spt~{spt}/seed~{seed}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "{input.exitflow} run {input.scene} --out {params.out} --seed {wildcards.seed} --quiet"
         " --set integration.steps_per_tc={wildcards.spt} --set measure.transient={params.r[transient]}"
@@ -96,6 +101,8 @@ rule numerics_extreme_run:
         e=NUM["extreme"],
     log:
         "logs/numerics/extreme/{case}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "rc=0; {input.exitflow} run {input.scene} --out {params.out} --quiet"
         " --set measure.transient={params.e[transient]} --set measure.window={params.e[window]}"
@@ -122,13 +129,16 @@ rule numerics_tables:
         extreme="paper/generated/numerics_extreme.tex",
         comparisons="paper/generated/numerics_comparisons.tex",
     params:
+        python=PYTHON,
         reference=NUM_RES["reference"],
         default=NUM_RES["default"],
         profile=config["profile"],
     log:
         "logs/numerics/tables.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
-        "{PYTHON} {input.script} --collisions {input.collisions} --stability {input.stability}"
+        "{params.python} {input.script} --collisions {input.collisions} --stability {input.stability}"
         " --table1 {input.table1} --published {input.published} --reference {params.reference}"
         " --default {params.default} --profile {params.profile} --result-out {output.result}"
         " --vars {output.vars} --orders {output.orders} --extreme-out {output.extreme}"
@@ -162,6 +172,8 @@ rule numerics_figure:
         ),
     log:
         "logs/figures/numerics_{name}.log",
+    conda:
+        "../workflow/envs/exitflow.yaml"
     shell:
         "gnuplot {params.args} {input.script} > {log} 2>&1"
 
