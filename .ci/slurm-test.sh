@@ -3,7 +3,8 @@
 # munged + slurmctld + slurmd with a minimal slurm.conf in a temporary directory (SlurmUser=root,
 # ProctrackType=proctrack/linuxproc, TaskPlugin=task/none, no accounting), then a small part of the
 # ci workflow (the simulation jobs of one experiment and their aggregation) through the profile,
-# a check of the outputs, and the daemons it started are stopped again (trap).
+# a check of the outputs, and the daemons it started are stopped again (trap). It works in a
+# scratch directory: the checkout's data/ is not touched.
 #
 #   bash .ci/slurm-test.sh            (as root; needs slurm-wlm, munge, snakemake, a built exitflow)
 #
@@ -107,9 +108,17 @@ if [ "$state" != "idle" ]; then
 fi
 echo "slurm-test: single-node SLURM up (node $NODE, $CPUS CPUs, ports $CTLD_PORT/$((CTLD_PORT + 1)))"
 
-# The small part of the workflow, through the profile. Its outputs are removed first so that the
-# jobs really run on SLURM.
-rm -rf "data/runs/$(basename "$TARGET" .csv)" "$TARGET"
+# The small part of the workflow, through the profile, in a scratch work directory that links to
+# the sources, scenes and build of this checkout, so that the checkout's own data/ is left alone
+# and the jobs really run on SLURM.
+WORK="$TMP/work"
+mkdir -p "$WORK/data"
+for entry in * .ci; do
+  case "$entry" in data|logs) continue ;; esac
+  ln -s "$PWD/$entry" "$WORK/$entry"
+done
+ln -s "$(cd .. && pwd)/shared" "$TMP/shared" 2>/dev/null || true   # ../shared/reference/published.yaml
+cd "$WORK"
 start=$(date +%s)
 snakemake --profile profiles/slurm --configfile "$CONFIG" --jobs 4 "$TARGET" \
   > "$TMP/snakemake.log" 2>&1 || { tail -n 40 "$TMP/snakemake.log" >&2; exit 1; }
