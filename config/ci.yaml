@@ -48,7 +48,7 @@ experiments:
     title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
     scene: scenes/granular_silo.yaml
     param: v0
-    label: "v_0 (m/s)"
+    label: "v0 (m/s)"
     key: driving.v0
     values: [2, 6]
     d: 0.36
