@@ -181,6 +181,8 @@ TEST(Neighbours, ContactHistorySurvivesRebuilds) {
   for (int i = 0; i < 4; ++i)
     for (int k = l.start[i]; k < l.start[i + 1]; ++k)
       for (int o = before.start[i]; o < before.start[i + 1]; ++o)
-        if (before.j[o] == l.j[k]) EXPECT_DOUBLE_EQ(l.xi[k], before.xi[o]);
+        if (before.j[o] == l.j[k]) {
+          EXPECT_DOUBLE_EQ(l.xi[k], before.xi[o]);
+        }
   for (int k = l.start[2]; k < l.start[3]; ++k) EXPECT_NE(l.j[k], 3);
 }

@@ -194,7 +194,7 @@ void Box2DWorld::step() {
 
 void Box2DWorld::sync_and_measure() {
   exitflow::Bodies& b = scene_.bodies;
-  const double remove = -p_.bunker.remove_depth;
+  const double remove_depth = p_.bunker.remove_depth;
   for (int i = 0; i < b.size(); ++i) {
     if (!b.active[i]) continue;
     const b2Body* body = body_[i];
@@ -204,16 +204,8 @@ void Box2DWorld::sync_and_measure() {
     if (!std::isfinite(b.x[i] + b.y[i] + b.vx[i] + b.vy[i]))
       throw std::runtime_error("Box2D: particle " + std::to_string(i) + " has a non-finite state at t = " +
                                std::to_string(t_) + " s");
-    if (!scene_.has_exit || b.y[i] >= 0) continue;
-    if (!b.exited[i]) {
-      exits_.push_back({t_, i, b.x[i]});
-      b.exited[i] = 1;
-    }
-    if (b.y[i] < remove) {
-      b.active[i] = 0;
+    if (scene_.has_exit && exitflow::count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_))
       body_[i]->SetEnabled(false);  // outside Step: allowed
-      if (p_.bunker.reinject) parked_.push_back(i);
-    }
   }
 }
 

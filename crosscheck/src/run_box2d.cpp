@@ -58,23 +58,10 @@ int run_box2d(const exitflow::Params& p, const Box2DOptions& opt, const std::str
     if (w.enabled) walls_csv += fmt::format("{},{},{},{},{}\n", w.a.x, w.a.y, w.b.x, w.b.y, w.r);
   exitflow::write_atomic(path("walls.csv"), walls_csv);
 
-  const double w0 = open + p.measure.transient;
-  const double w1 = std::min(w0 + p.measure.window, world.time());
-  const exitflow::FlowRate q =
-      has_exit ? exitflow::flow_rate(world.exits(), w0, w1, p.measure.blocks) : exitflow::FlowRate{};
-
-  nlohmann::json j;
+  nlohmann::json j = exitflow::flow_summary(p, world.exits(), open, world.time(), has_exit, clogged);
   j["engine"] = "box2d";
   j["status"] = status;
   if (!error.empty()) j["error"] = error;
-  j["flow_rate"] = q.q;
-  j["flow_rate_stderr"] = q.stderr_;
-  j["clogged"] = clogged;
-  j["exits"] = world.exits().size();
-  j["exits_in_window"] = q.exits;
-  j["window_start"] = w0;
-  j["window_end"] = std::max(w0, w1);
-  j["block_rates"] = q.block_rates;
   j["sim_time"] = world.time();
   j["dt"] = world.dt();
   j["steps"] = world.steps();

@@ -25,6 +25,19 @@ FlowRate flow_rate(const std::vector<ExitEvent>& exits, double t0, double t1, in
   return f;
 }
 
+bool count_exit(Bodies& b, int i, double t, double remove_depth, bool reinject, std::vector<ExitEvent>& exits,
+                std::vector<int>& parked) {
+  if (b.y[i] >= 0) return false;
+  if (!b.exited[i]) {
+    exits.push_back({t, i, b.x[i]});
+    b.exited[i] = 1;
+  }
+  if (b.y[i] >= -remove_depth) return false;
+  b.active[i] = 0;
+  if (reinject) parked.push_back(i);
+  return true;
+}
+
 double kinetic_energy(const Bodies& b) {
   double e = 0;
   for (int i = 0; i < b.size(); ++i) {

@@ -37,6 +37,23 @@ void write_atomic(const std::string& path, const std::string& text) {
   std::filesystem::rename(tmp, path);
 }
 
+nlohmann::json flow_summary(const Params& p, const std::vector<ExitEvent>& exits, double exit_open, double t,
+                            bool has_exit, bool clogged) {
+  const double w0 = exit_open + p.measure.transient;
+  const double w1 = std::min(w0 + p.measure.window, t);
+  const FlowRate q = has_exit ? flow_rate(exits, w0, w1, p.measure.blocks) : FlowRate{};
+  nlohmann::json j;
+  j["flow_rate"] = q.q;
+  j["flow_rate_stderr"] = q.stderr_;
+  j["clogged"] = clogged;
+  j["exits"] = exits.size();
+  j["exits_in_window"] = q.exits;
+  j["window_start"] = w0;
+  j["window_end"] = std::max(w0, w1);
+  j["block_rates"] = q.block_rates;
+  return j;
+}
+
 namespace {
 
 std::string contacts_csv(const std::vector<ContactRecord>& contacts, double t) {
@@ -180,27 +197,16 @@ int run_scene(const Params& p, const RunOptions& opt) {
   write_atomic(path("exits.csv"), exits_csv);
   write_atomic(path("walls.csv"), walls_csv(world));
   if (energy_stride) write_atomic(path("energy.csv"), energy_csv);
-  const double w0 = open + p.measure.transient;
-  const double w1 = std::min(w0 + p.measure.window, world.time());
-  const FlowRate q = has_exit ? flow_rate(world.exits(), w0, w1, p.measure.blocks) : FlowRate{};
   const Energy e1 = status == "unstable" ? Energy{kinetic_energy(world.bodies()), NAN} : world.energy();
   const StageTimes& st = world.stage_times();
   const TimeStepInfo& ts = world.timestep();
 
-  nlohmann::json j;
+  nlohmann::json j = flow_summary(p, world.exits(), open, world.time(), has_exit, clogged);
   j["status"] = status;
   if (!error.empty()) {
     j["error"] = error;
     j["energy_history"] = history;  // [t, kinetic] pairs before the failure
   }
-  j["flow_rate"] = q.q;
-  j["flow_rate_stderr"] = q.stderr_;
-  j["clogged"] = clogged;
-  j["exits"] = world.exits().size();
-  j["exits_in_window"] = q.exits;
-  j["window_start"] = w0;
-  j["window_end"] = std::max(w0, w1);
-  j["block_rates"] = q.block_rates;
   j["sim_time"] = world.time();
   j["dt"] = world.dt();
   j["steps"] = world.steps();

@@ -145,23 +145,15 @@ void World::check(long step) {
                            v.i, step, t_);
   Bodies& b = scene_.bodies;
   const int n = b.size();
-  const double remove = -p_.bunker.remove_depth;
+  const double remove_depth = p_.bunker.remove_depth;
   for (int i = 0; i < n; ++i) {
     if (!b.active[i]) continue;
     if (!std::isfinite(b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]))
       throw InstabilityError(fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s",
                                          i, step, t_),
                              i, step, t_);
-    if (!scene_.has_exit || b.y[i] >= 0) continue;
-    if (!b.exited[i]) {
-      exits_.push_back({t_, i, b.x[i]});
-      b.exited[i] = 1;
-    }
-    if (b.y[i] < remove) {
-      b.active[i] = 0;
+    if (scene_.has_exit && count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_))
       parked_now_ = true;
-      if (p_.bunker.reinject) parked_.push_back(i);
-    }
   }
 }
 

@@ -24,6 +24,12 @@ struct FlowRate {
 };
 FlowRate flow_rate(const std::vector<ExitEvent>& exits, double t0, double t1, int blocks);
 
+// The exit line y = 0, for body i at time t: its first crossing is counted in `exits`; once it is
+// below -remove_depth it is parked (active = 0) and, with re-injection on, queued in `parked`.
+// Returns true when the body was parked. Both engines (exitflow, exitflow-box2d) count exits here.
+bool count_exit(Bodies& b, int i, double t, double remove_depth, bool reinject, std::vector<ExitEvent>& exits,
+                std::vector<int>& parked);
+
 struct Energy {
   double kinetic = 0, elastic = 0;  // J
   double total() const { return kinetic + elastic; }
