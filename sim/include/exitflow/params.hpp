@@ -28,7 +28,8 @@ struct ContactParams {
   // The friction cap always uses max(0, F_n).
   bool clamp_normal = false;
   // -, threads of the contact loop (performance only: results are bit-identical for any value; the
-  // workflow runs one single-threaded simulation per core). Worth it from about 10^4 particles.
+  // workflow runs one single-threaded simulation per core). Not yet worth it: measured on 2 idle cores,
+  // 10^5 disks ran at 23.0 M particle-steps/s with 1 thread and 15.3 M/s with 2 (bench/run.sh).
   int threads = 1;
 };
 
