@@ -28,12 +28,14 @@ const std::map<std::string, CaseRow>& rows() {
 void expect_within(const std::string& id) {
   ASSERT_TRUE(rows().count(id)) << id;
   const CaseRow& r = rows().at(id);
-  if (!std::isnan(r.tol_exitflow))
+  if (!std::isnan(r.tol_exitflow)) {
     EXPECT_LE(r.err_exitflow, r.tol_exitflow) << id << " " << r.quantity << ": exitflow " << r.exitflow
                                               << " vs closed form " << r.closed;
-  if (!std::isnan(r.tol_box2d))
+  }
+  if (!std::isnan(r.tol_box2d)) {
     EXPECT_LE(r.err_box2d, r.tol_box2d) << id << " " << r.quantity << ": Box2D " << r.box2d << " vs closed form "
                                         << r.closed;
+  }
 }
 
 }  // namespace
