@@ -162,6 +162,48 @@ TEST(Incline, DiskRollsWithoutSlip) {
 }
 
 namespace {
+// A square sphero-polygon (flat face down) on the incline of place_on_incline.
+std::string square_on_incline(double angle_deg, bool fixed_rotation, double& x0, double& y0) {
+  const double th = angle_deg * M_PI / 180;
+  const Shape s = polygon_from_diameter(0.36, 4, 0.25, true);
+  const double m = 1000 * area(s), delta = m * std::cos(th) / 1.0e6;
+  const double lift = s.h * std::cos(M_PI / 4) + s.r - delta;  // apothem + rounding - overlap
+  x0 = lift * std::sin(th);
+  y0 = lift * std::cos(th);
+  return fmt::format(R"(
+kind: explicit
+driving: {{g: 1.0, v0: .inf}}
+contact: {{mu: 0.3}}
+walls: [{{x1: {}, y1: {}, x2: {}, y2: {}}}]
+bodies: [{{x: {}, y: {}, theta: {}, diameter: 0.36, sides: 4, rounding: 0.25, fixed_rotation: {}}}]
+)",
+                     -20 * std::cos(th), 20 * std::sin(th), 20 * std::cos(th), -20 * std::sin(th), x0, y0,
+                     M_PI / 4 - th, fixed_rotation ? "true" : "false");
+}
+}  // namespace
+
+TEST(Incline, SquareSpheroPolygonSticksWithoutTippingBelowFrictionAngle) {
+  double x0, y0;
+  World w(test::scene(square_on_incline(10.0, false, x0, y0)));
+  run_for(w, 3.0);
+  EXPECT_LT(std::abs(distance_down_slope(w, x0, y0, 10.0)), 1e-3);
+  EXPECT_LT(std::abs(w.bodies().th[0] - (M_PI / 4 - 10.0 * M_PI / 180)), 1e-3);  // it does not tip or roll
+}
+
+TEST(Incline, SquareSpheroPolygonSlidesAboveFrictionAngle) {
+  double x0, y0;
+  World w(test::scene(square_on_incline(30.0, true, x0, y0)));
+  const double th = 30.0 * M_PI / 180;
+  const Vec2 down{std::cos(th), -std::sin(th)};
+  run_for(w, 1.0);
+  const double v1 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  run_for(w, 2.0);
+  const double v3 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  const double a = 1.0 * (std::sin(th) - 0.3 * std::cos(th));
+  EXPECT_NEAR((v3 - v1) / 2.0, a, 0.01 * a);
+}
+
+namespace {
 std::string cluster_yaml(double mu, const std::string& extra) {
   // 25 disks on a 5 x 5 grid, all moving towards the centre: many collisions, no walls.
   std::string bodies;

@@ -120,6 +120,80 @@ TEST(Shapes, MomentOfInertiaMatchesNumericalIntegration) {
   }
 }
 
+TEST(Shapes, SpheroPolygonAreaAndInertiaMatchNumericalIntegration) {
+  for (int sides : {3, 4, 6}) {
+    const Shape s = polygon_from_diameter(0.36, sides, 0.3, true);
+    EXPECT_NEAR(area(s), M_PI * 0.18 * 0.18, 1e-12) << sides;  // equal-area size rule
+    Vec2 v[8];
+    const int nv = skeleton_vertices(s, 0, 0, 0.2, v);  // orientation does not matter
+    ASSERT_EQ(nv, sides);
+    auto inside = [&](Vec2 p) {
+      bool in_poly = true;
+      for (int k = 0; k < nv; ++k) in_poly = in_poly && cross(v[(k + 1) % nv] - v[k], p - v[k]) >= 0;
+      if (in_poly) return true;
+      for (int k = 0; k < nv; ++k)
+        if (closest_point_segment(p, v[k], v[(k + 1) % nv]).distance <= s.r) return true;
+      return false;
+    };
+    const int n = 900;
+    const double X = s.h + s.r, hx = 2 * X / n;
+    double I = 0, A = 0;
+    for (int i = 0; i < n; ++i)
+      for (int j = 0; j < n; ++j) {
+        const Vec2 p{-X + (i + 0.5) * hx, -X + (j + 0.5) * hx};
+        if (!inside(p)) continue;
+        A += hx * hx;
+        I += hx * hx * dot(p, p);
+      }
+    EXPECT_NEAR(A, area(s), 3e-3 * area(s)) << sides;
+    EXPECT_NEAR(1000 * I, moment_of_inertia(s, 1000), 4e-3 * moment_of_inertia(s, 1000)) << sides;
+  }
+}
+
+TEST(Geometry, PolygonSkeletonDistanceMatchesBruteForce) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int checked = 0;
+  for (int k = 0; k < 400; ++k) {
+    const Shape sa{0.05, 0.3, 3 + k % 4}, sb{0.05, 0.25, k % 3 == 0 ? 0 : 3 + (k / 3) % 4};
+    Vec2 va[8], vb[8];
+    const int na = skeleton_vertices(sa, 0, 0, u(rng) * 3, va);
+    const int nb = skeleton_vertices(sb, 1.2 * u(rng), 1.2 * u(rng), u(rng) * 3, vb);
+    const Closest c = closest_skeletons(va, na, vb, nb);
+    double brute = 1e300;
+    bool crossing = false;
+    for (int ea = 0; ea < na; ++ea)
+      for (int eb = 0; eb < (nb >= 3 ? nb : 1); ++eb) {
+        const Vec2 a0 = va[ea], a1 = va[(ea + 1) % na];
+        const Vec2 b0 = vb[eb], b1 = nb == 1 ? vb[0] : vb[(eb + 1) % nb];
+        crossing = crossing || segments_cross(a0, a1, b0, b1);
+        brute = std::min(brute, brute_distance(a0, a1, b0, b1));
+      }
+    if (crossing) {
+      EXPECT_TRUE(c.crossed) << k;
+      continue;
+    }
+    EXPECT_LE(c.distance, brute + 1e-12) << k;
+    EXPECT_GE(c.distance, brute - 1e-4) << k;
+    ++checked;
+  }
+  EXPECT_GT(checked, 100);
+}
+
+TEST(ContactCounting, FlatFaceOnAWallPressesAtTheMiddleOfTheFace) {
+  // A square skeleton (circumradius h, first vertex at theta = pi/4: a flat bottom face) resting on a
+  // floor: the bottom face and its two corners are equally close; one contact, at the face's middle.
+  const Shape s{0.05, 0.2, 4};
+  Vec2 v[4];
+  skeleton_vertices(s, 0.3, 0.05 + 0.2 * std::cos(M_PI / 4) - 0.01, M_PI / 4, v);
+  const Vec2 wall[2] = {{-5, 0}, {5, 0}};
+  const Closest c = closest_skeletons(v, 4, wall, 2);
+  EXPECT_NEAR(c.distance, 0.04, 1e-12);
+  EXPECT_NEAR(c.pa.x, 0.3, 1e-12);
+  EXPECT_NEAR(c.pb.x, 0.3, 1e-12);
+  EXPECT_NEAR(c.normal.y, 1, 1e-12);
+}
+
 // Contact counting: one contact per pair, stiffness k_n side-to-side and cap-to-side.
 namespace {
 std::vector<ContactRecord> pair_contacts(double xb, double yb, double thb) {

@@ -80,6 +80,13 @@ TEST(SceneValidation, CrossFieldRules) {
   expect_error("kind: explicit\n", {"bodies", "at least one body"});
 }
 
+TEST(SceneValidation, PolygonShapes) {
+  expect_error("particles: {sides: 2}\n", {"particles.sides = 2", "[3, 64]"});
+  expect_error("particles: {sides: 4, aspect_ratio: 2}\n", {"particles.aspect_ratio = 2", "must be 1 for a polygon"});
+  expect_error("particles: {sides: 4, rounding: 0}\n", {"particles.rounding = 0", "(0, 1]"});
+  expect_error("kind: explicit\nbodies: [{x: 0, sides: 1}]\n", {"bodies[0].sides = 1"});
+}
+
 TEST(SceneValidation, TimeStepAboveTheStabilityLimitIsRefusedWithTheLimit) {
   expect_error("integration: {dt: 0.05}\n", {"integration.dt = 0.05", "stability limit", "must be <="});
 }

@@ -12,9 +12,59 @@ Shape shape_from_diameter(double d, double aspect_ratio, bool equal_area) {
   return {r, r * a1};
 }
 
-double area(Shape s) { return M_PI * s.r * s.r + 4.0 * s.r * s.h; }
+Shape polygon_from_diameter(double d, int sides, double rounding, bool equal_area) {
+  const Shape unit{rounding, 1.0 - rounding, sides};  // bounding radius 1
+  const double scale = equal_area ? std::sqrt(M_PI * d * d / 4.0 / area(unit)) : 0.5 * d;
+  return {scale * unit.r, scale * unit.h, sides};
+}
+
+int skeleton_vertices(Shape s, double x, double y, double th, Vec2* out) {
+  if (s.sides >= 3) {
+    for (int k = 0; k < s.sides; ++k) {
+      const double a = th + 2 * M_PI * k / s.sides;
+      out[k] = {x + s.h * std::cos(a), y + s.h * std::sin(a)};
+    }
+    return s.sides;
+  }
+  if (s.h == 0) {
+    out[0] = {x, y};
+    return 1;
+  }
+  const double ex = s.h * std::cos(th), ey = s.h * std::sin(th);
+  out[0] = {x - ex, y - ey};
+  out[1] = {x + ex, y + ey};
+  return 2;
+}
+
+namespace {
+// Regular polygon of circumradius h with n sides: area, perimeter, and the polar moment of the
+// polygon itself about its centre (n triangles (0, v_k, v_k+1): m (|a|^2 + |b|^2 + a.b) / 6).
+double polygon_area(int n, double h) { return 0.5 * n * h * h * std::sin(2 * M_PI / n); }
+double polygon_side(int n, double h) { return 2 * h * std::sin(M_PI / n); }
+}  // namespace
+
+double area(Shape s) {
+  if (s.sides >= 3) return polygon_area(s.sides, s.h) + s.sides * polygon_side(s.sides, s.h) * s.r + M_PI * s.r * s.r;
+  return M_PI * s.r * s.r + 4.0 * s.r * s.h;
+}
 
 double moment_of_inertia(Shape s, double rho) {
+  if (s.sides >= 3) {
+    // Polygon + one rectangle (side x r) outside each side + one circular sector (angle 2 pi / n,
+    // radius r) at each vertex: together exactly the sphero-polygon.
+    const int n = s.sides;
+    const double h = s.h, r = s.r, L = polygon_side(n, h), apothem = h * std::cos(M_PI / n);
+    const double tri = rho * 0.5 * h * h * std::sin(2 * M_PI / n);
+    const double i_poly = n * tri * (2 * h * h + h * h * std::cos(2 * M_PI / n)) / 6.0;
+    const double m_rect = rho * L * r, arm_rect = apothem + 0.5 * r;
+    const double i_rect = n * (m_rect * (L * L + r * r) / 12.0 + m_rect * arm_rect * arm_rect);
+    const double phi = 2 * M_PI / n, m_sec = rho * 0.5 * phi * r * r;
+    const double d = 4.0 * r * std::sin(0.5 * phi) / (3.0 * phi);  // sector centroid from its apex
+    const double i_sec_apex = rho * phi * r * r * r * r / 4.0;
+    // the sector's bisector points radially outward from the vertex at distance h from the centre
+    const double i_sec = n * (i_sec_apex - m_sec * d * d + m_sec * (h + d) * (h + d));
+    return i_poly + i_rect + i_sec;
+  }
   // Rectangle 2h x 2r plus two half disks whose centroids sit 4r/(3 pi) beyond the segment ends.
   const double m_rect = rho * 4.0 * s.r * s.h;
   const double i_rect = m_rect * ((2 * s.h) * (2 * s.h) + (2 * s.r) * (2 * s.r)) / 12.0;
@@ -43,6 +93,7 @@ void Bodies::add(Shape s, double density, double px, double py, double angle, bo
   I.push_back(inertia);
   r.push_back(s.r);
   h.push_back(s.h);
+  sides.push_back(s.sides);
   active.push_back(1);
   exited.push_back(0);
 }

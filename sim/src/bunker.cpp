@@ -14,9 +14,18 @@ double particle_diameter(const ParticleParams& pp, std::mt19937_64& rng) {
   return pp.diameter;
 }
 
+Shape make_shape(double d, double aspect_ratio, int sides, double rounding, const std::string& size_rule) {
+  const bool equal_area = size_rule == "equal_area";
+  return sides >= 3 ? polygon_from_diameter(d, sides, rounding, equal_area)
+                    : shape_from_diameter(d, aspect_ratio, equal_area);
+}
+
+Shape population_shape(const ParticleParams& pp, double d) {
+  return make_shape(d, pp.aspect_ratio, pp.sides, pp.rounding, pp.size_rule);
+}
+
 double largest_bounding_radius(const ParticleParams& pp) {
-  const double d = pp.diameter_max > 0 ? pp.diameter_max : pp.diameter;
-  return bounding_radius(shape_from_diameter(d, pp.aspect_ratio, pp.size_rule == "equal_area"));
+  return bounding_radius(population_shape(pp, pp.diameter_max > 0 ? pp.diameter_max : pp.diameter));
 }
 
 void add_wall(Scene& s, Vec2 a, Vec2 b) { s.walls.push_back({a, b, 0.0, true}); }
@@ -43,7 +52,6 @@ void build_container(const Params& p, Scene& s, bool with_exit) {
 void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::string& file) {
   const ParticleParams& pp = p.particles;
   const BunkerParams& bp = p.bunker;
-  const bool equal_area = pp.size_rule == "equal_area";
   const double pitch = 1.05 * 2.0 * largest_bounding_radius(pp);
   const double hw = 0.5 * bp.width;
   const double rise = (hw - (s.has_exit ? s.half_exit : 0.0)) * std::tan(bp.hopper_angle * M_PI / 180.0);
@@ -63,7 +71,7 @@ void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::st
                          std::to_string(need) + " m (or raise bunker.width, lower particles.count)");
   const double x0 = -hw + 0.5 * (bp.width - cols * pitch);
   for (int k = 0; k < pp.count; ++k) {
-    const Shape sh = shape_from_diameter(particle_diameter(pp, rng), pp.aspect_ratio, equal_area);
+    const Shape sh = population_shape(pp, particle_diameter(pp, rng));
     const double slack = std::max(0.0, 0.5 * pitch - bounding_radius(sh)) * 0.95;
     const double cx = x0 + (k % cols + 0.5) * pitch + slack * (2 * uniform01(rng) - 1);
     const double cy = y0 + (k / cols + 0.5) * pitch + slack * (2 * uniform01(rng) - 1);
@@ -86,7 +94,7 @@ Scene build_scene(const Params& p, std::mt19937_64& rng) {
     fill_lattice(p, s, rng, file);
   }
   for (const BodyParams& bp : p.bodies) {
-    const Shape sh = shape_from_diameter(bp.diameter, bp.aspect_ratio, p.particles.size_rule == "equal_area");
+    const Shape sh = make_shape(bp.diameter, bp.aspect_ratio, bp.sides, bp.rounding, p.particles.size_rule);
     s.bodies.add(sh, p.particles.density, bp.x, bp.y, bp.theta, bp.fixed_rotation);
     s.bodies.vx.back() = bp.vx;
     s.bodies.vy.back() = bp.vy;

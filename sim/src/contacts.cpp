@@ -52,6 +52,12 @@ inline PairForce law(const Contacts::Setup& s, const Bodies& b, const RowBody& a
   return {Fx, Fy, cax * Fy - cay * Fx, wall ? 0.0 : cbx * Fy - cby * Fx};
 }
 
+// Skeleton vertices of body i in the kPolygons scratch, and how many there are (see skeleton_vertices).
+inline const Vec2* vertices(const std::vector<double>& axis, int stride, int i) {
+  return reinterpret_cast<const Vec2*>(&axis[2 * static_cast<size_t>(stride) * i]);
+}
+inline int vertex_count(const Bodies& b, int i) { return b.sides[i] >= 3 ? b.sides[i] : (b.h[i] > 0 ? 2 : 1); }
+
 inline void check_overlap(OverlapViolation& v, double delta, double rmin, double max_ratio, int i, int j) {
   const double ratio = delta / rmin;
   if (ratio > max_ratio && ratio > v.ratio) v = {true, i, j, ratio};
@@ -59,7 +65,7 @@ inline void check_overlap(OverlapViolation& v, double delta, double rmin, double
 
 // List entry k of row i: narrow phase, then the law. Returns false (and resets the spring) when the
 // pair does not touch.
-template <bool Friction, bool Disks, bool Record>
+template <bool Friction, int Mode, bool Record>
 inline bool pair(const Contacts::Setup& s, const Bodies& b, const RowBody& a, int i, int k,
                  const std::vector<Wall>& walls, PairList& list, double dt_xi, std::vector<ContactRecord>* rec,
                  OverlapViolation& viol, const std::vector<double>& axis, PairForce& out) {
@@ -72,31 +78,37 @@ inline bool pair(const Contacts::Setup& s, const Bodies& b, const RowBody& a, in
   if (wall) {
     const Wall& w = walls[-1 - j];
     if (!w.enabled) return false;
-    if constexpr (Disks) {
+    if constexpr (Mode == kDisks) {
       cl = closest_point_segment(xa, w.a, w.b);
-    } else {
+    } else if constexpr (Mode == kSegments) {
       const Vec2 e{axis[2 * i], axis[2 * i + 1]};
       cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
+    } else {
+      const Vec2 ends[2] = {w.a, w.b};
+      cl = closest_skeletons(vertices(axis, s.stride, i), vertex_count(b, i), ends, 2);
     }
     rb = w.r;
     rmin = a.r;
   } else {
     const double dx = a.x - b.x[j], dy = a.y - b.y[j];
-    const double reach = a.r + b.r[j] + (Disks ? 0.0 : a.h + b.h[j]);
+    const double reach = a.r + b.r[j] + (Mode == kDisks ? 0.0 : a.h + b.h[j]);
     if (dx * dx + dy * dy >= reach * reach) {
       if constexpr (Friction) *xi = 0;
       return false;
     }
-    if constexpr (Disks) {
+    if constexpr (Mode == kDisks) {
       const double d = std::sqrt(dx * dx + dy * dy);
       cl.pa = xa;
       cl.pb = {b.x[j], b.y[j]};
       cl.distance = d;
       cl.normal = d > 0 ? Vec2{dx / d, dy / d} : Vec2{0, 1};
-    } else {
+    } else if constexpr (Mode == kSegments) {
       const Vec2 ea{axis[2 * i], axis[2 * i + 1]}, eb{axis[2 * j], axis[2 * j + 1]};
       const Vec2 xb{b.x[j], b.y[j]};
       cl = closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb);
+    } else {
+      cl = closest_skeletons(vertices(axis, s.stride, i), vertex_count(b, i), vertices(axis, s.stride, j),
+                             vertex_count(b, j));
     }
     rb = b.r[j];
     rmin = std::min(a.r, b.r[j]);
@@ -119,8 +131,16 @@ void zero_forces(Bodies& b) {
   std::fill(b.tq.begin(), b.tq.end(), 0.0);
 }
 
-void compute_axes(const Bodies& b, std::vector<double>& axis) {
+// Scratch of the step: kSegments, h (cos th, sin th) per body; kPolygons, the world-frame skeleton
+// vertices of each body, `stride` slots per body (skeleton_vertices).
+void compute_axes(const Bodies& b, std::vector<double>& axis, int mode, int stride) {
   const int n = b.size();
+  if (mode == kPolygons) {
+    axis.resize(2 * static_cast<size_t>(stride) * n);
+    for (int i = 0; i < n; ++i)
+      skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], reinterpret_cast<Vec2*>(&axis[2 * stride * i]));
+    return;
+  }
   axis.resize(2 * n);
   for (int i = 0; i < n; ++i) {
     axis[2 * i] = b.h[i] * std::cos(b.th[i]);
@@ -129,20 +149,20 @@ void compute_axes(const Bodies& b, std::vector<double>& axis) {
 }
 
 // Serial path: one pass, scattering each pair at once.
-template <bool Friction, bool Disks, bool Record>
+template <bool Friction, int Mode, bool Record>
 void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
             double dt_xi, std::vector<ContactRecord>* rec, OverlapViolation& viol,
             std::vector<double>& axis) {
   const int n = b.size();
   zero_forces(b);
-  if constexpr (!Disks) compute_axes(b, axis);
+  if constexpr (Mode != kDisks) compute_axes(b, axis, Mode, s.stride);
   for (int i = 0; i < n; ++i) {
     const int k0 = list.start[i], k1 = list.start[i + 1];
     if (k0 == k1) continue;
     RowBody a = row_body(b, i);
     for (int k = k0; k < k1; ++k) {
       PairForce f;
-      if (!pair<Friction, Disks, Record>(s, b, a, i, k, walls, list, dt_xi, rec, viol, axis, f)) continue;
+      if (!pair<Friction, Mode, Record>(s, b, a, i, k, walls, list, dt_xi, rec, viol, axis, f)) continue;
       a.fx += f.Fx;
       a.fy += f.Fy;
       a.tq += f.tq_i;
@@ -160,7 +180,7 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
 }
 
 // Threaded path, pass 1: rows [r0, r1), results stored per entry (see contacts.hpp).
-template <bool Friction, bool Disks>
+template <bool Friction, int Mode>
 void pair_pass(const Contacts::Setup& s, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
                double dt_xi, int r0, int r1, OverlapViolation& viol, const std::vector<double>& axis,
                double* out, unsigned char* touched) {
@@ -170,7 +190,7 @@ void pair_pass(const Contacts::Setup& s, const Bodies& b, const std::vector<Wall
     const RowBody a = row_body(b, i);
     for (int k = k0; k < k1; ++k) {
       PairForce f;
-      touched[k] = pair<Friction, Disks, false>(s, b, a, i, k, walls, list, dt_xi, nullptr, viol, axis, f);
+      touched[k] = pair<Friction, Mode, false>(s, b, a, i, k, walls, list, dt_xi, nullptr, viol, axis, f);
       if (touched[k]) {
         out[4 * k] = f.Fx;
         out[4 * k + 1] = f.Fy;
@@ -205,20 +225,40 @@ void parallel_parts(int threads, int n, const int* cum, Fn fn) {
 
 }  // namespace
 
-Contacts::Contacts(const ContactParams& p, double max_overlap, bool all_disks)
-    : setup_{ContactLaw(p), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap} {
+namespace {
+template <bool Friction, int Mode>
+void pick(Contacts::Kernel& k, Contacts::Kernel& rec, Contacts::PairPass& pass) {
+  k = kernel<Friction, Mode, false>;
+  rec = kernel<Friction, Mode, true>;
+  pass = pair_pass<Friction, Mode>;
+}
+template <bool Friction>
+void pick(int mode, Contacts::Kernel& k, Contacts::Kernel& rec, Contacts::PairPass& pass) {
+  if (mode == kDisks) pick<Friction, kDisks>(k, rec, pass);
+  else if (mode == kSegments) pick<Friction, kSegments>(k, rec, pass);
+  else pick<Friction, kPolygons>(k, rec, pass);
+}
+}  // namespace
+
+Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
+    : setup_{ContactLaw(p), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2} {
   friction_ = p.k_t > 0 && (setup_.mu > 0 || setup_.mu_wall > 0);
-  disks_ = all_disks;
   threads_ = std::max(1, p.threads);
-  if (friction_) {
-    kernel_ = all_disks ? kernel<true, true, false> : kernel<true, false, false>;
-    kernel_record_ = all_disks ? kernel<true, true, true> : kernel<true, false, true>;
-    pass_ = all_disks ? pair_pass<true, true> : pair_pass<true, false>;
-  } else {
-    kernel_ = all_disks ? kernel<false, true, false> : kernel<false, false, false>;
-    kernel_record_ = all_disks ? kernel<false, true, true> : kernel<false, false, true>;
-    pass_ = all_disks ? pair_pass<false, true> : pair_pass<false, false>;
+  // The narrow phase the scene needs: centre distances for disks only, segment tests for disks and
+  // stadia, vertex lists once a polygon is present.
+  mode_ = kDisks;
+  for (int i = 0; i < b.size(); ++i) {
+    if (b.sides[i] >= 3) {
+      mode_ = kPolygons;
+      setup_.stride = std::max(setup_.stride, b.sides[i]);
+    } else if (b.h[i] > 0 && mode_ == kDisks) {
+      mode_ = kSegments;
+    }
   }
+  if (friction_)
+    pick<true>(mode_, kernel_, kernel_record_, pass_);
+  else
+    pick<false>(mode_, kernel_, kernel_record_, pass_);
 }
 
 void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
@@ -251,7 +291,7 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
   }
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
-  if (!disks_) compute_axes(b, axis_);
+  if (mode_ != kDisks) compute_axes(b, axis_, mode_, setup_.stride);
   std::vector<OverlapViolation> viol(threads_);
   parallel_parts(threads_, n, list.start.data(), [&](int t, int lo, int hi) {
     pass_(setup_, b, walls, list, dt_xi, lo, hi, viol[t], axis_, pair_f_.data(), touched_.data());

@@ -123,4 +123,51 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   return c;
 }
 
+namespace {
+// Edge e of a skeleton with n vertices (see closest_skeletons).
+inline void edge(const Vec2* v, int n, int e, Vec2& p0, Vec2& p1) {
+  p0 = v[e];
+  p1 = n == 1 ? v[0] : v[(e + 1) % n];
+}
+inline int edges(int n) { return n >= 3 ? n : 1; }
+}  // namespace
+
+Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb) {
+  Closest best;
+  best.distance = 1e300;
+  bool crossed = false;
+  Vec2 a0, a1, b0, b1;
+  for (int ea = 0; ea < edges(na); ++ea)
+    for (int eb = 0; eb < edges(nb); ++eb) {
+      edge(a, na, ea, a0, a1);
+      edge(b, nb, eb, b0, b1);
+      const Closest c = closest_segment_segment(a0, a1, b0, b1);
+      if (c.crossed) {
+        // among crossings, the shallowest (distance closest to zero from below)
+        if (!crossed || c.distance > best.distance) best = c;
+        crossed = true;
+      } else if (!crossed && c.distance < best.distance) {
+        best = c;
+      }
+    }
+  if (crossed || (na < 3 && nb < 3)) return best;
+  // Ties: average the closest points of every edge pair as close as the best one.
+  const double tol = 1e-12 + 1e-9 * best.distance;
+  Vec2 pa{0, 0}, pb{0, 0};
+  int count = 0;
+  for (int ea = 0; ea < edges(na); ++ea)
+    for (int eb = 0; eb < edges(nb); ++eb) {
+      edge(a, na, ea, a0, a1);
+      edge(b, nb, eb, b0, b1);
+      const Closest c = closest_segment_segment(a0, a1, b0, b1);
+      if (c.distance > best.distance + tol) continue;
+      pa = pa + c.pa;
+      pb = pb + c.pb;
+      ++count;
+    }
+  best.pa = (1.0 / count) * pa;
+  best.pb = (1.0 / count) * pb;
+  return best;
+}
+
 }  // namespace exitflow

@@ -87,9 +87,10 @@ std::string particle_forces_csv(const World& w, const std::vector<ContactRecord>
 
 std::string snapshot_csv(const World& w, double t) {
   const Bodies& b = w.bodies();
-  std::string s = "t,id,x,y,theta,r,half_length\n";
+  std::string s = "t,id,x,y,theta,r,half_length,sides\n";
   for (int i = 0; i < b.size(); ++i)
-    if (b.active[i]) s += fmt::format("{},{},{},{},{},{},{}\n", t, i, b.x[i], b.y[i], b.th[i], b.r[i], b.h[i]);
+    if (b.active[i])
+      s += fmt::format("{},{},{},{},{},{},{},{}\n", t, i, b.x[i], b.y[i], b.th[i], b.r[i], b.h[i], b.sides[i]);
   return s;
 }
 

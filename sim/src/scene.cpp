@@ -75,6 +75,8 @@ std::vector<Field> fields(Params& p) {
       {"particles.diameter_min", "m", &pp.diameter_min, closed(0, 100), {}},
       {"particles.diameter_max", "m", &pp.diameter_max, closed(0, 100), {}},
       {"particles.aspect_ratio", "", &pp.aspect_ratio, closed(1, 20), {}},
+      {"particles.sides", "(0: disk/stadium)", &pp.sides, closed(0, 64), {}},
+      {"particles.rounding", "(r / bounding radius)", &pp.rounding, open_lo(0, 1), {}},
       {"particles.size_rule", "", &pp.size_rule, {}, {"equal_area", "equal_width"}},
       {"particles.density", "kg/m^2", &pp.density, pos, {}},
       {"particles.initial_speed", "m/s", &pp.initial_speed, closed(0, 1e4), {}},
@@ -109,6 +111,7 @@ struct ListField {
 const std::vector<ListField> kBodyKeys = {
     {"x", "m", {}}, {"y", "m", {}}, {"theta", "rad", {}}, {"vx", "m/s", {}}, {"vy", "m/s", {}},
     {"omega", "rad/s", {}}, {"diameter", "m", open_lo(0, 100)}, {"aspect_ratio", "", closed(1, 20)},
+    {"sides", "(0: disk/stadium)", closed(0, 64)}, {"rounding", "(r / bounding radius)", open_lo(0, 1)},
     {"fixed_rotation", "(bool)", {}}};
 const std::vector<ListField> kWallKeys = {
     {"x1", "m", {}}, {"y1", "m", {}}, {"x2", "m", {}}, {"y2", "m", {}}, {"radius", "m", closed(0, 100)}};
@@ -122,6 +125,7 @@ double* body_slot(BodyParams& b, const std::string& k) {
   if (k == "omega") return &b.omega;
   if (k == "diameter") return &b.diameter;
   if (k == "aspect_ratio") return &b.aspect_ratio;
+  if (k == "rounding") return &b.rounding;
   return nullptr;
 }
 double* wall_slot(WallParams& w, const std::string& k) {
@@ -219,6 +223,13 @@ class Reader {
         for (const auto& c : keys) lf = c.key == k ? &c : lf;
         if (!lf) throw SceneError(file_, full, scalar_text(kv.second), "unknown key; allowed: " + join(allowed));
         if constexpr (std::is_same_v<T, BodyParams>) {
+          if (k == "sides") {
+            const double v = number(kv.second, full);
+            check(v, lf->range, full, lf->unit);
+            if (v != std::floor(v)) throw SceneError(file_, full, kv.second.Scalar(), "must be a whole number");
+            item.sides = static_cast<int>(v);
+            continue;
+          }
           if (k == "fixed_rotation") {
             try {
               item.fixed_rotation = kv.second.as<bool>();
@@ -352,6 +363,16 @@ void validate(const Params& p) {
       throw SceneError(f, "particles.diameter_max", pp.diameter_max,
                        fmt::format("must be in [diameter_min = {}, 100] m", pp.diameter_min));
   }
+  auto check_shape = [&](int sides, double aspect, const std::string& key) {
+    if (sides == 1 || sides == 2)
+      throw SceneError(f, key + "sides", sides, "must be 0 (disk or stadium) or in [3, 64] (polygon)");
+    if (sides >= 3 && aspect != 1.0)
+      throw SceneError(f, key + "aspect_ratio", aspect,
+                       "must be 1 for a polygon (sides >= 3): its shape is sides + rounding");
+  };
+  check_shape(pp.sides, pp.aspect_ratio, "particles.");
+  for (size_t i = 0; i < p.bodies.size(); ++i)
+    check_shape(p.bodies[i].sides, p.bodies[i].aspect_ratio, fmt::format("bodies[{}].", i));
   if (p.kind == "bunker") {
     if (b.exit_width <= 0 || b.exit_width >= b.width)
       throw SceneError(f, "bunker.exit_width", b.exit_width, fmt::format("must be in (0, bunker.width = {}) m", b.width));
@@ -399,6 +420,7 @@ std::string to_yaml(const Params& const_p) {
       << bd.y << YAML::Key << "theta" << YAML::Value << bd.theta << YAML::Key << "vx" << YAML::Value << bd.vx
       << YAML::Key << "vy" << YAML::Value << bd.vy << YAML::Key << "omega" << YAML::Value << bd.omega << YAML::Key
       << "diameter" << YAML::Value << bd.diameter << YAML::Key << "aspect_ratio" << YAML::Value << bd.aspect_ratio
+      << YAML::Key << "sides" << YAML::Value << bd.sides << YAML::Key << "rounding" << YAML::Value << bd.rounding
       << YAML::Key << "fixed_rotation" << YAML::Value << bd.fixed_rotation << YAML::EndMap;
   e << YAML::EndSeq;
   e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;

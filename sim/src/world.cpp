@@ -15,10 +15,6 @@ namespace {
 using Clock = std::chrono::steady_clock;
 double seconds(Clock::time_point a, Clock::time_point b) { return std::chrono::duration<double>(b - a).count(); }
 
-bool all_disks(const Bodies& b) {
-  return std::all_of(b.h.begin(), b.h.end(), [](double h) { return h == 0; });
-}
-
 // Verlet skin: a quarter of the smallest particle diameter.
 double skin_for(const Bodies& b) {
   double rmin = 1e300;
@@ -64,7 +60,7 @@ World::World(const Params& p)
     : p_(p),
       rng_(p.seed),
       scene_(build_scene(p_, rng_)),
-      contacts_(p.contact, p.measure.max_overlap, all_disks(scene_.bodies)),
+      contacts_(p.contact, p.measure.max_overlap, scene_.bodies),
       neighbours_(skin_for(scene_.bodies), contacts_.friction()) {
   drive_.g = p.driving.g;
   drive_.gamma = std::isinf(p.driving.v0) ? 0.0 : p.driving.g / p.driving.v0;

@@ -12,15 +12,24 @@
 
 namespace exitflow {
 
-// Shape of a sphero-segment: a segment of half-length h (0 for a disk) swept by a disk of radius r.
+// Shape of a sphero-polygon: a skeleton swept by a disk of radius r. sides = 0: the skeleton is a
+// segment of half-length h (h = 0: a disk, else a stadium); sides >= 3: a regular polygon of
+// circumradius h whose first vertex points along the body's orientation. In both cases h is the
+// largest distance of a skeleton point from the centre, so h + r is the bounding radius.
 struct Shape {
-  double r = 0;  // m, sweeping radius
-  double h = 0;  // m, skeleton half-length; the skeleton length is L = 2h
+  double r = 0;   // m, sweeping radius
+  double h = 0;   // m, skeleton half-length (segment) or circumradius (polygon)
+  int sides = 0;  // 0 (disk, stadium) or >= 3 (polygon)
 };
 
 // Aspect ratio alpha = (L + 2r) / (2r) and the size rule of params.hpp:
 // equal_area: area pi r^2 + 4 r h equals pi d^2 / 4; equal_width: 2r = d.
 Shape shape_from_diameter(double d, double aspect_ratio, bool equal_area);
+// A regular sphero-polygon with `sides` sides and rounding = r / (h + r) in (0, 1], of the area of a
+// disk of diameter d (equal_area) or of bounding diameter d (equal_width).
+Shape polygon_from_diameter(double d, int sides, double rounding, bool equal_area);
+// Skeleton vertices of body i in world coordinates: 1 (disk), 2 (stadium) or `sides` points.
+int skeleton_vertices(Shape s, double x, double y, double th, Vec2* out);
 double area(Shape s);                                 // m^2
 double moment_of_inertia(Shape s, double density);    // kg m^2 about the centre, exact
 inline double bounding_radius(Shape s) { return s.h + s.r; }
@@ -32,6 +41,7 @@ struct Bodies {
   std::vector<double> fx, fy, tq;  // N, N, N m (accumulated each step)
   std::vector<double> m, inv_m, inv_I;  // kg, 1/kg, 1/(kg m^2) (0 = fixed rotation)
   std::vector<double> r, h;        // m: shape (see Shape)
+  std::vector<int> sides;          // shape (see Shape)
   std::vector<std::uint8_t> active;  // 0 = parked (left the bunker, waiting for re-injection)
   std::vector<std::uint8_t> exited;  // 1 = crossed the exit line, counted once
   // Cold.
@@ -40,6 +50,7 @@ struct Bodies {
   int size() const { return static_cast<int>(x.size()); }
   void add(Shape s, double density, double px, double py, double angle, bool fixed_rotation);
   Vec2 axis(int i) const;  // unit vector along the skeleton
+  Shape shape(int i) const { return {r[i], h[i], sides[i]}; }
 };
 
 struct Wall {

@@ -1,9 +1,10 @@
 // Stage 2, contacts: narrow phase (geometry.hpp) + contact law (contact_law.hpp) over the Verlet list.
 //
 // The loop is specialised once per scene, not branched per pair ("a scene pays only for what it
-// uses"): Friction = false drops the tangential spring and its history, Disks = true replaces the
-// segment-segment test by a centre distance, Record = true (only on steps where forces are written or
-// energies measured) also writes one ContactRecord per touching pair.
+// uses"): Friction = false drops the tangential spring and its history; Mode picks the narrow phase:
+// kDisks (all skeletons are points: a centre distance), kSegments (disks and stadia: the segment-segment
+// test) or kPolygons (any sphero-polygon: closest_skeletons over vertex lists); Record = true (only on
+// steps where forces are written or energies measured) also writes one ContactRecord per touching pair.
 //
 // Performance (issue 6; measured with bench/ and callgrind): body i's state is read once per row of the
 // list and its force is summed in registers, stored once per row (same order of additions, so
@@ -24,6 +25,8 @@
 
 namespace exitflow {
 
+enum ContactMode { kDisks = 0, kSegments = 1, kPolygons = 2 };
+
 struct ContactRecord {
   int i, j;        // bodies; j < 0 is the wall -1 - j
   double cx, cy;   // m, contact point
@@ -41,7 +44,8 @@ struct OverlapViolation {
 
 class Contacts {
  public:
-  Contacts(const ContactParams& p, double max_overlap, bool all_disks);
+  // `b` decides the narrow phase (kDisks, kSegments or kPolygons, below) once for the scene.
+  Contacts(const ContactParams& p, double max_overlap, const Bodies& b);
   int threads() const { return threads_; }
   bool friction() const { return friction_; }
 
@@ -55,16 +59,19 @@ class Contacts {
   struct Setup {
     ContactLaw law;
     double mu, mu_wall, max_overlap;
+    int stride;  // vertex slots per body in the kPolygons scratch
   };
 
- private:
+ public:
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
                           std::vector<ContactRecord>*, OverlapViolation&, std::vector<double>&);
   using PairPass = void (*)(const Setup&, const Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
                             OverlapViolation&, const std::vector<double>&, double*, unsigned char*);
+ private:
   void compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi);
   Setup setup_;
-  bool friction_, disks_;
+  bool friction_;
+  int mode_;
   int threads_;
   Kernel kernel_, kernel_record_;
   PairPass pass_;
@@ -75,7 +82,7 @@ class Contacts {
   std::vector<int> tstart_, tentry_;
   long tversion_ = -1;
   OverlapViolation violation_;
-  std::vector<double> axis_;  // scratch: h * (cos th, sin th) per body, stadia only
+  std::vector<double> axis_;  // scratch: stadium axes or polygon vertices (contacts.cpp, compute_axes)
 };
 
 }  // namespace exitflow

@@ -1,6 +1,7 @@
 // Narrow phase: distances between sphero-polygon skeletons (pure functions, no state).
 //
-// A particle is a skeleton (a point for a disk, a segment for a stadium) swept by a disk of radius r;
+// A particle is a skeleton (a point for a disk, a segment for a stadium, a convex polygon for a
+// sphero-polygon) swept by a disk of radius r;
 // a wall is a segment swept by a disk of radius r_w (usually 0). Two bodies overlap when the distance
 // between their skeletons is below r_a + r_b; the overlap is delta = r_a + r_b - distance
 // (the "vertex to edge distance" of the spheropolygon method: for two segments the closest points are
@@ -62,5 +63,12 @@ inline Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1) {
 
 // Segment [a0, a1] against segment [b0, b1] (either may be degenerate: a point).
 Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
+
+// Skeletons given by their vertices: a point (n = 1), a segment (n = 2) or a closed convex polygon
+// (n >= 3, its n edges). One contact per pair here too: the closest pair of edges. Where several edge
+// pairs are equally close (a face lying flat on a wall or on another face also touches it with the
+// corners of that face), their closest points are averaged, so a flat face presses at the middle of
+// the common stretch. Crossing skeletons: the crossing edge pair that is cheapest to uncross.
+Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb);
 
 }  // namespace exitflow

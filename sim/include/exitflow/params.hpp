@@ -51,13 +51,16 @@ struct PedestrianParams {
   double target_depth = 0.5;  // m
 };
 
-// The population of moving particles: disks (aspect_ratio = 1) or stadia ("spherocylinders").
+// The population of moving particles: disks (aspect_ratio = 1), stadia ("spherocylinders") or regular
+// sphero-polygons (sides >= 3).
 struct ParticleParams {
   int count = 600;               // -, number of particles N in the bunker
   double diameter = 0.36;        // m, diameter d of the equal-area disk (monodisperse)
   double diameter_min = 0.0;     // m, polydisperse lower bound; 0 = monodisperse
   double diameter_max = 0.0;     // m, polydisperse upper bound (equal-area diameters, uniform)
   double aspect_ratio = 1.0;     // -, alpha = (L + 2r) / (2r) for a stadium of skeleton length L
+  int sides = 0;                 // -, 0: disk or stadium (aspect_ratio); >= 3: regular sphero-polygon
+  double rounding = 0.5;         // -, polygons: sweeping radius / bounding radius, r / (h + r), in (0, 1]
   std::string size_rule = "equal_area";  // equal_area (area of a disk of diameter d) | equal_width (2r = d)
   double density = 1.0e3;        // kg/m^2, surface density rho, m = rho A
   double initial_speed = 0.0;    // m/s, random initial speed (random direction); used by kind: box
@@ -83,6 +86,8 @@ struct BodyParams {
   double omega = 0;             // rad/s
   double diameter = 0.36;       // m, equal-area (or equal-width) diameter as in ParticleParams
   double aspect_ratio = 1.0;    // -
+  int sides = 0;                // -, as ParticleParams::sides
+  double rounding = 0.5;        // -, as ParticleParams::rounding
   bool fixed_rotation = false;  // true: infinite moment of inertia
 };
 
