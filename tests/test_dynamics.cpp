@@ -74,6 +74,18 @@ double distance_down_slope(const World& w, double x0, double y0, double angle_de
   return (w.bodies().x[0] - x0) * std::cos(th) - (w.bodies().y[0] - y0) * std::sin(th);
 }
 
+// The tangential spring needs a fraction of a millimetre of slip to reach the Coulomb limit, so a
+// sliding body's acceleration is measured from its velocities at 1 s and 3 s, after that start.
+double acceleration_down_slope(World& w, double angle_deg) {
+  const double th = angle_deg * M_PI / 180;
+  const Vec2 down{std::cos(th), -std::sin(th)};
+  run_for(w, 1.0);
+  const double v1 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  run_for(w, 2.0);
+  const double v3 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
+  return (v3 - v1) / 2.0;
+}
+
 }  // namespace
 
 TEST(Collision, HeadOnRestitutionAndContactTimeMatchClosedForm) {
@@ -134,16 +146,9 @@ TEST(Incline, NonRotatingBlockSlidesAboveFrictionAngle) {
   std::string yaml;
   place_on_incline(30.0, true, x0, y0, yaml);
   World w(test::scene(yaml));
-  // The tangential spring needs a fraction of a millimetre of slip to reach the Coulomb limit, so the
-  // acceleration is measured from the velocities at 1 s and 3 s, after that start.
   const double th = 30.0 * M_PI / 180;
-  const Vec2 down{std::cos(th), -std::sin(th)};
-  run_for(w, 1.0);
-  const double v1 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
-  run_for(w, 2.0);
-  const double v3 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
   const double a = 1.0 * (std::sin(th) - 0.3 * std::cos(th));
-  EXPECT_NEAR((v3 - v1) / 2.0, a, 0.01 * a);
+  EXPECT_NEAR(acceleration_down_slope(w, 30.0), a, 0.01 * a);
   EXPECT_GT(distance_down_slope(w, x0, y0, 30.0), 0.5 * a * 9 * 0.99);
 }
 
@@ -194,13 +199,8 @@ TEST(Incline, SquareSpheroPolygonSlidesAboveFrictionAngle) {
   double x0, y0;
   World w(test::scene(square_on_incline(30.0, true, x0, y0)));
   const double th = 30.0 * M_PI / 180;
-  const Vec2 down{std::cos(th), -std::sin(th)};
-  run_for(w, 1.0);
-  const double v1 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
-  run_for(w, 2.0);
-  const double v3 = dot({w.bodies().vx[0], w.bodies().vy[0]}, down);
   const double a = 1.0 * (std::sin(th) - 0.3 * std::cos(th));
-  EXPECT_NEAR((v3 - v1) / 2.0, a, 0.01 * a);
+  EXPECT_NEAR(acceleration_down_slope(w, 30.0), a, 0.01 * a);
 }
 
 namespace {
