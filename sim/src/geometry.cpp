@@ -61,31 +61,34 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
   }
   const double denom = cross(da, db);
   const Vec2 r = b0 - a0;
-  // Proper crossing: both segments straddle each other's line.
-  if (denom != 0) {
-    const double s = cross(r, db) / denom;  // on A
-    const double u = cross(r, da) / denom;  // on B
-    if (s > 0 && s < 1 && u > 0 && u < 1) {
-      double depth_a, depth_b;
-      Vec2 dir_a, dir_b;
-      uncross_against(a0, a1, b0, b1, depth_a, dir_a);  // move A off B's line
-      uncross_against(b0, b1, a0, a1, depth_b, dir_b);  // move B off A's line (A moves opposite)
-      Closest c;
-      c.pa = c.pb = a0 + s * da;
-      c.crossed = true;
-      if (depth_a <= depth_b) {
-        c.distance = -depth_a;
-        c.normal = dir_a;
-      } else {
-        c.distance = -depth_b;
-        c.normal = -1.0 * dir_b;
-      }
-      return c;
+  // Proper crossing: both segments straddle each other's line, i.e. s = ns / denom (on A) and
+  // u = nu / denom (on B) both lie in (0, 1); tested on the numerators, divided only when it holds.
+  // Branch-free (& not &&): whether segments cross is random from pair to pair. Multiplying by the
+  // sign of denom is exact.
+  const double sg = denom > 0 ? 1.0 : -1.0;
+  const double ns = sg * cross(r, db), nu = sg * cross(r, da), ad = sg * denom;
+  const bool crossing = (ad > 0) & (ns > 0) & (ns < ad) & (nu > 0) & (nu < ad);
+  if (crossing) {
+    const double s = ns / ad;
+    double depth_a, depth_b;
+    Vec2 dir_a, dir_b;
+    uncross_against(a0, a1, b0, b1, depth_a, dir_a);  // move A off B's line
+    uncross_against(b0, b1, a0, a1, depth_b, dir_b);  // move B off A's line (A moves opposite)
+    Closest c;
+    c.pa = c.pb = a0 + s * da;
+    c.crossed = true;
+    if (depth_a <= depth_b) {
+      c.distance = -depth_a;
+      c.normal = dir_a;
+    } else {
+      c.distance = -depth_b;
+      c.normal = -1.0 * dir_b;
     }
+    return c;
   }
-  // Parallel (or nearly) and overlapping in projection: middle of the common stretch (see header).
-  const double sin2 = denom * denom / (la2 * lb2);
-  if (sin2 < 1e-12) {
+  // Parallel (or nearly: sin^2 of the angle below 1e-12) and overlapping in projection: middle of the
+  // common stretch (see header).
+  if (denom * denom < 1e-12 * la2 * lb2) {
     const double tb0 = dot(b0 - a0, da) / la2, tb1 = dot(b1 - a0, da) / la2;
     const double lo = std::max(0.0, std::min(tb0, tb1)), hi = std::min(1.0, std::max(tb0, tb1));
     if (lo <= hi) {
@@ -96,29 +99,29 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
     }
   }
   // Otherwise the closest pair is an endpoint of one against the other segment (vertex-edge): pick the
-  // nearest of the four candidates (strict <, in the order a0, a1, b0, b1, so ties go to the earlier
-  // one), normalise only that one. Candidates 0, 1 are
+  // nearest of the four candidates by squared distance (strict <, in the order a0, a1, b0, b1, so ties
+  // go to the earlier one); only the winner takes a square root and is normalised. Candidates 0, 1 are
   // A's endpoints on B (normal from B to A = p - q), 2, 3 are B's endpoints on A (normal q - p).
   const Vec2 p[4] = {a0, a1, b0, b1};
   const Vec2 s0[2] = {b0, a0}, sd[2] = {db, da};
-  const double sdd[2] = {lb2, la2};
+  const double inv_sdd[2] = {1.0 / lb2, 1.0 / la2};
   Vec2 q[4];
-  double dist[4];
+  double dist2[4];
   for (int k = 0; k < 4; ++k) {
     const int o = k >> 1;  // 0: on B, 1: on A
-    const double t = std::min(1.0, std::max(0.0, dot(p[k] - s0[o], sd[o]) / sdd[o]));
+    const double t = std::min(1.0, std::max(0.0, dot(p[k] - s0[o], sd[o]) * inv_sdd[o]));
     q[k] = s0[o] + t * sd[o];
     const Vec2 e = p[k] - q[k];
-    dist[k] = std::sqrt(dot(e, e));
+    dist2[k] = dot(e, e);
   }
   int best = 0;
-  for (int k = 1; k < 4; ++k) best = dist[k] < dist[best] ? k : best;
+  for (int k = 1; k < 4; ++k) best = dist2[k] < dist2[best] ? k : best;
   Closest c;
   const bool on_b = best < 2;
   c.pa = on_b ? p[best] : q[best];
   c.pb = on_b ? q[best] : p[best];
   const Vec2 e = c.pa - c.pb;
-  c.distance = dist[best];
+  c.distance = std::sqrt(dist2[best]);
   c.normal = c.distance > 1e-300 ? (1.0 / c.distance) * e : (on_b ? Vec2{0, 1} : Vec2{-0.0, -1});
   return c;
 }

@@ -14,10 +14,10 @@
 // a cap onto a side (a per-vertex-edge sum would double it for parallel stadia). tests/test_geometry.cpp
 // pins this.
 //
-// Performance (issue 6): closest_point_segment is inline and takes one sqrt; in the vertex-edge case of
-// closest_segment_segment the four candidates are computed side by side (no early branches) and only
-// the winner is normalised (one division instead of four). Bit-identical to the plain version (the same
-// candidate wins every tie: tests in bench/ and the silo exits were compared bit for bit).
+// Performance (issue 6): closest_point_segment is inline and takes one sqrt. closest_segment_segment
+// tests the crossing on the numerators (a division only for a real crossing), compares the four
+// vertex-edge candidates by squared distance side by side (no early branches) and takes one sqrt and
+// one division for the winner only.
 #pragma once
 
 #include <algorithm>
