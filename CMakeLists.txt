@@ -22,6 +22,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
+find_package(OpenMP REQUIRED)  # contact.threads > 1: the parallel contact pass (sim/src/contacts.cpp)
 
 # Version string for provenance: git describe of the source tree.
 execute_process(COMMAND git describe --always --dirty --tags

@@ -15,7 +15,7 @@ add_library(exitflow_core
 )
 target_include_directories(exitflow_core PUBLIC include)
 target_compile_definitions(exitflow_core PRIVATE EXITFLOW_VERSION="${EXITFLOW_GIT}")
-target_link_libraries(exitflow_core PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto)
+target_link_libraries(exitflow_core PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto OpenMP::OpenMP_CXX)
 
 add_executable(exitflow app/main.cpp)
 target_link_libraries(exitflow PRIVATE exitflow_core CLI11::CLI11)

@@ -160,3 +160,37 @@ TEST(Run, NarrowExitClogsAndIsReported) {
   EXPECT_LT(j["sim_time"].get<double>(), 1.0 + 3.0 + 60.0 - 1.0);
   fs::remove_all(dir);
 }
+
+// contact.threads > 1 (OpenMP): the same trajectory bit for bit as one thread, for disks with
+// friction (granular silo) and for stadia with the orientation torque (pedestrian room), through the
+// opening of the exit, discharge and re-injection.
+TEST(Run, ThreadsGiveBitIdenticalTrajectories) {
+  const std::vector<std::vector<std::string>> cases = {{"contact.mu=0.5"},
+                                                       {"model=pedestrian", "particles.count=100", "particles.aspect_ratio=2.0"}};
+  for (const auto& sets : cases) {
+    const std::string extra = sets.back();
+    Params p1 = parse_scene(kSmallSilo, "silo.yaml", sets);
+    Params p2 = p1;
+    p2.contact.threads = 2;
+    World w1(p1), w2(p2);
+    ASSERT_EQ(w2.bodies().size(), w1.bodies().size());
+    long compared = 0;
+    for (int block = 0; block < 40; ++block) {
+      test::run_for(w1, 0.1);
+      test::run_for(w2, 0.1);
+      const Bodies& a = w1.bodies();
+      const Bodies& b = w2.bodies();
+      for (int i = 0; i < a.size(); ++i) {
+        ASSERT_EQ(a.x[i], b.x[i]) << extra << " body " << i << " at t = " << w1.time();
+        ASSERT_EQ(a.y[i], b.y[i]);
+        ASSERT_EQ(a.th[i], b.th[i]);
+        ASSERT_EQ(a.vx[i], b.vx[i]);
+        ASSERT_EQ(a.w[i], b.w[i]);
+        ++compared;
+      }
+    }
+    EXPECT_GT(w1.exits().size(), 10u) << extra;  // the exit opened and particles left
+    EXPECT_EQ(w1.exits().size(), w2.exits().size());
+    EXPECT_GT(compared, 0);
+  }
+}

@@ -3,44 +3,28 @@
 
 #include <algorithm>
 #include <cmath>
-#include <thread>
+#include <omp.h>
 
 namespace exitflow {
 namespace {
 
-// Body i of the current row, held in registers: its state is read once per row and its force and
-// torque are summed in a local and stored once at the end of the row. The order of the additions into
-// f_i is unchanged (first the earlier rows' contributions as j, already in b.fx[i], then row i's in list
-// order), so the sums are bit-identical to scattering into b.fx[i] pair by pair.
-struct RowBody {
-  double x, y, vx, vy, w, m, r, h;
-  double fx, fy, tq;  // running sums (serial path)
-};
-
-RowBody row_body(const Bodies& b, int i) {
-  return {b.x[i], b.y[i], b.vx[i], b.vy[i], b.w[i], b.m[i], b.r[i], b.h[i], b.fx[i], b.fy[i], b.tq[i]};
-}
-
-// Force on A and the torques on A and B of one pair, before it is scattered.
+// Force on body i and the torques on i and j of one pair, before it is scattered.
 struct PairForce {
-  double Fx, Fy, tq_i, tq_j;  // tq_j is subtracted from B's torque
+  double Fx, Fy, tq_i, tq_j;  // tq_j is subtracted from j's torque
 };
 
-// The contact law for one touching pair. A is body i; B is body j (or a wall: velocity 0, not updated).
+// The contact law for one touching pair: body i, and body j or a wall (velocity 0, not updated).
 template <bool Friction, bool Record>
-inline PairForce law(const Contacts::Setup& s, const Bodies& b, const RowBody& a, int i, int j, bool wall,
-                     Vec2 n, double delta, Vec2 c, double mu, double dt_xi, double* xi,
-                     std::vector<ContactRecord>* rec) {
-  const double cax = c.x - a.x, cay = c.y - a.y;
-  double vrx = a.vx - a.w * cay, vry = a.vy + a.w * cax;
-  double m_ij = a.m;
+inline PairForce law(const Contacts::Setup& s, const Bodies& b, int i, int j, bool wall, Vec2 n, double delta,
+                     Vec2 c, double m_ij, double mu, double dt_xi, double* xi, std::vector<ContactRecord>* rec) {
+  const double cax = c.x - b.x[i], cay = c.y - b.y[i];
+  double vrx = b.vx[i] - b.w[i] * cay, vry = b.vy[i] + b.w[i] * cax;
   double cbx = 0, cby = 0;
   if (!wall) {
     cbx = c.x - b.x[j];
     cby = c.y - b.y[j];
     vrx -= b.vx[j] - b.w[j] * cby;
     vry -= b.vy[j] + b.w[j] * cbx;
-    m_ij = a.m * b.m[j] / (a.m + b.m[j]);
   }
   const double vn = vrx * n.x + vry * n.y;
   const double vt = -vrx * n.y + vry * n.x;  // t = (-n_y, n_x)
@@ -52,26 +36,67 @@ inline PairForce law(const Contacts::Setup& s, const Bodies& b, const RowBody& a
   return {Fx, Fy, cax * Fy - cay * Fx, wall ? 0.0 : cbx * Fy - cby * Fx};
 }
 
-// Skeleton vertices of body i in the kPolygons scratch, and how many there are (see skeleton_vertices).
-inline const Vec2* vertices(const std::vector<double>& axis, int stride, int i) {
-  return reinterpret_cast<const Vec2*>(&axis[2 * static_cast<size_t>(stride) * i]);
-}
 inline int vertex_count(const Bodies& b, int i) { return b.sides[i] >= 3 ? b.sides[i] : (b.h[i] > 0 ? 2 : 1); }
 
 inline void check_overlap(OverlapViolation& v, double delta, double rmin, double max_ratio, int i, int j) {
+  if (delta <= max_ratio * rmin) return;  // the common case, without a division
   const double ratio = delta / rmin;
   if (ratio > max_ratio && ratio > v.ratio) v = {true, i, j, ratio};
 }
 
-// List entry k of row i: narrow phase, then the law. Returns false (and resets the spring) when the
-// pair does not touch.
+// Pass 1, broad phase, over list entries [k0, k1) as one flat, branch-free loop: writes to `cand` (in
+// list order) the entries that may touch, and every wall entry (tested exactly in pass 2), and resets
+// the spring of every other entry. Returns how many were kept. Whether a pair touches is random from
+// entry to entry; deciding it here without a branch, then running pass 2 only over the kept entries,
+// saves the mispredicted branch per entry that a single loop pays.
+// The test: disks and polygons, the bounding circles overlap; kSegments, the tighter
+// dist(skeleton of i, centre of j) < r_i + r_j + h_j (every point of j's skeleton is within h_j of its
+// centre, so no touching pair is dropped), which spares most of the segment-segment tests of
+// elongated stadia.
+template <int Mode>
+inline bool may_touch(const Bodies& b, const PairList& list, const Contacts::Scratch& sc, int k) {
+  const int i = list.i[k], j = list.j[k];
+  const int jj = j < 0 ? i : j;  // a wall entry reads body i itself: distance 0, always kept
+  double dx = b.x[jj] - b.x[i], dy = b.y[jj] - b.y[i];
+  double reach = b.r[i] + b.r[jj];
+  if constexpr (Mode == kSegments) {
+    const Vec2 e = sc.axis[i];  // skeleton of i: x_i + t e, t in [-1, 1]
+    const double t = std::clamp((dx * e.x + dy * e.y) * sc.inv_h2[i], -1.0, 1.0);
+    dx -= t * e.x;
+    dy -= t * e.y;
+    reach += b.h[jj];
+  } else if constexpr (Mode == kPolygons) {
+    reach += b.h[i] + b.h[jj];
+  }
+  return dx * dx + dy * dy < reach * reach;
+}
+
+inline bool may_touch_any(int mode, const Bodies& b, const PairList& list, const Contacts::Scratch& sc, int k) {
+  return mode == kDisks ? may_touch<kDisks>(b, list, sc, k)
+                        : mode == kSegments ? may_touch<kSegments>(b, list, sc, k) : may_touch<kPolygons>(b, list, sc, k);
+}
+
+template <bool Friction, int Mode>
+int broad_phase(const Bodies& b, PairList& list, const Contacts::Scratch& sc, int k0, int k1, int* cand) {
+  int kept = 0;
+  for (int k = k0; k < k1; ++k) {
+    const bool keep = may_touch<Mode>(b, list, sc, k);
+    cand[kept] = k;
+    kept += keep;
+    if constexpr (Friction) list.xi[k] = keep ? list.xi[k] : 0.0;
+  }
+  return kept;
+}
+
+// Pass 2 for one kept entry k (row i): exact narrow phase, then the law. Returns false (and resets the
+// spring) when the pair does not touch.
 template <bool Friction, int Mode, bool Record>
-inline bool pair(const Contacts::Setup& s, const Bodies& b, const RowBody& a, int i, int k,
-                 const std::vector<Wall>& walls, PairList& list, double dt_xi, std::vector<ContactRecord>* rec,
-                 OverlapViolation& viol, const std::vector<double>& axis, PairForce& out) {
-  const int j = list.j[k];
+inline bool narrow_phase(const Contacts::Setup& s, const Bodies& b, int k, const std::vector<Wall>& walls,
+                         PairList& list, double dt_xi, std::vector<ContactRecord>* rec, OverlapViolation& viol,
+                         const Contacts::Scratch& sc, PairForce& out) {
+  const int i = list.i[k], j = list.j[k];
   double* xi = Friction ? &list.xi[k] : nullptr;
-  const Vec2 xa{a.x, a.y};
+  const Vec2 xa{b.x[i], b.y[i]};
   Closest cl;
   double rb, rmin;
   const bool wall = j < 0;
@@ -81,39 +106,34 @@ inline bool pair(const Contacts::Setup& s, const Bodies& b, const RowBody& a, in
     if constexpr (Mode == kDisks) {
       cl = closest_point_segment(xa, w.a, w.b);
     } else if constexpr (Mode == kSegments) {
-      const Vec2 e{axis[2 * i], axis[2 * i + 1]};
+      const Vec2 e = sc.axis[i];
       cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
     } else {
       const Vec2 ends[2] = {w.a, w.b};
-      cl = closest_skeletons(vertices(axis, s.stride, i), vertex_count(b, i), ends, 2);
+      cl = closest_skeletons(&sc.vertices[s.stride * i], vertex_count(b, i), ends, 2);
     }
     rb = w.r;
-    rmin = a.r;
+    rmin = b.r[i];
   } else {
-    const double dx = a.x - b.x[j], dy = a.y - b.y[j];
-    const double reach = a.r + b.r[j] + (Mode == kDisks ? 0.0 : a.h + b.h[j]);
-    if (dx * dx + dy * dy >= reach * reach) {
-      if constexpr (Friction) *xi = 0;
-      return false;
-    }
+    const Vec2 xb{b.x[j], b.y[j]};
     if constexpr (Mode == kDisks) {
-      const double d = std::sqrt(dx * dx + dy * dy);
+      const double dx = xa.x - xb.x, dy = xa.y - xb.y;
+      const double d = std::sqrt(dx * dx + dy * dy), inv_d = 1.0 / d;
       cl.pa = xa;
-      cl.pb = {b.x[j], b.y[j]};
+      cl.pb = xb;
       cl.distance = d;
-      cl.normal = d > 0 ? Vec2{dx / d, dy / d} : Vec2{0, 1};
+      cl.normal = d > 0 ? Vec2{dx * inv_d, dy * inv_d} : Vec2{0, 1};
     } else if constexpr (Mode == kSegments) {
-      const Vec2 ea{axis[2 * i], axis[2 * i + 1]}, eb{axis[2 * j], axis[2 * j + 1]};
-      const Vec2 xb{b.x[j], b.y[j]};
+      const Vec2 ea = sc.axis[i], eb = sc.axis[j];
       cl = closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb);
     } else {
-      cl = closest_skeletons(vertices(axis, s.stride, i), vertex_count(b, i), vertices(axis, s.stride, j),
+      cl = closest_skeletons(&sc.vertices[s.stride * i], vertex_count(b, i), &sc.vertices[s.stride * j],
                              vertex_count(b, j));
     }
     rb = b.r[j];
-    rmin = std::min(a.r, b.r[j]);
+    rmin = std::min(b.r[i], b.r[j]);
   }
-  const double delta = a.r + rb - cl.distance;
+  const double delta = b.r[i] + rb - cl.distance;
   if (delta <= 0) {
     if constexpr (Friction) *xi = 0;
     return false;
@@ -121,7 +141,8 @@ inline bool pair(const Contacts::Setup& s, const Bodies& b, const RowBody& a, in
   check_overlap(viol, delta, rmin, s.max_overlap, i, j);
   // Contact point: middle of the overlap, on the line of the two closest skeleton points.
   const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
-  out = law<Friction, Record>(s, b, a, i, j, wall, cl.normal, delta, c, wall ? s.mu_wall : s.mu, dt_xi, xi, rec);
+  out = law<Friction, Record>(s, b, i, j, wall, cl.normal, delta, c, list.m_ij[k], wall ? s.mu_wall : s.mu, dt_xi,
+                             xi, rec);
   return true;
 }
 
@@ -131,112 +152,114 @@ void zero_forces(Bodies& b) {
   std::fill(b.tq.begin(), b.tq.end(), 0.0);
 }
 
-// Scratch of the step: kSegments, h (cos th, sin th) per body; kPolygons, the world-frame skeleton
-// vertices of each body, `stride` slots per body (skeleton_vertices).
-void compute_axes(const Bodies& b, std::vector<double>& axis, int mode, int stride) {
+// Scratch of the step: kSegments, the half axis h (cos th, sin th) of each body; kPolygons, the
+// world-frame skeleton vertices of each body, `stride` slots per body (skeleton_vertices).
+void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride) {
   const int n = b.size();
   if (mode == kPolygons) {
-    axis.resize(2 * static_cast<size_t>(stride) * n);
-    for (int i = 0; i < n; ++i)
-      skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], reinterpret_cast<Vec2*>(&axis[2 * stride * i]));
-    return;
-  }
-  axis.resize(2 * n);
-  for (int i = 0; i < n; ++i) {
-    axis[2 * i] = b.h[i] * std::cos(b.th[i]);
-    axis[2 * i + 1] = b.h[i] * std::sin(b.th[i]);
+    sc.vertices.resize(static_cast<size_t>(stride) * n);
+    for (int i = 0; i < n; ++i) skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &sc.vertices[stride * i]);
+  } else if (mode == kSegments) {
+    sc.axis.resize(n);
+    sc.inv_h2.resize(n);
+    for (int i = 0; i < n; ++i) {
+      double sn, cs;
+      sincos(b.th[i], &sn, &cs);  // glibc: both at the cost of one
+      sc.axis[i] = {b.h[i] * cs, b.h[i] * sn};
+      sc.inv_h2[i] = b.h[i] > 0 ? 1.0 / (b.h[i] * b.h[i]) : 0.0;
+    }
   }
 }
 
-// Serial path: one pass, scattering each pair at once.
+// Rows [r0, r1): passes 1 and 2 over their entries, each force scattered at once, so the additions
+// into f_p come in list order: first the entries where p is the partner (rows < p), then row p's own.
+// Entries whose partner lies beyond r1 (in a later thread's rows) were evaluated before by cross_pass
+// and are read from `stored`; here only their share of row i is added. With r0 = 0, r1 = n (nothing
+// beyond) this is the whole serial step.
 template <bool Friction, int Mode, bool Record>
-void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
-            double dt_xi, std::vector<ContactRecord>* rec, OverlapViolation& viol,
-            std::vector<double>& axis) {
-  const int n = b.size();
+void rows_pass(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
+               int r0, int r1, std::vector<ContactRecord>* rec, OverlapViolation& viol, const Contacts::Scratch& sc,
+               int* cand, const double* stored, const unsigned char* touched) {
+  const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
+  for (int c = 0; c < kept; ++c) {
+    const int k = cand[c], i = list.i[k], j = list.j[k];
+    if (j >= r1) {  // evaluated by cross_pass
+      if (!touched[k]) continue;
+      b.fx[i] += stored[4 * k];
+      b.fy[i] += stored[4 * k + 1];
+      b.tq[i] += stored[4 * k + 2];
+      continue;
+    }
+    PairForce f;
+    if (!narrow_phase<Friction, Mode, Record>(s, b, k, walls, list, dt_xi, rec, viol, sc, f)) continue;
+    b.fx[i] += f.Fx;
+    b.fy[i] += f.Fy;
+    b.tq[i] += f.tq_i;
+    if (j >= 0) {
+      b.fx[j] -= f.Fx;
+      b.fy[j] -= f.Fy;
+      b.tq[j] -= f.tq_j;
+    }
+  }
+}
+
+// Serial path.
+template <bool Friction, int Mode, bool Record>
+void kernel(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
+            std::vector<ContactRecord>* rec, OverlapViolation& viol, Contacts::Scratch& sc) {
+  const Contacts::Setup s = setup;  // a local copy: the force stores cannot alias it (kept in registers)
   zero_forces(b);
-  if constexpr (Mode != kDisks) compute_axes(b, axis, Mode, s.stride);
-  for (int i = 0; i < n; ++i) {
-    const int k0 = list.start[i], k1 = list.start[i + 1];
-    if (k0 == k1) continue;
-    RowBody a = row_body(b, i);
-    for (int k = k0; k < k1; ++k) {
-      PairForce f;
-      if (!pair<Friction, Mode, Record>(s, b, a, i, k, walls, list, dt_xi, rec, viol, axis, f)) continue;
-      a.fx += f.Fx;
-      a.fy += f.Fy;
-      a.tq += f.tq_i;
-      const int j = list.j[k];
-      if (j >= 0) {
-        b.fx[j] -= f.Fx;
-        b.fy[j] -= f.Fy;
-        b.tq[j] -= f.tq_j;
-      }
-    }
-    b.fx[i] = a.fx;
-    b.fy[i] = a.fy;
-    b.tq[i] = a.tq;
-  }
+  compute_shapes(b, sc, Mode, s.stride);
+  sc.cand.resize(list.start[b.size()]);
+  rows_pass<Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(), nullptr,
+                                    nullptr);
 }
 
-// Threaded path, pass 1: rows [r0, r1), results stored per entry (see contacts.hpp).
+// Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
+// result (force on i, torques on i and j) is stored per entry.
 template <bool Friction, int Mode>
-void pair_pass(const Contacts::Setup& s, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
-               double dt_xi, int r0, int r1, OverlapViolation& viol, const std::vector<double>& axis,
-               double* out, unsigned char* touched) {
-  for (int i = r0; i < r1; ++i) {
-    const int k0 = list.start[i], k1 = list.start[i + 1];
-    if (k0 == k1) continue;
-    const RowBody a = row_body(b, i);
-    for (int k = k0; k < k1; ++k) {
-      PairForce f;
-      touched[k] = pair<Friction, Mode, false>(s, b, a, i, k, walls, list, dt_xi, nullptr, viol, axis, f);
-      if (touched[k]) {
-        out[4 * k] = f.Fx;
-        out[4 * k + 1] = f.Fy;
-        out[4 * k + 2] = f.tq_i;
-        out[4 * k + 3] = f.tq_j;
-      }
+void cross_pass(const Contacts::Setup& s, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
+                double dt_xi, const int* ks, int nk, OverlapViolation& viol, const Contacts::Scratch& sc,
+                double* out, unsigned char* touched) {
+  for (int c = 0; c < nk; ++c) {
+    const int k = ks[c];
+    PairForce f;
+    touched[k] = may_touch<Mode>(b, list, sc, k) &&
+                 narrow_phase<Friction, Mode, false>(s, b, k, walls, list, dt_xi, nullptr, viol, sc, f);
+    if (touched[k]) {
+      out[4 * k] = f.Fx;
+      out[4 * k + 1] = f.Fy;
+      out[4 * k + 2] = f.tq_i;
+      out[4 * k + 3] = f.tq_j;
+    } else if constexpr (Friction) {
+      list.xi[k] = 0.0;
     }
   }
 }
 
-// Runs fn(t, lo, hi) on `threads` contiguous parts of [0, n) whose weights (cumulative `cum`, may be
-// null: equal parts) are balanced; part 0 on the calling thread.
-template <class Fn>
-void parallel_parts(int threads, int n, const int* cum, Fn fn) {
-  std::vector<int> cut(threads + 1, n);
-  cut[0] = 0;
-  for (int t = 1; t < threads; ++t) {
-    if (!cum) {
-      cut[t] = static_cast<int>(static_cast<long>(n) * t / threads);
-    } else {
-      const long target = static_cast<long>(cum[n]) * t / threads;
-      cut[t] = static_cast<int>(std::lower_bound(cum, cum + n + 1, target) - cum);
-      cut[t] = std::clamp(cut[t], cut[t - 1], n);
-    }
-  }
-  std::vector<std::thread> pool;
-  pool.reserve(threads - 1);
-  for (int t = 1; t < threads; ++t) pool.emplace_back(fn, t, cut[t], cut[t + 1]);
-  fn(0, cut[0], cut[1]);
-  for (auto& th : pool) th.join();
+// The rows_pass a threaded step uses (Record = false; a bare function so it fits Contacts::RowsPass).
+template <bool Friction, int Mode>
+void rows_pass_plain(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
+                     double dt_xi, int r0, int r1, OverlapViolation& viol, const Contacts::Scratch& sc, int* cand,
+                     const double* stored, const unsigned char* touched) {
+  rows_pass<Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, stored, touched);
 }
 
 }  // namespace
 
 namespace {
 template <bool Friction, int Mode>
-void pick(Contacts::Kernel& k, Contacts::Kernel& rec, Contacts::PairPass& pass) {
-  k = kernel<Friction, Mode, false>;
-  rec = kernel<Friction, Mode, true>;
-  pass = pair_pass<Friction, Mode>;
+void pick(Contacts::Passes& p) {
+  p.kernel = kernel<Friction, Mode, false>;
+  p.kernel_record = kernel<Friction, Mode, true>;
+  p.cross = cross_pass<Friction, Mode>;
+  p.rows = rows_pass_plain<Friction, Mode>;
 }
 template <bool Friction>
-void pick(int mode, Contacts::Kernel& k, Contacts::Kernel& rec, Contacts::PairPass& pass) {
-  if (mode == kDisks) pick<Friction, kDisks>(k, rec, pass);
-  else if (mode == kSegments) pick<Friction, kSegments>(k, rec, pass);
-  else pick<Friction, kPolygons>(k, rec, pass);
+void pick(int mode, Contacts::Passes& p) {
+  if (mode == kDisks) pick<Friction, kDisks>(p);
+  else if (mode == kSegments) pick<Friction, kSegments>(p);
+  else pick<Friction, kPolygons>(p);
 }
 }  // namespace
 
@@ -256,9 +279,9 @@ Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
     }
   }
   if (friction_)
-    pick<true>(mode_, kernel_, kernel_record_, pass_);
+    pick<true>(mode_, passes_);
   else
-    pick<false>(mode_, kernel_, kernel_record_, pass_);
+    pick<false>(mode_, passes_);
 }
 
 void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
@@ -266,63 +289,87 @@ void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list
   violation_ = {};
   if (records) {
     records->clear();
-    kernel_record_(setup_, b, walls, list, dt_xi, records, violation_, axis_);
+    passes_.kernel_record(setup_, b, walls, list, dt_xi, records, violation_, scratch_);
   } else if (threads_ > 1) {
     compute_threaded(b, walls, list, dt_xi);
   } else {
-    kernel_(setup_, b, walls, list, dt_xi, nullptr, violation_, axis_);
+    passes_.kernel(setup_, b, walls, list, dt_xi, nullptr, violation_, scratch_);
   }
 }
 
 void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi) {
-  const int n = b.size();
+  const int n = b.size(), T = threads_;
   const int entries = list.start[n];
   if (tversion_ != list.version || static_cast<int>(tstart_.size()) != n + 1) {
-    // Transposed index: for each particle p, the entries with partner p, in increasing row order.
+    // Thread t owns rows [cut_[t], cut_[t+1]), cut for equal estimated work: 1 per entry (pass 1) plus
+    // 4 per entry that passes the broad test now (pass 2, the narrow phase and the law). Any cut gives
+    // the same result; this one keeps a pile that is dense in some rows and loose in others balanced.
+    // Its cross entries are those whose partner lies in a later thread's rows; tstart_/tentry_ index
+    // them by partner p, in increasing row order (the order in which the serial loop adds them to f_p).
+    compute_shapes(b, scratch_, mode_, setup_.stride);
+    std::vector<long> work(n + 1, 0);
+    for (int i = 0; i < n; ++i) {
+      long w = 0;
+      for (int k = list.start[i]; k < list.start[i + 1]; ++k) w += 1 + 4 * may_touch_any(mode_, b, list, scratch_, k);
+      work[i + 1] = work[i] + w;
+    }
+    cut_.assign(T + 1, n);
+    cut_[0] = 0;
+    for (int t = 1; t < T; ++t) {
+      const long target = work[n] * t / T;
+      cut_[t] = static_cast<int>(std::lower_bound(work.begin(), work.end(), target) - work.begin());
+      cut_[t] = std::clamp(cut_[t], cut_[t - 1], n);
+    }
+    cross_.assign(T, {});
     tstart_.assign(n + 1, 0);
-    for (int k = 0; k < entries; ++k)
-      if (list.j[k] >= 0) ++tstart_[list.j[k] + 1];
+    for (int t = 0; t < T; ++t)
+      for (int k = list.start[cut_[t]]; k < list.start[cut_[t + 1]]; ++k)
+        if (list.j[k] >= cut_[t + 1]) {
+          cross_[t].push_back(k);
+          ++tstart_[list.j[k] + 1];
+        }
     for (int p = 0; p < n; ++p) tstart_[p + 1] += tstart_[p];
     tentry_.resize(tstart_[n]);
     std::vector<int> fill(tstart_.begin(), tstart_.end() - 1);
-    for (int k = 0; k < entries; ++k)
-      if (list.j[k] >= 0) tentry_[fill[list.j[k]]++] = k;
+    for (int t = 0; t < T; ++t)
+      for (int k : cross_[t]) tentry_[fill[list.j[k]]++] = k;
     tversion_ = list.version;
   }
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
-  if (mode_ != kDisks) compute_axes(b, axis_, mode_, setup_.stride);
-  std::vector<OverlapViolation> viol(threads_);
-  parallel_parts(threads_, n, list.start.data(), [&](int t, int lo, int hi) {
-    pass_(setup_, b, walls, list, dt_xi, lo, hi, viol[t], axis_, pair_f_.data(), touched_.data());
-  });
-  // The first largest violation in row order, as the serial loop reports it.
-  for (const OverlapViolation& v : viol)
-    if (v.found && v.ratio > violation_.ratio) violation_ = v;
-  // Pass 2: f_p = 0 - (entries where p is the partner, by row) + (row p), as in the serial loop.
-  parallel_parts(threads_, n, nullptr, [&](int, int lo, int hi) {
-    const double* f = pair_f_.data();
-    const unsigned char* touched = touched_.data();
-    for (int p = lo; p < hi; ++p) {
+  scratch_.cand.resize(entries);
+  compute_shapes(b, scratch_, mode_, setup_.stride);
+  std::vector<OverlapViolation> viol(2 * T);
+  // One parallel region (OpenMP keeps its threads between steps).
+#pragma omp parallel num_threads(T)
+  {
+    const int t = omp_get_thread_num();
+    // Phase 1: the cross entries, results stored per entry.
+    passes_.cross(setup_, b, walls, list, dt_xi, cross_[t].data(), static_cast<int>(cross_[t].size()), viol[2 * t],
+                  scratch_, pair_f_.data(), touched_.data());
+#pragma omp barrier
+    // Phase 2, own rows only: f_p starts with the cross entries of earlier threads' rows where p is the
+    // partner (in row order), then the serial loop over the own rows continues it.
+    const int r0 = cut_[t], r1 = cut_[t + 1];
+    for (int p = r0; p < r1; ++p) {
       double fx = 0.0, fy = 0.0, tq = 0.0;
       for (int e = tstart_[p]; e < tstart_[p + 1]; ++e) {
         const int k = tentry_[e];
-        if (!touched[k]) continue;
-        fx -= f[4 * k];
-        fy -= f[4 * k + 1];
-        tq -= f[4 * k + 3];
-      }
-      for (int k = list.start[p]; k < list.start[p + 1]; ++k) {
-        if (!touched[k]) continue;
-        fx += f[4 * k];
-        fy += f[4 * k + 1];
-        tq += f[4 * k + 2];
+        if (!touched_[k]) continue;
+        fx -= pair_f_[4 * k];
+        fy -= pair_f_[4 * k + 1];
+        tq -= pair_f_[4 * k + 3];
       }
       b.fx[p] = fx;
       b.fy[p] = fy;
       b.tq[p] = tq;
     }
-  });
+    passes_.rows(setup_, b, walls, list, dt_xi, r0, r1, viol[2 * t + 1], scratch_,
+                 scratch_.cand.data() + list.start[r0], pair_f_.data(), touched_.data());
+  }
+  // The largest violation.
+  for (const OverlapViolation& v : viol)
+    if (v.found && v.ratio > violation_.ratio) violation_ = v;
 }
 
 }  // namespace exitflow

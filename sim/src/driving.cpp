@@ -9,6 +9,7 @@ namespace {
 
 void drive_granular(const Drive& d, Bodies& b) {
   const int n = b.size();
+#pragma omp parallel for num_threads(d.threads) if (d.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     b.fx[i] -= b.m[i] * d.gamma * b.vx[i];
     b.fy[i] -= b.m[i] * (d.g + d.gamma * b.vy[i]);
@@ -18,6 +19,7 @@ void drive_granular(const Drive& d, Bodies& b) {
 void drive_pedestrian(const Drive& d, Bodies& b) {
   const int n = b.size();
   const double w0 = d.ped.omega_rot, c = 2 * d.ped.zeta * d.ped.omega_rot;
+#pragma omp parallel for num_threads(d.threads) if (d.threads > 1) schedule(static)
   for (int i = 0; i < n; ++i) {
     if (!b.active[i]) continue;
     const Vec2 e = pedestrian_direction(d, b, i);

@@ -12,17 +12,33 @@ namespace {
 
 class Verlet final : public Integrator {
  public:
+  // One pass: half kick, then drift. Parked bodies (active = 0) get a step of 0 instead of a branch
+  // (v + 0 f = v, x + 0 v = x), so the loops have no data-dependent branches.
   void before_forces(Bodies& b, double dt) override {
-    kick(b, 0.5 * dt);
+    const double h = 0.5 * dt;
     const int n = b.size();
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
     for (int i = 0; i < n; ++i) {
-      if (!b.active[i]) continue;
-      b.x[i] += dt * b.vx[i];
-      b.y[i] += dt * b.vy[i];
-      b.th[i] += dt * b.w[i];
+      const double hk = b.active[i] ? h : 0.0, dk = b.active[i] ? dt : 0.0;
+      b.vx[i] += hk * b.fx[i] * b.inv_m[i];
+      b.vy[i] += hk * b.fy[i] * b.inv_m[i];
+      b.w[i] += hk * b.tq[i] * b.inv_I[i];
+      b.x[i] += dk * b.vx[i];
+      b.y[i] += dk * b.vy[i];
+      b.th[i] += dk * b.w[i];
     }
   }
-  void after_forces(Bodies& b, double dt) override { kick(b, 0.5 * dt); }
+  void after_forces(Bodies& b, double dt) override {
+    const double h = 0.5 * dt;
+    const int n = b.size();
+#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
+    for (int i = 0; i < n; ++i) {
+      const double hk = b.active[i] ? h : 0.0;
+      b.vx[i] += hk * b.fx[i] * b.inv_m[i];
+      b.vy[i] += hk * b.fy[i] * b.inv_m[i];
+      b.w[i] += hk * b.tq[i] * b.inv_I[i];
+    }
+  }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 2; }
   const char* name() const override { return "verlet"; }
@@ -30,17 +46,6 @@ class Verlet final : public Integrator {
   static constexpr int kState = 3;
   void get(const Bodies& b, double* s) const { s[0] = b.x[0], s[1] = b.vx[0], s[2] = b.fx[0]; }
   void set(Bodies& b, const double* s) { b.x[0] = s[0], b.vx[0] = s[1], b.fx[0] = s[2]; }
-
- private:
-  static void kick(Bodies& b, double h) {
-    const int n = b.size();
-    for (int i = 0; i < n; ++i) {
-      if (!b.active[i]) continue;
-      b.vx[i] += h * b.fx[i] * b.inv_m[i];
-      b.vy[i] += h * b.fy[i] * b.inv_m[i];
-      b.w[i] += h * b.tq[i] * b.inv_I[i];
-    }
-  }
 };
 
 class Euler final : public Integrator {

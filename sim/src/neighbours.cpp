@@ -11,12 +11,11 @@ bool Neighbours::update(const Bodies& b, const std::vector<Wall>& walls, bool fo
   bool need = force || static_cast<int>(x0_.size()) != n;
   if (!need) {
     const double limit2 = 0.25 * skin_ * skin_;
+    const int T = threads;
+#pragma omp parallel for num_threads(T) if (T > 1) schedule(static) reduction(|| : need)
     for (int i = 0; i < n; ++i) {
       const double dx = b.x[i] - x0_[i], dy = b.y[i] - y0_[i];
-      if (dx * dx + dy * dy > limit2) {
-        need = true;
-        break;
-      }
+      need = need || dx * dx + dy * dy > limit2;
     }
   }
   if (need) build(b, walls);
@@ -98,6 +97,14 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
     list_.j.insert(list_.j.end(), row.begin(), row.end());
   }
   list_.start[n] = static_cast<int>(list_.j.size());
+  list_.i.resize(list_.j.size());
+  list_.m_ij.resize(list_.j.size());
+  for (int i = 0; i < n; ++i)
+    for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
+      const int j = list_.j[k];
+      list_.i[k] = i;
+      list_.m_ij[k] = j < 0 ? b.m[i] : b.m[i] * b.m[j] / (b.m[i] + b.m[j]);
+    }
   list_.version = old_.version + 1;
 
   // Carry the tangential springs over: rows of i in the old and new list are both sorted by j.

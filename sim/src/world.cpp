@@ -66,8 +66,11 @@ World::World(const Params& p)
   drive_.gamma = std::isinf(p.driving.v0) ? 0.0 : p.driving.g / p.driving.v0;
   drive_.half_exit = scene_.half_exit;
   drive_.ped = p.pedestrian;
+  drive_.threads = contacts_.threads();
   drive_fn_ = drive_function(p.model);
   integrator_ = make_integrator(p.integration.scheme, scene_.bodies);
+  integrator_->threads = contacts_.threads();
+  neighbours_.threads = contacts_.threads();
   ts_ = timestep_info(p_, scene_.bodies, *integrator_);
   dt_ = p.integration.dt > 0 ? p.integration.dt : ts_.dt_auto;
   if (dt_ > ts_.dt_limit)
@@ -141,16 +144,26 @@ void World::check(long step) {
                            v.i, step, t_);
   Bodies& b = scene_.bodies;
   const int n = b.size();
-  const double remove_depth = p_.bunker.remove_depth;
+  // Finite state: one branch-free pass (x - x is 0 for every finite x, NaN otherwise); only when it
+  // fails, a second pass names the first active particle at fault (parked ones do not move).
+  bool finite = true;
+  const int T = contacts_.threads();
+#pragma omp parallel for num_threads(T) if (T > 1) schedule(static) reduction(&& : finite)
   for (int i = 0; i < n; ++i) {
-    if (!b.active[i]) continue;
-    if (!std::isfinite(b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]))
-      throw InstabilityError(fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s",
-                                         i, step, t_),
-                             i, step, t_);
-    if (scene_.has_exit && count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_))
-      parked_now_ = true;
+    const double s = b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i];
+    finite = finite && (s - s == 0.0);
   }
+  if (!finite)
+    for (int i = 0; i < n; ++i)
+      if (b.active[i] && !std::isfinite(b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]))
+        throw InstabilityError(
+            fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s", i, step, t_),
+            i, step, t_);
+  if (!scene_.has_exit) return;
+  const double remove_depth = p_.bunker.remove_depth;
+  for (int i = 0; i < n; ++i)
+    if (b.y[i] < 0 && b.active[i] && count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_))
+      parked_now_ = true;
 }
 
 std::vector<ContactRecord> World::contacts_now() {

@@ -6,15 +6,20 @@
 // test) or kPolygons (any sphero-polygon: closest_skeletons over vertex lists); Record = true (only on
 // steps where forces are written or energies measured) also writes one ContactRecord per touching pair.
 //
-// Performance (issue 6; measured with bench/ and callgrind): body i's state is read once per row of the
-// list and its force is summed in registers, stored once per row (same order of additions, so
-// bit-identical). The narrow phase for stadia is the branch-light vertex-edge test of geometry.hpp.
+// Two passes over the flat list of entries (i, j) (LAMMPS's habit, see neighbours.hpp): pass 1, the
+// broad phase, is one branch-free loop that keeps the entries whose bounding circles overlap (and the
+// walls); pass 2 runs the exact narrow phase and the law over the kept entries only and scatters each
+// force at once. Whether an entry touches is random, so a single loop with that branch pays a
+// mispredicted branch on about every other entry (bench/: disks ~1.3x faster this way).
 //
-// Threads (contact.threads > 1): the loop is split in two passes, each over contiguous ranges on
-// std::threads. Pass 1 (over rows) evaluates every pair once and stores its force and both torques
-// per list entry; pass 2 (over particles) sums them into f_p in exactly the serial order: first the
-// entries where p is the partner j, by increasing row (a transposed index, rebuilt with the list),
-// then row p's own entries. No order-dependent sums, so results are bit-identical to one thread.
+// Threads (contact.threads > 1, OpenMP, one parallel region per step): thread t owns a contiguous
+// block of rows (equal numbers of entries). Phase 1: each thread evaluates its cross entries (partner
+// in a later thread's rows) and stores their results per entry. Phase 2: each thread starts f_p of
+// its own particles from the stored cross entries where p is the partner, in row order, then runs the
+// serial loop over its own rows (cross entries read from the store). Every f_p thus receives its
+// terms in exactly the serial order: no order-dependent sums, results bit-identical to one thread.
+// With particles numbered in space (the bunker's fill) few entries cross; once re-injection has
+// scattered the numbering, more do, and phase 1 grows (the work is still split, not repeated).
 #pragma once
 
 #include <vector>
@@ -61,28 +66,45 @@ class Contacts {
     double mu, mu_wall, max_overlap;
     int stride;  // vertex slots per body in the kPolygons scratch
   };
+  // Per-step scratch: the kept entries of pass 1, and the bodies' world-frame shapes.
+  struct Scratch {
+    std::vector<int> cand;       // kept list entries (pass 1)
+    std::vector<Vec2> axis;      // kSegments: half axis h (cos th, sin th) per body
+    std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk)
+    std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
+  };
 
- public:
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
-                          std::vector<ContactRecord>*, OverlapViolation&, std::vector<double>&);
-  using PairPass = void (*)(const Setup&, const Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
-                            OverlapViolation&, const std::vector<double>&, double*, unsigned char*);
+                          std::vector<ContactRecord>*, OverlapViolation&, Scratch&);
+  using CrossPass = void (*)(const Setup&, const Bodies&, const std::vector<Wall>&, PairList&, double, const int*,
+                             int, OverlapViolation&, const Scratch&, double*, unsigned char*);
+  using RowsPass = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
+                            OverlapViolation&, const Scratch&, int*, const double*, const unsigned char*);
+  // The loops specialised for the scene (contacts.cpp: kernel, cross_pass, rows_pass).
+  struct Passes {
+    Kernel kernel, kernel_record;
+    CrossPass cross;
+    RowsPass rows;
+  };
+
  private:
   void compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi);
   Setup setup_;
   bool friction_;
   int mode_;
   int threads_;
-  Kernel kernel_, kernel_record_;
-  PairPass pass_;
-  // Threaded path: per-entry results (Fx, Fy, torque on i, torque on j), touched flags, and the
-  // transposed index (entries whose partner is p, by increasing row) of list version `tversion_`.
+  Passes passes_;
+  // Threaded path (list version `tversion_`): the rows of each thread (cut_), each thread's cross
+  // entries (partner in a later thread's rows), their stored results (Fx, Fy, torque on i, torque on
+  // j) and touched flags, and their index by partner (tstart_, tentry_).
+  std::vector<int> cut_;
+  std::vector<std::vector<int>> cross_;
   std::vector<double> pair_f_;
   std::vector<unsigned char> touched_;
   std::vector<int> tstart_, tentry_;
   long tversion_ = -1;
   OverlapViolation violation_;
-  std::vector<double> axis_;  // scratch: stadium axes or polygon vertices (contacts.cpp, compute_axes)
+  Scratch scratch_;
 };
 
 }  // namespace exitflow

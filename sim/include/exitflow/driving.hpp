@@ -18,6 +18,7 @@ struct Drive {
   double gamma = 0;   // 1/s, drag g/v0 (0 when v0 is infinite)
   double half_exit = 0;  // m, half the exit width D/2 (pedestrian targets)
   PedestrianParams ped;
+  int threads = 1;    // contact.threads: the per-particle loop (results independent of it)
 };
 
 using DriveFn = void (*)(const Drive&, Bodies&);

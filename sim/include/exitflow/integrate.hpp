@@ -52,6 +52,9 @@ class Integrator {
   // Order of the scheme for smooth forces (for documentation and tests).
   virtual int order() const = 0;
   virtual const char* name() const = 0;
+  // Threads of the per-particle loops (contact.threads; Verlet only). Each body is updated on its own,
+  // so the result does not depend on it.
+  int threads = 1;
 };
 
 std::unique_ptr<Integrator> make_integrator(const std::string& scheme, const Bodies& b);

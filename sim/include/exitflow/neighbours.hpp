@@ -19,7 +19,9 @@ namespace exitflow {
 
 struct PairList {
   std::vector<int> start;  // row i is [start[i], start[i+1])
+  std::vector<int> i;      // row of each entry (so a step can run over the entries as one flat loop)
   std::vector<int> j;      // partner: j > i a particle, j < 0 the wall -1 - j; sorted within a row
+  std::vector<double> m_ij;  // kg, reduced mass of the pair (m_i against a wall): saves a division per contact
   std::vector<double> xi;  // m, tangential spring of the contact (empty when the scene has no friction)
   long version = 0;        // incremented at every rebuild (lets users cache structures derived from j)
   int rows() const { return static_cast<int>(start.size()) - 1; }
@@ -36,6 +38,7 @@ class Neighbours {
   PairList& list() { return list_; }
   long rebuilds() const { return rebuilds_; }
   double skin() const { return skin_; }
+  int threads = 1;  // contact.threads: the displacement check (the build itself is serial)
 
  private:
   void build(const Bodies& b, const std::vector<Wall>& walls);

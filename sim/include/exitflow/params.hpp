@@ -27,9 +27,10 @@ struct ContactParams {
   // false: F_n is used as written (Eq. 4-6); true: F_n = max(0, F_n) in the force itself.
   // The friction cap always uses max(0, F_n).
   bool clamp_normal = false;
-  // -, threads of the contact loop (performance only: results are bit-identical for any value; the
-  // workflow runs one single-threaded simulation per core). Not yet worth it: measured on 2 idle cores,
-  // 10^5 disks ran at 23.0 M particle-steps/s with 1 thread and 15.3 M/s with 2 (bench/run.sh).
+  // -, OpenMP threads of the step's loops: contacts, driving, integration, the list's displacement
+  // check (performance only: results are bit-identical for any value, tests/test_scene.cpp; the
+  // workflow runs one single-threaded simulation per core). Pays for large scenes: 2 threads give
+  // about 1.5x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md); the list build is serial.
   int threads = 1;
 };
 
