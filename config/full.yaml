@@ -1,5 +1,7 @@
 # full: paper-quality statistics (more seeds, more exit widths, the scenes' own 10 s transient and
-# longer windows). Same rules and experiments as config/quick.yaml; measured time: docs/pipeline.md.
+# longer windows: about 4x the data per point of the quick profile, so error bars about half as wide).
+# Sized to rerun on a 2-core machine in under an hour (issue 6); measured time: docs/pipeline.md.
+# Same rules and experiments as config/quick.yaml.
 #
 # Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
 # order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
@@ -11,8 +13,8 @@ fit: {bootstrap: 2000, seed: 1}
 
 defaults:                      # every run: settle 3 s (exit closed), then transient + window;
   measure.transient: 10.0      # s   the run ends at settle + transient + window (t_end 0 = auto)
-  measure.window: 60.0         # s
-  measure.blocks: 10
+  measure.window: 40.0         # s
+  measure.blocks: 8
 
 experiments:
   fig2a:
@@ -63,7 +65,7 @@ experiments:
     values: [1.1, 2.0]
     d: 0.36
     D_over_d: [4, 5, 6, 7, 8, 10, 12]
-    seeds: 6
+    seeds: 4
 
   table1:
     title: "Table 1: exit width 2.73 m"
@@ -74,10 +76,10 @@ experiments:
       pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
       pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
     exit_width: [2.73]
-    seeds: 10
+    seeds: 8
     fit: false
     set:
-      measure.force_times: [20.0, 25.0, 30.0, 35.0, 40.0, 45.0, 50.0, 55.0, 60.0, 65.0]  # s, in the window
+      measure.force_times: [15.0, 19.0, 23.0, 27.0, 31.0, 35.0, 39.0, 43.0, 47.0, 51.0]  # s, in the window
       measure.snapshot_times: [40.0]
 
 table1: {experiment: table1}
@@ -93,10 +95,10 @@ numerics:
     steps_per_tc: [10, 15, 25, 50, 70]   # 70 = the engine's default (params.hpp steps_per_tc)
     default: 70
     reference: 200
-    seeds: 5
+    seeds: 3
     transient: 10.0
-    window: 40.0
-    blocks: 8
+    window: 30.0
+    blocks: 6
   extreme:
     cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
     transient: 5.0
@@ -108,8 +110,8 @@ crosscheck:
   scene: scenes/crosscheck/silo.yaml
   d: 0.36
   D_over_d: [4, 5, 6, 7, 8, 10, 12]
-  seeds: 8
-  set: {measure.transient: 10.0, measure.window: 60.0, measure.blocks: 10}
+  seeds: 6
+  set: {measure.transient: 10.0, measure.window: 40.0, measure.blocks: 8}
   box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
   tolerance: 0.1
   # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
