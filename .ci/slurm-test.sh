@@ -117,7 +117,6 @@ for entry in * .ci; do
   case "$entry" in data|logs) continue ;; esac
   ln -s "$PWD/$entry" "$WORK/$entry"
 done
-ln -s "$(cd .. && pwd)/shared" "$TMP/shared" 2>/dev/null || true   # ../shared/reference/published.yaml
 cd "$WORK"
 start=$(date +%s)
 snakemake --profile profiles/slurm --configfile "$CONFIG" --jobs 4 "$TARGET" \

@@ -81,7 +81,7 @@ properties:
     description: "name written into every CSV, figure and the paper"
   published:
     type: string
-    default: "../shared/reference/published.yaml"
+    default: "reference/published.yaml"
     description: "the published values, relative to the repository root"
   build:
     type: object
