@@ -1,6 +1,6 @@
 // exitflow-bench: the performance suite of issue 6. Prints a table and appends one CSV row per case.
 //
-//   build/exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]
+//   build/exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N] [--repeat R]
 //   (normally through `bash bench/run.sh`, which writes bench/results/<host>.csv)
 //
 // Each case builds a World from a scene file plus overrides, steps it through a warm-up (so that the
@@ -9,6 +9,8 @@
 // shared; CPU time is the steadier number), the World's per-stage wall times (neighbours, contacts,
 // driving, integrate incl. bunker bookkeeping, measure) as fractions, contacts per particle at the end,
 // and the resident memory added by the case per particle (VmRSS after warm-up minus before the World).
+// --repeat R runs each case R times and reports the run with the least CPU time (the development
+// machines are shared virtual machines: the same binary varies by 10-30 % from run to run).
 //
 // Suite (issue 6, item 1):
 //   (a) silo_disks         Table 1 granular silo, 600 disks
@@ -24,6 +26,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -146,7 +149,7 @@ std::vector<Case> suite(bool quick) {
 int main(int argc, char** argv) {
   bool quick = false;
   std::string only, csv, commit = EXITFLOW_VERSION;
-  int threads = 0;
+  int threads = 0, repeat = 1;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     auto next = [&]() -> std::string {
@@ -158,8 +161,10 @@ int main(int argc, char** argv) {
     else if (s == "--csv") csv = next();
     else if (s == "--commit") commit = next();
     else if (s == "--threads") threads = std::stoi(next());
+    else if (s == "--repeat") repeat = std::max(1, std::stoi(next()));
     else {
-      std::cerr << "usage: exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]\n";
+      std::cerr << "usage: exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]"
+                   " [--repeat R]\n";
       return 2;
     }
   }
@@ -191,7 +196,11 @@ int main(int argc, char** argv) {
              "stage fractions (wall)");
   for (const Case& c : suite(quick)) {
     if (!only.empty() && c.name.find(only) == std::string::npos) continue;
-    const Result r = run_case(c, threads);
+    Result r = run_case(c, threads);
+    for (int k = 1; k < repeat; ++k) {
+      const Result again = run_case(c, threads);
+      if (again.cpu < r.cpu) r = again;
+    }
     const double ps = static_cast<double>(r.n) * r.steps;
     const double tot = r.st.neighbours + r.st.contacts + r.st.driving + r.st.integrate + r.st.measure;
     const double f[5] = {r.st.neighbours / tot, r.st.contacts / tot, r.st.driving / tot, r.st.integrate / tot,
