@@ -2,6 +2,9 @@
 """Sample the fitted curves of data/<exp>_fit.csv for the figures: fit_curves.py FIT.csv OUT.csv
 
 OUT has group,model,x,y: 50 points of every converged fit over the range of D/d it was fitted on.
+A fit whose curve cannot be drawn there (D/d - k <= 0, or a value beyond floating point: a Beverloo fit
+with as many parameters as points can converge to C ~ 1e-307, beta ~ 100) is left out, with a note on
+stderr (it goes to the rule's log).
 """
 
 import csv
@@ -22,9 +25,17 @@ def main():
             C, beta = float(r["C"]), float(r["beta"])
             k = float(r["k"] or 0)
             x0, x1 = float(r["x_min"]), float(r["x_max"])
-            for i in range(50):
-                x = x0 * math.exp(math.log(x1 / x0) * i / 49) if x1 > x0 else x0
-                w.writerow([r["group"], r["model"], "%.6g" % x, "%.6g" % (C * (x - k) ** beta)])
+            xs = [x0 * math.exp(math.log(x1 / x0) * i / 49) if x1 > x0 else x0 for i in range(50)]
+            try:
+                ys = [C * (x - k) ** beta for x in xs]
+            except (OverflowError, ValueError, ZeroDivisionError):
+                ys = []
+            if len(ys) < len(xs) or not all(isinstance(y, float) and math.isfinite(y) for y in ys):
+                print(f"fit_curves.py: {r['group']} {r['model']} (C = {C:g}, beta = {beta:g}, k = {k:g})"
+                      f" cannot be drawn on [{x0:g}, {x1:g}]: left out", file=sys.stderr)
+                continue
+            for x, y in zip(xs, ys):
+                w.writerow([r["group"], r["model"], "%.6g" % x, "%.6g" % y])
             w.writerow([])  # a blank line ends a curve for gnuplot
 
 
