@@ -153,7 +153,8 @@ void zero_forces(Bodies& b) {
 }
 
 // Scratch of the step: kSegments, the half axis h (cos th, sin th) of each body; kPolygons, the
-// world-frame skeleton vertices of each body, `stride` slots per body (skeleton_vertices).
+// world-frame skeleton vertices of each body, `stride` slots per body (skeleton_vertices). The
+// constant 1 / h^2 of kSegments is set once, by the constructor.
 void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride) {
   const int n = b.size();
   if (mode == kPolygons) {
@@ -161,12 +162,10 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
     for (int i = 0; i < n; ++i) skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &sc.vertices[stride * i]);
   } else if (mode == kSegments) {
     sc.axis.resize(n);
-    sc.inv_h2.resize(n);
     for (int i = 0; i < n; ++i) {
       double sn, cs;
       sincos(b.th[i], &sn, &cs);  // glibc: both at the cost of one
       sc.axis[i] = {b.h[i] * cs, b.h[i] * sn};
-      sc.inv_h2[i] = b.h[i] > 0 ? 1.0 / (b.h[i] * b.h[i]) : 0.0;
     }
   }
 }
@@ -205,9 +204,8 @@ void rows_pass(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& wal
 
 // Serial path.
 template <bool Friction, int Mode, bool Record>
-void kernel(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
+void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
             std::vector<ContactRecord>* rec, OverlapViolation& viol, Contacts::Scratch& sc) {
-  const Contacts::Setup s = setup;  // a local copy: the force stores cannot alias it (kept in registers)
   zero_forces(b);
   compute_shapes(b, sc, Mode, s.stride);
   sc.cand.resize(list.start[b.size()]);
@@ -278,6 +276,10 @@ Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
       mode_ = kSegments;
     }
   }
+  if (mode_ == kSegments) {
+    scratch_.inv_h2.resize(b.size());
+    for (int i = 0; i < b.size(); ++i) scratch_.inv_h2[i] = b.h[i] > 0 ? 1.0 / (b.h[i] * b.h[i]) : 0.0;
+  }
   if (friction_)
     pick<true>(mode_, passes_);
   else
@@ -300,13 +302,13 @@ void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list
 void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi) {
   const int n = b.size(), T = threads_;
   const int entries = list.start[n];
+  compute_shapes(b, scratch_, mode_, setup_.stride);
   if (tversion_ != list.version || static_cast<int>(tstart_.size()) != n + 1) {
     // Thread t owns rows [cut_[t], cut_[t+1]), cut for equal estimated work: 1 per entry (pass 1) plus
     // 4 per entry that passes the broad test now (pass 2, the narrow phase and the law). Any cut gives
     // the same result; this one keeps a pile that is dense in some rows and loose in others balanced.
     // Its cross entries are those whose partner lies in a later thread's rows; tstart_/tentry_ index
     // them by partner p, in increasing row order (the order in which the serial loop adds them to f_p).
-    compute_shapes(b, scratch_, mode_, setup_.stride);
     std::vector<long> work(n + 1, 0);
     for (int i = 0; i < n; ++i) {
       long w = 0;
@@ -338,7 +340,6 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
   scratch_.cand.resize(entries);
-  compute_shapes(b, scratch_, mode_, setup_.stride);
   std::vector<OverlapViolation> viol(2 * T);
   // One parallel region (OpenMP keeps its threads between steps).
 #pragma omp parallel num_threads(T)

@@ -70,7 +70,7 @@ class Contacts {
   struct Scratch {
     std::vector<int> cand;       // kept list entries (pass 1)
     std::vector<Vec2> axis;      // kSegments: half axis h (cos th, sin th) per body
-    std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk)
+    std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk), set once by the constructor
     std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
   };
 
