@@ -10,34 +10,34 @@
 namespace exitflow {
 namespace {
 
+// Body i's velocities by the forces over a time h, and its position by the velocities over h.
+inline void kick(Bodies& b, int i, double h) {
+  b.vx[i] += h * b.fx[i] * b.inv_m[i];
+  b.vy[i] += h * b.fy[i] * b.inv_m[i];
+  b.w[i] += h * b.tq[i] * b.inv_I[i];
+}
+inline void drift(Bodies& b, int i, double h) {
+  b.x[i] += h * b.vx[i];
+  b.y[i] += h * b.vy[i];
+  b.th[i] += h * b.w[i];
+}
+
 class Verlet final : public Integrator {
  public:
   // One pass: half kick, then drift. Parked bodies (active = 0) get a step of 0 instead of a branch
   // (v + 0 f = v, x + 0 v = x), so the loops have no data-dependent branches.
   void before_forces(Bodies& b, double dt) override {
-    const double h = 0.5 * dt;
     const int n = b.size();
 #pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
     for (int i = 0; i < n; ++i) {
-      const double hk = b.active[i] ? h : 0.0, dk = b.active[i] ? dt : 0.0;
-      b.vx[i] += hk * b.fx[i] * b.inv_m[i];
-      b.vy[i] += hk * b.fy[i] * b.inv_m[i];
-      b.w[i] += hk * b.tq[i] * b.inv_I[i];
-      b.x[i] += dk * b.vx[i];
-      b.y[i] += dk * b.vy[i];
-      b.th[i] += dk * b.w[i];
+      kick(b, i, b.active[i] ? 0.5 * dt : 0.0);
+      drift(b, i, b.active[i] ? dt : 0.0);
     }
   }
   void after_forces(Bodies& b, double dt) override {
-    const double h = 0.5 * dt;
     const int n = b.size();
 #pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-    for (int i = 0; i < n; ++i) {
-      const double hk = b.active[i] ? h : 0.0;
-      b.vx[i] += hk * b.fx[i] * b.inv_m[i];
-      b.vy[i] += hk * b.fy[i] * b.inv_m[i];
-      b.w[i] += hk * b.tq[i] * b.inv_I[i];
-    }
+    for (int i = 0; i < n; ++i) kick(b, i, b.active[i] ? 0.5 * dt : 0.0);
   }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 2; }
@@ -55,12 +55,8 @@ class Euler final : public Integrator {
     const int n = b.size();
     for (int i = 0; i < n; ++i) {
       if (!b.active[i]) continue;
-      b.vx[i] += dt * b.fx[i] * b.inv_m[i];
-      b.vy[i] += dt * b.fy[i] * b.inv_m[i];
-      b.w[i] += dt * b.tq[i] * b.inv_I[i];
-      b.x[i] += dt * b.vx[i];
-      b.y[i] += dt * b.vy[i];
-      b.th[i] += dt * b.w[i];
+      kick(b, i, dt);
+      drift(b, i, dt);
     }
   }
   double stability_omega_dt() const override { return 2.0; }

@@ -146,16 +146,17 @@ void World::check(long step) {
   const int n = b.size();
   // Finite state: one branch-free pass (x - x is 0 for every finite x, NaN otherwise); only when it
   // fails, a second pass names the first active particle at fault (parked ones do not move).
+  auto state_sum = [&b](int i) { return b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]; };
   bool finite = true;
   const int T = contacts_.threads();
 #pragma omp parallel for num_threads(T) if (T > 1) schedule(static) reduction(&& : finite)
   for (int i = 0; i < n; ++i) {
-    const double s = b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i];
+    const double s = state_sum(i);
     finite = finite && (s - s == 0.0);
   }
   if (!finite)
     for (int i = 0; i < n; ++i)
-      if (b.active[i] && !std::isfinite(b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]))
+      if (b.active[i] && !std::isfinite(state_sum(i)))
         throw InstabilityError(
             fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s", i, step, t_),
             i, step, t_);
