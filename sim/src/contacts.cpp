@@ -340,7 +340,8 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
   scratch_.cand.resize(entries);
-  std::vector<OverlapViolation> viol(2 * T);
+  std::vector<OverlapViolation>& viol = thread_violations_;
+  viol.assign(2 * T, OverlapViolation{});  // no allocation after the first step
   // One parallel region (OpenMP keeps its threads between steps).
 #pragma omp parallel num_threads(T)
   {

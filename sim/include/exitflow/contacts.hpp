@@ -102,6 +102,7 @@ class Contacts {
   std::vector<double> pair_f_;
   std::vector<unsigned char> touched_;
   std::vector<int> tstart_, tentry_;
+  std::vector<OverlapViolation> thread_violations_;  // two per thread: cross entries, own rows
   long tversion_ = -1;
   OverlapViolation violation_;
   Scratch scratch_;
