@@ -39,9 +39,9 @@ enable_testing()
 find_package(GTest REQUIRED)
 add_subdirectory(tests)
 
-# Optional parts, each in its own folder: the fit tool, the Box2D cross-check, the numerics study and
-# the benchmarks. -DEXITFLOW_PARTS="analysis" builds a subset.
-set(EXITFLOW_PARTS "analysis;crosscheck;study;bench" CACHE STRING "optional parts to build")
+# Optional parts, each in its own folder: the fit tool, the Box2D cross-check, the numerics study,
+# the benchmarks, the movie renderer (render/) and the scene-parser fuzzer (fuzz/; its target needs clang). -DEXITFLOW_PARTS="analysis" builds a subset.
+set(EXITFLOW_PARTS "analysis;crosscheck;study;bench;render;fuzz" CACHE STRING "optional parts to build")
 foreach(part ${EXITFLOW_PARTS})
   if(EXISTS ${CMAKE_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})

@@ -33,6 +33,8 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/crosscheck.smk"
 include: "workflow/rules/numerics.smk"
 include: "workflow/rules/helbing.smk"
+include: "workflow/rules/social.smk"
+include: "workflow/rules/movies.smk"
 include: "workflow/rules/paper.smk"
 
 
@@ -43,5 +45,7 @@ rule all:
         CROSSCHECK_OUTPUTS,
         NUMERICS_OUTPUTS,
         HELBING_OUTPUTS,
+        SOCIAL_OUTPUTS,
+        MOVIE_OUTPUTS,
         "paper/paper.pdf",
     default_target: True
