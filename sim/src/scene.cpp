@@ -131,6 +131,7 @@ std::vector<Field> fields(Params& p) {
       {"measure.frame_interval", "s (0: off)", &m.frame_interval, nonneg, {}, "interval of the frames (ParaView, movies)"},
       {"measure.frame_formats", "", &m.frame_formats, {}, frame_format_names(), "formats of the frames"},
       {"measure.trajectory_rate", "1/s (0: off)", &m.trajectory_rate, closed(0, 1e4), {}, "frame rate of trajectories.txt (PeTrack text, for PedPy)"},
+      {"measure.checkpoint_interval", "s (0: on a signal only)", &m.checkpoint_interval, nonneg, {}, "interval of checkpoint.bin (exitflow run --resume DIR)"},
   };
 }
 

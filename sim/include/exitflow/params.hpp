@@ -150,6 +150,9 @@ struct MeasureParams {
   // Trajectories in the PeTrack text format that PedPy reads (trajectories.txt, ids from 1, metres),
   // plus the walls and the exit line as WKT (geometry.wkt); 0 = off.
   double trajectory_rate = 0.0;  // frames/s
+  // Checkpoints (docs/outputs.md, "Checkpoints"): the complete state every checkpoint_interval s of
+  // simulated time, to DIR/checkpoint.bin; `exitflow run --resume DIR` continues bit-identically.
+  double checkpoint_interval = 0.0;  // s, 0 = only when stopped by SIGTERM/SIGINT
 };
 
 struct Params {
