@@ -4,4 +4,4 @@
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)
 add_executable(exitflow-render render.cpp)
-target_link_libraries(exitflow-render PRIVATE PkgConfig::CAIRO fmt::fmt CLI11::CLI11 nlohmann_json::nlohmann_json)
+target_link_libraries(exitflow-render PRIVATE PkgConfig::CAIRO fmt::fmt)

@@ -2,7 +2,7 @@
 // PNG (one frame) and a small animated GIF.
 //
 //   exitflow-render RUN_DIR --mp4 M.mp4 --poster P.png --gif G.gif [--color speed|force] [--size 480]
-//                   [--fps 25] [--start exit] [--duration 6] [--stats S.json]
+//                   [--fps 25] [--start exit] [--duration 6] [--stats S.json]     (--help: every option)
 //
 // Why Cairo: it rasterises in-process (true shapes are a few arcs per particle, a frame takes
 // milliseconds), and the pixels go straight down one pipe into one ffmpeg; a plotting program such as
@@ -18,7 +18,6 @@
 // looks finished.
 #include <cairo.h>
 
-#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -27,14 +26,12 @@
 #include <filesystem>
 #include <fstream>
 #include <map>
-#include <regex>
 #include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <nlohmann/json.hpp>
 
 namespace fs = std::filesystem;
 
@@ -154,15 +151,16 @@ std::vector<std::pair<std::string, std::string>> frame_files(const std::string& 
     throw std::runtime_error(frames.string() + ": no such folder (run with measure.frame_interval > 0 and csv in "
                                                "measure.frame_formats)");
   std::map<long, std::pair<std::string, std::string>> byk;
-  const std::regex name(R"(frame_([0-9]+)\.csv)");
   for (const auto& e : fs::directory_iterator(frames)) {
-    std::smatch m;
-    const std::string n = e.path().filename().string();
-    if (!std::regex_match(n, m, name)) continue;
-    fs::path contacts = frames / fmt::format("frame_{}.contacts.csv", m[1].str());
-    if (!fs::exists(contacts)) contacts = frames / fmt::format("frame_{}_contacts.csv", m[1].str());
+    const std::string n = e.path().filename().string();  // frame_K.csv, K digits
+    const std::string k = n.size() > 10 ? n.substr(6, n.size() - 10) : "";
+    if (n.rfind("frame_", 0) != 0 || n.substr(n.size() - 4) != ".csv" || k.empty() ||
+        k.find_first_not_of("0123456789") != std::string::npos)
+      continue;
+    fs::path contacts = frames / ("frame_" + k + ".contacts.csv");
+    if (!fs::exists(contacts)) contacts = frames / ("frame_" + k + "_contacts.csv");
     if (!fs::exists(contacts)) throw std::runtime_error(e.path().string() + ": its contacts file is missing");
-    byk[std::stol(m[1].str())] = {e.path().string(), contacts.string()};
+    byk[std::stol(k)] = {e.path().string(), contacts.string()};
   }
   if (byk.empty()) throw std::runtime_error(frames.string() + ": no frame_K.csv files");
   std::vector<std::pair<std::string, std::string>> out;
@@ -374,36 +372,101 @@ int even(double x) { return std::max(2, 2 * static_cast<int>(std::lround(x / 2))
 using Clock = std::chrono::steady_clock;
 double ms_since(Clock::time_point a) { return std::chrono::duration<double, std::milli>(Clock::now() - a).count(); }
 
+const char* const usage = R"(usage: exitflow-render RUN_DIR [--option value ...]
+  RUN_DIR          the run's folder (exitflow run --out DIR, with csv frames)
+  --mp4 FILE       MP4 (H.264, yuv420p) of every frame
+  --poster FILE    PNG of one frame (--poster-at)
+  --gif FILE       small animated GIF (--gif-frames spread over the movie)
+  --stats FILE     JSON: frames, pixels, render time per frame, output sizes
+  --color C        speed (default) or force (the sum of a particle's contact-force magnitudes)
+  --size PX        the longer side of the MP4 and the poster (480)
+  --fps F          frames per second of the MP4 (25): real time if the run's frame_interval is 1/F
+  --start T        s, the first frame's time (0); 'exit': 0.5 s before the first exit (exits.csv)
+  --duration S     s of simulated time from --start; 0 (default) = to the last frame
+  --poster-at U    the poster frame as a fraction of the movie (0.5)
+  --gif-size PX    the longer side of the GIF (240)
+  --gif-frames N   frames in the GIF (30)
+  --gif-fps F      frames per second of the GIF (10)
+  --title TEXT     a line under the clock
+)";
+
+// The command line: RUN_DIR and `--name value` pairs, each name one of `usage`, with its default.
+struct Options {
+  std::string dir;
+  std::map<std::string, std::string> v{{"mp4", ""},       {"poster", ""},        {"gif", ""},        {"stats", ""},
+                                       {"color", "speed"}, {"size", "480"},      {"fps", "25"},      {"start", "0"},
+                                       {"duration", "0"},  {"poster-at", "0.5"}, {"gif-size", "240"},
+                                       {"gif-frames", "30"}, {"gif-fps", "10"},  {"title", ""}};
+  void parse(int argc, char** argv) {
+    for (int k = 1; k < argc; ++k) {
+      const std::string a = argv[k];
+      if (a == "-h" || a == "--help") throw std::invalid_argument("");
+      if (a.rfind("--", 0) != 0) {
+        if (!dir.empty()) throw std::invalid_argument("two run folders: " + dir + " and " + a);
+        dir = a;
+        continue;
+      }
+      if (!v.count(a.substr(2))) throw std::invalid_argument("unknown option " + a);
+      if (k + 1 == argc) throw std::invalid_argument(a + " needs a value");
+      v[a.substr(2)] = argv[++k];
+    }
+    if (dir.empty()) throw std::invalid_argument("no run folder");
+    if (v["color"] != "speed" && v["color"] != "force")
+      throw std::invalid_argument("--color: '" + v["color"] + "' is neither speed nor force");
+  }
+  const std::string& text(const std::string& key) const { return v.at(key); }
+  double number(const std::string& key, double lo, double hi) const {
+    const std::string& s = v.at(key);
+    char* end = nullptr;
+    const double x = std::strtod(s.c_str(), &end);
+    if (s.empty() || *end || !(x >= lo && x <= hi))
+      throw std::invalid_argument(fmt::format("--{}: '{}' is not a number in [{}, {}]", key, s, lo, hi));
+    return x;
+  }
+};
+
+// A flat JSON object of numbers and strings, in the order given (the --stats file).
+struct Stats {
+  std::vector<std::pair<std::string, std::string>> items;
+  void add(const std::string& k, double x) { items.emplace_back(k, fmt::format("{}", x)); }
+  void add(const std::string& k, const std::string& s) {
+    std::string q;
+    for (char c : s) q += (c == '"' || c == '\\') ? std::string("\\") + c : std::string(1, c);
+    items.emplace_back(k, "\"" + q + "\"");
+  }
+  double get(const std::string& k) const {
+    for (const auto& [key, val] : items)
+      if (key == k) return std::stod(val);
+    return NAN;
+  }
+  std::string json() const {
+    std::string s = "{\n";
+    for (size_t i = 0; i < items.size(); ++i)
+      s += fmt::format("  \"{}\": {}{}\n", items[i].first, items[i].second, i + 1 < items.size() ? "," : "");
+    return s + "}\n";
+  }
+};
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App app{"exitflow-render: MP4, poster PNG and GIF of a run from its CSV frames (docs/outputs.md)"};
-  std::string dir, mp4, poster, gif, stats, color = "speed", start = "0", title;
-  int size = 480, gif_size = 240, gif_frames = 30;
-  double fps = 25, gif_fps = 10, duration = 0, poster_at = 0.5;
-  app.add_option("run", dir, "the run's folder (exitflow run --out DIR)")->required();
-  app.add_option("--mp4", mp4, "MP4 (H.264, yuv420p) of every frame");
-  app.add_option("--poster", poster, "PNG of one frame (--poster-at)");
-  app.add_option("--gif", gif, "small animated GIF (--gif-frames spread over the movie)");
-  app.add_option("--stats", stats, "JSON: frames, size, render time per frame, output sizes");
-  app.add_option("--color", color, "colour particles by speed or by force (sum of contact-force magnitudes)")
-      ->check(CLI::IsMember({"speed", "force"}));
-  app.add_option("--size", size, "px, the longer side of the MP4 and the poster")->check(CLI::Range(16, 8192));
-  app.add_option("--fps", fps, "frames per second of the MP4 (real time if the run's frame_interval is 1/fps)")
-      ->check(CLI::PositiveNumber);
-  app.add_option("--start", start, "s, first frame's time; 'exit': 0.5 s before the first exit (exits.csv)");
-  app.add_option("--duration", duration, "s of simulated time from --start; 0 = to the last frame")
-      ->check(CLI::NonNegativeNumber);
-  app.add_option("--poster-at", poster_at, "which frame is the poster, as a fraction of the movie")
-      ->check(CLI::Range(0.0, 1.0));
-  app.add_option("--gif-size", gif_size, "px, the longer side of the GIF")->check(CLI::Range(16, 2048));
-  app.add_option("--gif-frames", gif_frames, "frames in the GIF")->check(CLI::Range(1, 1000));
-  app.add_option("--gif-fps", gif_fps, "frames per second of the GIF")->check(CLI::PositiveNumber);
-  app.add_option("--title", title, "a line under the clock");
-  CLI11_PARSE(app, argc, argv);
   std::signal(SIGPIPE, SIG_IGN);  // an ffmpeg that dies makes fwrite fail with a message, not kill us
-
+  Options o;
   try {
+    o.parse(argc, argv);
+  } catch (const std::invalid_argument& e) {  // empty: --help
+    fmt::print(e.what()[0] ? stderr : stdout, "{}{}", e.what()[0] ? fmt::format("exitflow-render: {}\n", e.what()) : "",
+               usage);
+    return e.what()[0] ? 2 : 0;
+  }
+  try {
+    const std::string &dir = o.dir, &mp4 = o.text("mp4"), &poster = o.text("poster"), &gif = o.text("gif"),
+                      &stats = o.text("stats"), &color = o.text("color"), &start = o.text("start"),
+                      &title = o.text("title");
+    const int size = static_cast<int>(o.number("size", 16, 8192)), gif_size = static_cast<int>(o.number("gif-size", 16, 2048)),
+              gif_frames = static_cast<int>(o.number("gif-frames", 1, 1000));
+    const double fps = o.number("fps", 1e-3, 1000), gif_fps = o.number("gif-fps", 1e-3, 100),
+                 duration = o.number("duration", 0, 1e9), poster_at = o.number("poster-at", 0, 1);
     const auto t_read = Clock::now();
     // walls.csv and exits.csv
     std::vector<Wall> walls;
@@ -490,9 +553,10 @@ int main(int argc, char** argv) {
     };
     const int n = static_cast<int>(frames.size());
 
-    nlohmann::json j = {{"run", dir}, {"frames", n}, {"t_start", frames.front().t}, {"t_end", frames.back().t},
-                        {"fps", fps}, {"width", v.width}, {"height", v.height}, {"color", color}, {"color_max", st.cmax},
-                        {"force_ref", st.fref}, {"read_ms_per_frame", read_ms / n}};
+    Stats j;
+    j.add("run", dir), j.add("frames", n), j.add("t_start", frames.front().t), j.add("t_end", frames.back().t);
+    j.add("fps", fps), j.add("width", v.width), j.add("height", v.height), j.add("color", color);
+    j.add("color_max", st.cmax), j.add("force_ref", st.fref), j.add("read_ms_per_frame", read_ms / n);
     if (!mp4.empty()) {
       cairo_surface_t* s = surface(v.width, v.height);
       const auto t_all = Clock::now();
@@ -507,10 +571,10 @@ int main(int argc, char** argv) {
       }
       enc.finish();
       cairo_surface_destroy(s);
-      j["draw_ms_per_frame"] = draw_ms / n;
-      j["mp4_ms_per_frame"] = ms_since(t_all) / n;  // drawing + encoding, until ffmpeg has finished
-      j["mp4_bytes"] = fs::file_size(mp4);
-      j["mp4_seconds"] = n / fps;
+      j.add("draw_ms_per_frame", draw_ms / n);
+      j.add("mp4_ms_per_frame", ms_since(t_all) / n);  // drawing + encoding, until ffmpeg has finished
+      j.add("mp4_bytes", fs::file_size(mp4));
+      j.add("mp4_seconds", n / fps);
     }
     if (!poster.empty()) {
       cairo_surface_t* s = surface(v.width, v.height);
@@ -523,8 +587,8 @@ int main(int argc, char** argv) {
       }
       fs::rename(tmp, poster);
       cairo_surface_destroy(s);
-      j["poster_time"] = f.t;
-      j["poster_bytes"] = fs::file_size(poster);
+      j.add("poster_time", f.t);
+      j.add("poster_bytes", fs::file_size(poster));
     }
     if (!gif.empty()) {  // a few frames spread over the movie, one palette for all (palettegen)
       const double k = static_cast<double>(gif_size) / std::max(v.width, v.height);
@@ -538,25 +602,28 @@ int main(int argc, char** argv) {
       }
       enc.finish();
       cairo_surface_destroy(s);
-      j["gif_frames"] = m;
-      j["gif_bytes"] = fs::file_size(gif);
+      j.add("gif_frames", m);
+      j.add("gif_bytes", fs::file_size(gif));
     }
 
     fmt::print("{}: {} frames, t = {:.2f} .. {:.2f} s, {}x{} px; read {:.2f} ms/frame", dir, n, frames.front().t,
                frames.back().t, v.width, v.height, read_ms / n);
-    if (j.contains("mp4_bytes"))
-      fmt::print(", draw {:.2f} ms/frame, draw + encode {:.2f} ms/frame\n  {}: {} bytes", j["draw_ms_per_frame"].get<double>(),
-                 j["mp4_ms_per_frame"].get<double>(), mp4, j["mp4_bytes"].get<long>());
-    if (j.contains("poster_bytes")) fmt::print("\n  {}: {} bytes", poster, j["poster_bytes"].get<long>());
-    if (j.contains("gif_bytes")) fmt::print("\n  {}: {} bytes", gif, j["gif_bytes"].get<long>());
+    if (!mp4.empty())
+      fmt::print(", draw {:.2f} ms/frame, draw + encode {:.2f} ms/frame\n  {}: {} bytes", j.get("draw_ms_per_frame"),
+                 j.get("mp4_ms_per_frame"), mp4, j.get("mp4_bytes"));
+    if (!poster.empty()) fmt::print("\n  {}: {} bytes", poster, j.get("poster_bytes"));
+    if (!gif.empty()) fmt::print("\n  {}: {} bytes", gif, j.get("gif_bytes"));
     fmt::print("\n");
     if (!stats.empty()) {
       std::ofstream out(stats + ".tmp");
-      out << j.dump(2) << "\n";
+      out << j.json();
       out.close();
       if (!out) throw std::runtime_error("cannot write " + stats + ".tmp");
       fs::rename(stats + ".tmp", stats);
     }
+  } catch (const std::invalid_argument& e) {  // an option's value
+    fmt::print(stderr, "exitflow-render: {}\n", e.what());
+    return 2;
   } catch (const std::exception& e) {
     fmt::print(stderr, "exitflow-render: {}\n", e.what());
     return 1;
