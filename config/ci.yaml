@@ -99,6 +99,39 @@ helbing:
   alpha: 0.05
   set: {particles.count: 40, bunker.width: 6.0, bunker.height: 6.0}
 
+# The paper's pedestrian model with Helbing's social repulsion, clogging statistics and claim C8
+# (workflow/rules/social.smk, paper/sections/social.tex; the run paths: workflow/scripts/social_design.py).
+# Every model (aspect x mu x repulsion x desire) runs at every exit width D/d, v0 and seed, twice: steady
+# (re-injection: Q) and evac (a finite crowd: the evacuation time). desire paper: g fixed, drag g/v0;
+# helbing: tau fixed, g = v0/tau. The config's `defaults:` do not apply; `set:` < steady/evacuation `set:`.
+social:
+  scene: scenes/social_room.yaml   # A, B scaled from Helbing's to d = 0.36 m: see the scene file
+  d: 0.36                          # m
+  aspects: [2]
+  mu: [0.3]
+  repulsion: [none, social]
+  desire: [paper, helbing]
+  g: 1.0                           # m/s^2
+  tau: 0.5                         # s
+  D_over_d: [3]
+  v0: [1.5, 6]                     # m/s
+  seeds: 1
+  alpha: 0.05
+  fraction: 0.9
+  steady: {set: {particles.count: 30, bunker.settle_time: 1.0, measure.transient: 1.0, measure.window: 4.0, measure.blocks: 2, measure.clog_time: 5.0}}
+  evacuation: {set: {particles.count: 20, bunker.settle_time: 1.0, measure.transient: 0.0, measure.window: 60.0, measure.clog_time: 10.0}}
+  silo:
+    scene: scenes/granular_silo.yaml
+    mu: [0.5]
+    D_over_d: [3]
+    seeds: 1
+    set: {particles.diameter: 0.36, particles.count: 200, bunker.settle_time: 1.0, measure.transient: 2.0, measure.window: 5.0, measure.blocks: 4}
+  clogging:
+    tmin_factor: 5
+    burst_factor: 5
+    level: 0.95
+    fig2a: {experiment: fig2a, D_over_d: [4]}
+
 # Numerics study (issue 5): tiny, only to run the graph end to end.
 numerics:
   collisions: {phases: 3, ref_steps: 2000, steps: [10, 30, 100]}

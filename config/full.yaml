@@ -97,6 +97,42 @@ helbing:
   alpha: 0.05
   set: {measure.window: 900.0}   # s, a cap: a run ends when the last one has left (or on a clog)
 
+# The paper's pedestrian model with Helbing's social repulsion, clogging statistics and claim C8
+# (workflow/rules/social.smk, paper/sections/social.tex; the run paths: workflow/scripts/social_design.py).
+# Every model (aspect x mu x repulsion x desire) runs at every exit width D/d, v0 and seed, twice: steady
+# (re-injection: Q) and evac (a finite crowd: the evacuation time). desire paper: g fixed, drag g/v0;
+# helbing: tau fixed, g = v0/tau. The config's `defaults:` do not apply; `set:` < steady/evacuation `set:`.
+social:
+  scene: scenes/social_room.yaml   # A, B scaled from Helbing's to d = 0.36 m: see the scene file
+  d: 0.36                          # m
+  aspects: [1.1, 2]
+  mu: [0.3, 0]
+  repulsion: [none, social]
+  desire: [paper, helbing]
+  g: 1.0                           # m/s^2, the paper's (desire paper)
+  tau: 0.5                         # s, Helbing's (desire helbing)
+  D_over_d: [3]
+  v0: [1, 2, 3, 4, 6, 8]           # m/s
+  seeds: 3
+  alpha: 0.05                      # faster-is-slower tests (Bonferroni over the neighbouring pairs)
+  fraction: 0.9                    # T_k = time of the ceil(0.9 N)-th exit
+  # 16 models x 6 v0 x 3 seeds = 288 runs of each kind: about 45 min of simulator time (not measured;
+  # from the quick runs' cost, 0.5-1.4 M particle-steps/s with repulsion)
+  steady: {set: {particles.count: 150, measure.transient: 5.0, measure.window: 20.0, measure.blocks: 5, measure.clog_time: 15.0}}
+  evacuation: {set: {particles.count: 150, measure.transient: 0.0, measure.window: 300.0, measure.clog_time: 30.0}}
+  # the granular silo (fig2a's settings) below fig2a's narrowest width, for the clogging statistics
+  silo:
+    scene: scenes/granular_silo.yaml
+    mu: [0, 0.25, 0.5]
+    D_over_d: [2.5, 3, 3.5]
+    seeds: 5
+    set: {particles.diameter: 0.36, measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5, measure.clog_time: 30.0}
+  clogging:
+    tmin_factor: 5                 # the power-law tail is fitted above 5 x the median lapse of the set
+    burst_factor: 5                # a burst ends at a lapse longer than 5 x the median lapse
+    level: 0.95                    # interval of alpha
+    fig2a: {experiment: fig2a, D_over_d: [4, 5]}   # fig2a's narrowest widths, analysed as they are
+
 # Numerics study (issue 5, workflow/rules/numerics.smk): the full stability map and longer result-level runs.
 numerics:
   collisions: {phases: 100, ref_steps: 50000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}

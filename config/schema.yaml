@@ -277,6 +277,75 @@ properties:
         default: 0.05
         description: "significance level of the one-sided Welch test of the verdict"
       set: {$ref: "#/definitions/overrides"}
+  social:
+    type: object
+    description: "the paper's model with social repulsion, clogging statistics, claim C8 (workflow/rules/social.smk; run paths: workflow/scripts/social_design.py)"
+    additionalProperties: false
+    required: [scene, d, aspects, mu, repulsion, desire, g, tau, D_over_d, v0, seeds, steady, evacuation, silo, clogging]
+    properties:
+      scene: {type: string, description: "the room's scene file (pedestrian model, forces: [social])"}
+      d: {type: number, exclusiveMinimum: 0, description: "m, reference diameter: exit width = D/d * d"}
+      aspects: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 1}, description: "stadium aspect ratios"}
+      mu: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}, description: "Coulomb friction values"}
+      repulsion:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [none, social]}
+        description: "none: forces: []; social: forces: [social] with the scene's A, B"
+      desire:
+        type: array
+        minItems: 1
+        uniqueItems: true
+        items: {enum: [paper, helbing]}
+        description: "paper: driving.g = g fixed, drag g/v0; helbing: tau fixed, driving.g = v0/tau"
+      g: {type: number, exclusiveMinimum: 0, description: "m/s^2, the fixed desired acceleration of desire paper"}
+      tau: {type: number, exclusiveMinimum: 0, description: "s, the fixed relaxation time of desire helbing"}
+      D_over_d: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0}}
+      v0: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0}, description: "m/s"}
+      seeds:
+        oneOf:
+          - {type: integer, minimum: 1}
+          - {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+      alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "level of the faster-is-slower tests (Bonferroni over neighbouring pairs)"}
+      fraction: {type: number, exclusiveMinimum: 0, maximum: 1, default: 0.9, description: "T_k: k = ceil(fraction N)"}
+      steady:
+        type: object
+        additionalProperties: false
+        properties: {set: {$ref: "#/definitions/overrides"}}
+      evacuation:
+        type: object
+        additionalProperties: false
+        properties: {set: {$ref: "#/definitions/overrides"}}
+      silo:
+        type: object
+        additionalProperties: false
+        required: [scene, mu, D_over_d, seeds]
+        description: "the granular silo at narrow exits, for the clogging statistics"
+        properties:
+          scene: {type: string}
+          mu: {type: array, minItems: 1, uniqueItems: true, items: {type: number, minimum: 0}}
+          D_over_d: {type: array, minItems: 1, uniqueItems: true, items: {type: number, exclusiveMinimum: 0}}
+          seeds:
+            oneOf:
+              - {type: integer, minimum: 1}
+              - {type: array, minItems: 1, items: {type: integer, minimum: 0}}
+          set: {$ref: "#/definitions/overrides"}
+      clogging:
+        type: object
+        additionalProperties: false
+        required: [tmin_factor, burst_factor, level, fig2a]
+        properties:
+          tmin_factor: {type: number, exclusiveMinimum: 0, description: "the tail fit starts at this multiple of the set's median lapse"}
+          burst_factor: {type: number, exclusiveMinimum: 0, description: "a burst ends at a lapse longer than this multiple of the median lapse"}
+          level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "level of the interval of alpha"}
+          fig2a:
+            type: object
+            additionalProperties: false
+            required: [experiment, D_over_d]
+            properties:
+              experiment: {type: string, description: "the experiment whose runs at D_over_d are analysed"}
+              D_over_d: {type: array, items: {type: number, exclusiveMinimum: 0}}
   experiments:
     type: object
     minProperties: 1

@@ -5,3 +5,6 @@ gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 
 # Installing the engine and using it from another project.
 add_subdirectory(install)
+
+# Tests of the workflow's Python scripts (clogging statistics).
+add_subdirectory(python)

@@ -1,0 +1,125 @@
+"""Tests of workflow/scripts/clogging.py: the power-law MLE on synthetic Pareto samples of known
+alpha, the censoring rule of the last lapse, the Kaplan-Meier CCDF and the burst counting.
+
+    python3 -m unittest -v test_clogging        (from tests/python; CTest runs it: tests/python/CMakeLists.txt)
+"""
+
+import json
+import os
+import sys
+import tempfile
+import unittest
+
+import numpy as np
+from scipy import stats
+
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow", "scripts"))
+import clogging  # noqa: E402
+
+
+def pareto(alpha, tmin, n, rng):
+    """n samples of the continuous power law p(x) ~ x^-alpha, x >= tmin (inverse transform)."""
+    return tmin * (1 - rng.random(n)) ** (-1 / (alpha - 1))
+
+
+class PowerLawMLE(unittest.TestCase):
+    def test_recovers_alpha_within_its_interval(self):
+        rng = np.random.default_rng(7)
+        for alpha in (1.5, 2.0, 2.5, 3.5):
+            x = pareto(alpha, 0.4, 3000, rng)
+            fit = clogging.power_law_mle(x, np.array([]), 0.4, 0.95)
+            self.assertEqual(fit["n_tail"], 3000)
+            self.assertLessEqual(fit["alpha_lo"], alpha, fit)
+            self.assertGreaterEqual(fit["alpha_hi"], alpha, fit)
+            self.assertLess(fit["alpha_hi"] - fit["alpha_lo"], 0.15 * alpha)
+
+    def test_agrees_with_scipy_pareto_fit(self):
+        # without censoring the estimate is scipy's Pareto MLE with the scale fixed at tmin: alpha = b + 1
+        x = pareto(2.7, 1.0, 500, np.random.default_rng(3))
+        b, _, _ = stats.pareto.fit(x, floc=0, fscale=1.0)
+        self.assertAlmostEqual(clogging.power_law_mle(x, np.array([]), 1.0, 0.95)["alpha"], b + 1, places=6)
+
+    def test_interval_coverage(self):
+        # the interval's coverage over many samples is its level (95 %), not much more nor less
+        rng = np.random.default_rng(11)
+        hits = 0
+        trials = 400
+        for _ in range(trials):
+            fit = clogging.power_law_mle(pareto(2.2, 1.0, 30, rng), np.array([]), 1.0, 0.95)
+            hits += fit["alpha_lo"] <= 2.2 <= fit["alpha_hi"]
+        self.assertGreater(hits / trials, 0.91)
+        self.assertLess(hits / trials, 0.99)
+
+    def test_only_the_tail_counts(self):
+        rng = np.random.default_rng(5)
+        x = np.concatenate([rng.uniform(0.01, 1.0, 5000), pareto(2.5, 1.0, 2000, rng)])
+        fit = clogging.power_law_mle(x, np.array([]), 1.0, 0.95)
+        self.assertGreaterEqual(fit["n_tail"], 2000)
+        self.assertLessEqual(fit["alpha_lo"], 2.5)
+        self.assertGreaterEqual(fit["alpha_hi"], 2.5)
+
+
+class Censoring(unittest.TestCase):
+    def test_censored_mle_recovers_alpha_and_dropping_them_biases_it(self):
+        # lapses beyond c are only known to exceed c (a run stopped c after its last exit)
+        rng = np.random.default_rng(2)
+        alpha, c = 1.8, 20.0
+        x = pareto(alpha, 1.0, 4000, rng)
+        seen, cens = x[x < c], np.full(int(np.sum(x >= c)), c)
+        self.assertGreater(len(cens), 100)
+        fit = clogging.power_law_mle(seen, cens, 1.0, 0.95)
+        self.assertLessEqual(fit["alpha_lo"], alpha, fit)
+        self.assertGreaterEqual(fit["alpha_hi"], alpha, fit)
+        self.assertEqual(fit["n_tail_censored"], len(cens))
+        naive = clogging.power_law_mle(seen, np.array([]), 1.0, 0.95)
+        self.assertGreater(naive["alpha_lo"], alpha)  # leaving them out makes the tail look too steep
+
+    def _run(self, folder, exits, status, sim_time, evacuation_time):
+        os.makedirs(folder)
+        with open(os.path.join(folder, "summary.json"), "w") as fh:
+            json.dump({"status": status, "sim_time": sim_time, "evacuation_time": evacuation_time}, fh)
+        with open(os.path.join(folder, "scene.yaml"), "w") as fh:
+            fh.write("bunker: {settle_time: 3.0}\nmeasure: {clog_time: 10.0}\n")
+        with open(os.path.join(folder, "exits.csv"), "w") as fh:
+            fh.write("t,id,x\n" + "".join(f"{t},{i},0\n" for i, t in enumerate(exits)))
+        return os.path.join(folder, "summary.json")
+
+    def test_last_lapse_of_a_stopped_run_is_censored(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            clogged = clogging.read_run(self._run(os.path.join(tmp, "data/runs/x/seed~1"), [4.0, 4.5, 6.0],
+                                                  "clogged", 16.0, None))
+            # times from the opening (3 s): lapses 0.5, 1.5; the run stopped 10 s after the last exit
+            np.testing.assert_allclose(clogged["lapses"], [0.5, 1.5])
+            self.assertAlmostEqual(clogged["censored"], 10.0)
+            self.assertEqual(clogged["set"], "x")
+            evacuated = clogging.read_run(self._run(os.path.join(tmp, "data/runs/x/seed~2"), [4.0, 5.0],
+                                                    "ok", 5.0, 2.0))
+            self.assertIsNone(evacuated["censored"])  # everyone left: no lapse is cut short
+
+
+class CCDFAndBursts(unittest.TestCase):
+    def test_kaplan_meier_without_censoring_is_the_empirical_ccdf(self):
+        x = np.array([3.0, 1.0, 2.0, 2.0, 5.0])
+        vals, surv = clogging.kaplan_meier(x, np.array([]))
+        np.testing.assert_allclose(vals, [1, 2, 2, 3, 5])
+        # P(X >= x) at each value: 5/5, 4/5 (first of the tie), ..., 1/5
+        np.testing.assert_allclose(surv, [1.0, 0.8, 0.6, 0.4, 0.2])
+
+    def test_kaplan_meier_with_censoring(self):
+        vals, surv = clogging.kaplan_meier(np.array([1.0, 3.0]), np.array([2.0]))
+        np.testing.assert_allclose(vals, [1, 3])
+        # after the event at 1, S = 2/3; the lapse censored at 2 leaves S as it is but leaves the risk set
+        np.testing.assert_allclose(surv, [1.0, 2 / 3])
+
+    def test_bursts_between_long_lapses(self):
+        run = {"times": np.array([0.1, 0.2, 0.3, 5.0, 5.1, 20.0]), "censored": 12.0}
+        self.assertEqual(clogging.bursts(run, 1.0), ([3, 2, 1], []))  # a clog ends the last burst
+        run["censored"] = 0.5  # the run ended at its window, not on a long lapse: the last one is cut
+        self.assertEqual(clogging.bursts(run, 1.0), ([3, 2], [1]))
+        run["censored"] = None  # everyone left
+        self.assertEqual(clogging.bursts(run, 1.0), ([3, 2], [1]))
+        self.assertEqual(clogging.bursts({"times": np.array([]), "censored": None}, 1.0), ([], []))
+
+
+if __name__ == "__main__":
+    unittest.main()
