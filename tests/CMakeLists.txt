@@ -8,3 +8,13 @@ add_subdirectory(install)
 
 # Tests of the workflow's Python scripts (clogging statistics).
 add_subdirectory(python)
+
+# The ParaView frames read back with VTK's own reader and compared with the CSV frames of the same run
+# (tests/vtk_readback.py). Debian's python3-vtk9 belongs to the system Python, hence /usr/bin/python3;
+# without the vtk module the test is skipped (exit 77), never passed.
+set(EXITFLOW_VTK_PYTHON /usr/bin/python3 CACHE FILEPATH "a Python with the vtk module (Debian python3-vtk9)")
+add_test(NAME vtk_readback
+         COMMAND ${EXITFLOW_VTK_PYTHON} ${CMAKE_CURRENT_SOURCE_DIR}/vtk_readback.py $<TARGET_FILE:exitflow>
+                 ${CMAKE_CURRENT_BINARY_DIR}/vtk_readback
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(vtk_readback PROPERTIES SKIP_RETURN_CODE 77)
