@@ -69,6 +69,9 @@ rule claims:
         speed="data/{}.csv".format(config["claims"]["speed"]),
         table1=f"data/{TABLE1}.csv",
         forces="data/forces.csv",
+        # C8: faster-is-slower (workflow/rules/helbing.smk, workflow/rules/social.smk)
+        helbing_verdict="data/helbing_verdict.json",
+        social_verdict="data/social_verdict.json",
         fits=expand("data/{exp}_fit.json", exp=FITTED),
         means=expand("data/{exp}.csv", exp=FITTED),
         published=PUBLISHED,
@@ -92,6 +95,7 @@ rule claims:
     shell:
         "{params.python} {input.script} --friction {input.friction} --poly {input.poly}"
         " --speed {input.speed} --table1 {input.table1} --forces {input.forces}"
+        " --helbing-verdict {input.helbing_verdict} --social-verdict {input.social_verdict}"
         " --pedestrian {params.pedestrian} --published {input.published}"
         " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
         " --max-interval {params.max_interval}"

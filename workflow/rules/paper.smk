@@ -1,5 +1,6 @@
 # The paper: every number in its text comes from paper/generated/*.tex, written by the rules below
-# (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk and workflow/rules/helbing.smk);
+# (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk, workflow/rules/helbing.smk and
+# workflow/rules/social.smk);
 # latexmk builds paper/paper.pdf.
 
 # Experiments drawn by the generic figures/sweep.gp get a figure in the paper automatically.
@@ -129,6 +130,7 @@ rule paper:
         crosscheck=CROSSCHECK_OUTPUTS,
         numerics=NUMERICS_OUTPUTS,
         helbing=HELBING_OUTPUTS,
+        social=SOCIAL_OUTPUTS,
     output:
         "paper/paper.pdf",
     log:

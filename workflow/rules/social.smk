@@ -123,8 +123,9 @@ rule social_verdict:
         means="data/social.csv",
         runs="data/social_runs.csv",
         first=SO_STEADY[0],
+        published=PUBLISHED,
         script=f"{SCRIPTS}/social_verdict.py",
-        lib=[f"{SCRIPTS}/texutil.py", f"{SCRIPTS}/aggregate.py"],
+        lib=[f"{SCRIPTS}/texutil.py", f"{SCRIPTS}/aggregate.py", f"{SCRIPTS}/helbing_aggregate.py"],
     output:
         json="data/social_verdict.json",
         vars="paper/generated/social_vars.tex",
@@ -136,6 +137,7 @@ rule social_verdict:
         tau=SO["tau"],
         g=SO["g"],
         seeds=len(social_design.seeds(SO)),
+        fraction=SO["fraction"],
     log:
         "logs/social/verdict.log",
     conda:
@@ -143,7 +145,8 @@ rule social_verdict:
     shell:
         "{params.python} {input.script} --means {input.means} --runs {input.runs}"
         " --first-summary {input.first} --alpha {params.alpha} --tau {params.tau} --g {params.g}"
-        " --seeds {params.seeds} --profile {params.profile}"
+        " --seeds {params.seeds} --fraction {params.fraction} --published {input.published}"
+        " --profile {params.profile}"
         " --json {output.json} --vars {output.vars} --table {output.table} > {log} 2>&1"
 
 
