@@ -13,6 +13,7 @@ add_library(exitflow_core
   src/scene.cpp         # scene files
   src/run.cpp           # the run loop (both engines)
   src/output.cpp        # the writers of a run's files
+  src/checkpoint.cpp    # checkpoints: save, check, resume; the stop flag of signals
 )
 target_include_directories(exitflow_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

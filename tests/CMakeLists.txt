@@ -1,4 +1,4 @@
-add_executable(unit_tests test_geometry.cpp test_dynamics.cpp test_scene.cpp test_integrators.cpp test_stability.cpp test_pinned.cpp test_distance_forces.cpp test_output.cpp)
+add_executable(unit_tests test_geometry.cpp test_dynamics.cpp test_scene.cpp test_integrators.cpp test_stability.cpp test_pinned.cpp test_distance_forces.cpp test_output.cpp test_checkpoint.cpp)
 target_link_libraries(unit_tests PRIVATE exitflow_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
@@ -18,3 +18,7 @@ add_test(NAME vtk_readback
                  ${CMAKE_CURRENT_BINARY_DIR}/vtk_readback
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
 set_tests_properties(vtk_readback PROPERTIES SKIP_RETURN_CODE 77)
+
+# A real run stopped by SIGTERM and SIGINT and resumed (tests/cli/checkpoint_signal.sh).
+add_test(NAME checkpoint_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_signal.sh $<TARGET_FILE:exitflow>
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

@@ -1,6 +1,10 @@
 // exitflow: command-line front end. Only here do errors become exit codes:
-// 0 finished (clogged or not), 2 bad scene or command line, 3 the run went unstable, 1 anything else.
+// 0 finished (clogged or not), 2 bad scene or command line, 3 the run went unstable, 75 stopped by
+// SIGTERM or SIGINT with a checkpoint written (EX_TEMPFAIL: rerun with --resume DIR), 1 anything else.
 #include <unistd.h>
+
+#include <csignal>
+#include <filesystem>
 
 #include <CLI/CLI.hpp>
 #include <algorithm>
@@ -12,6 +16,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exitflow/bunker.hpp"
+#include "exitflow/checkpoint.hpp"
 #include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
@@ -50,6 +55,11 @@ nlohmann::json show_json(const std::string& scene, const exitflow::Params& p, co
   return j;
 }
 
+// SIGTERM (SLURM's time limit, kill) and SIGINT (Ctrl-C): finish the step, write a checkpoint, exit 75.
+void on_stop_signal(int) { exitflow::request_stop(); }
+
+constexpr int kExitInterrupted = 75;
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -57,14 +67,19 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", exitflow::version());
   app.require_subcommand(1);
 
-  std::string scene, out;
+  std::string scene, out, resume;
   std::vector<std::string> sets;
   std::string seed;  // checked by the scene reader like the scene's own `seed` key (a negative value is an error)
   bool quiet = false, json = false;
 
   auto* run = app.add_subcommand("run", "run a scene and write DIR/summary.json, exits.csv, ...");
-  run->add_option("scene", scene, "scene file (YAML)")->required()->check(CLI::ExistingFile);
-  run->add_option("--out", out, "output directory")->required();
+  auto* run_scene = run->add_option("scene", scene, "scene file (YAML); with --resume: default DIR/scene.yaml")
+                        ->check(CLI::ExistingFile);
+  auto* run_out = run->add_option("--out", out, "output directory");
+  run->add_option("--resume", resume,
+                  "continue the interrupted run in DIR from DIR/checkpoint.bin (bit-identical; only "
+                  "contact.threads and measure.checkpoint_interval may be changed with --set)")
+      ->check(CLI::ExistingDirectory);
   run->add_option("--set", sets, "override a key: key.path=value (YAML value), repeatable");
   run->add_option("--seed", seed, "random seed (overrides the scene's seed)");
   run->add_flag("--quiet", quiet, "no progress line even on a terminal");
@@ -76,6 +91,18 @@ int main(int argc, char** argv) {
   show->add_flag("--json", json, "machine-readable: every key with value, default, unit and allowed values");
 
   CLI11_PARSE(app, argc, argv);
+  if (*run && resume.empty() && (!*run_scene || !*run_out)) {
+    std::cerr << "exitflow run: needs a scene file and --out DIR (or --resume DIR)\n";
+    return 2;
+  }
+  if (*run && !resume.empty()) {
+    if (*run_out && std::filesystem::path(out).lexically_normal() != std::filesystem::path(resume).lexically_normal()) {
+      std::cerr << "exitflow run: --resume continues in its own directory: --out must be omitted or the same\n";
+      return 2;
+    }
+    out = resume;
+    if (!*run_scene) scene = (std::filesystem::path(resume) / "scene.yaml").string();
+  }
   try {
     if (!seed.empty()) sets.push_back("seed=" + seed);
     const exitflow::Params p = exitflow::load_scene(scene, sets);
@@ -100,7 +127,17 @@ int main(int argc, char** argv) {
     exitflow::RunOptions opt;
     opt.out_dir = out;
     opt.progress = !quiet && isatty(2);
+    opt.resume = !resume.empty();
+    std::signal(SIGTERM, on_stop_signal);
+    std::signal(SIGINT, on_stop_signal);
     const exitflow::RunResult r = exitflow::run_scene(p, opt);
+    if (r.status == exitflow::RunStatus::interrupted) {
+      std::cerr << fmt::format("exitflow: stopped by a signal at t = {:.6g} s (step {}); checkpoint {}; continue with: "
+                               "exitflow run --resume {}\n",
+                               r.summary["sim_time"].get<double>(), r.summary["steps"].get<long>(),
+                               exitflow::checkpoint_path(out), out);
+      return kExitInterrupted;
+    }
     print_result(scene, p, r);
     if (r.status == exitflow::RunStatus::unstable) {
       std::cerr << "exitflow: " << r.error << "\n";
@@ -108,6 +145,9 @@ int main(int argc, char** argv) {
     }
     return 0;
   } catch (const exitflow::SceneError& e) {
+    std::cerr << "exitflow: " << e.what() << "\n";
+    return 2;
+  } catch (const exitflow::CheckpointError& e) {
     std::cerr << "exitflow: " << e.what() << "\n";
     return 2;
   } catch (const std::exception& e) {

@@ -139,6 +139,16 @@ class Gear5 final : public Integrator {
     s[0] = b.x[0];
     for (int k = 1; k <= 5; ++k) s[k] = d_[0][k][0];
   }
+  void save(CheckpointOut& out) const override {
+    for (const auto& q : d_)
+      for (const auto& d : q) out.put(d);
+    out.put(first_);
+  }
+  void load(CheckpointIn& in) override {
+    for (auto& q : d_)
+      for (auto& d : q) in.get(d);
+    in.get(first_);
+  }
   void set(Bodies& b, const double* s) {
     b.x[0] = s[0];
     for (int k = 1; k <= 5; ++k) d_[0][k][0] = s[k];

@@ -121,4 +121,32 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
   }
 }
 
+void Neighbours::save(CheckpointOut& out) const {
+  out.put(list_.start);
+  out.put(list_.i);
+  out.put(list_.j);
+  out.put(list_.m_ij);
+  out.put(list_.xi);
+  out.put(list_.version);
+  out.put(rebuilds_);
+  out.put(x0_);
+  out.put(y0_);
+}
+
+void Neighbours::load(CheckpointIn& in) {
+  in.get(list_.start);
+  in.get(list_.i);
+  in.get(list_.j);
+  in.get(list_.m_ij);
+  in.get(list_.xi);
+  in.get(list_.version);
+  in.get(rebuilds_);
+  in.get(x0_);
+  in.get(y0_);
+  if (list_.i.size() != list_.j.size() || list_.m_ij.size() != list_.j.size() || list_.start.empty() ||
+      static_cast<size_t>(list_.start.back()) != list_.j.size() || x0_.size() != y0_.size() ||
+      list_.xi.size() != (keep_history_ ? list_.j.size() : 0))
+    in.fail("the neighbour list's arrays disagree in length");
+}
+
 }  // namespace exitflow

@@ -95,6 +95,8 @@ class ForcesWriter final : public Writer {
       write_atomic(in(dir_, fmt::format("particle_forces_{}.csv", when_.next)), particle_forces_csv(e.bodies(), *rec, t));
     }
   }
+  void save(CheckpointOut& out) const override { out.put(when_.next); }
+  void load(CheckpointIn& in) override { in.get(when_.next); }
 
  private:
   Schedule when_;
@@ -113,6 +115,8 @@ class SnapshotWriter final : public Writer {
       if (contacts_) write_atomic(in(dir_, fmt::format("snapshot_{}_contacts.csv", when_.next)), contacts_csv(*rec, t));
     }
   }
+  void save(CheckpointOut& out) const override { out.put(when_.next); }
+  void load(CheckpointIn& in) override { in.get(when_.next); }
 
  private:
   Schedule when_;
@@ -131,6 +135,8 @@ class EnergyWriter final : public Writer {
     if (e.steps() % stride_ == 0) row(e.time(), engine_.energy());
   }
   void finish(const Engine&, const RunResult&) override { write_atomic(in(dir_, "energy.csv"), csv_); }
+  void save(CheckpointOut& out) const override { out.put(csv_); }
+  void load(CheckpointIn& in) override { in.get(csv_); }
 
  private:
   void row(double t, const Energy& en) { csv_ += fmt::format("{},{},{},{}\n", t, en.kinetic, en.elastic, en.total()); }
@@ -209,6 +215,8 @@ class CsvFrames final : public Writer {
     write_atomic(in(dir_, "frames/" + frame_name(when_.next, "frame", "contacts.csv")), contacts_csv(*rec, t));
     ++when_.next;
   }
+  void save(CheckpointOut& out) const override { out.put(when_.next); }
+  void load(CheckpointIn& in) override { in.get(when_.next); }
 
  private:
   Every when_;
@@ -274,6 +282,14 @@ class VtkFrames final : public Writer {
     pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"1\" file=\"frames/{}\"/>\n", e.time(), cf);
     pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"2\" file=\"frames/walls.vtp\"/>\n", e.time());
     ++when_.next;
+  }
+  void save(CheckpointOut& out) const override {
+    out.put(when_.next);
+    out.put(pvd_);
+  }
+  void load(CheckpointIn& in) override {
+    in.get(when_.next);
+    in.get(pvd_);
   }
   void finish(const Engine&, const RunResult&) override {
     write_atomic(in(dir_, "frames.pvd"), "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
@@ -357,6 +373,14 @@ class Trajectories final : public Writer {
     for (int i = 0; i < b.size(); ++i)
       if (b.active[i]) rows_ += fmt::format("{} {} {:.6f} {:.6f}\n", i + 1, when_.next, b.x[i], b.y[i]);
     ++when_.next;
+  }
+  void save(CheckpointOut& out) const override {
+    out.put(when_.next);
+    out.put(rows_);
+  }
+  void load(CheckpointIn& in) override {
+    in.get(when_.next);
+    in.get(rows_);
   }
   void finish(const Engine& e, const RunResult&) override {
     write_atomic(in(dir_, "trajectories.txt"),

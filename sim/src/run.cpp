@@ -6,8 +6,10 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <memory>
 
+#include "exitflow/checkpoint.hpp"
 #include "exitflow/output.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
@@ -21,7 +23,13 @@ namespace exitflow {
 const char* version() { return EXITFLOW_VERSION; }
 
 const char* to_string(RunStatus s) {
-  return s == RunStatus::ok ? "ok" : s == RunStatus::clogged ? "clogged" : "unstable";
+  switch (s) {
+    case RunStatus::ok: return "ok";
+    case RunStatus::clogged: return "clogged";
+    case RunStatus::unstable: return "unstable";
+    case RunStatus::interrupted: return "interrupted";
+  }
+  return "?";
 }
 
 nlohmann::json flow_summary(const Params& p, const std::vector<ExitEvent>& exits, double exit_open, double t,
@@ -48,7 +56,7 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   const long max_steps = static_cast<long>(std::ceil(t_end / engine.dt() - 1e-9));
   const bool has_exit = engine.scene().has_exit;
   std::vector<std::unique_ptr<Writer>> writers = make_writers(p, engine, opt.out_dir);
-  const Energy e0 = engine.has_energy() ? engine.energy() : Energy{kinetic_energy(engine.bodies()), NAN};
+  Energy e0 = engine.has_energy() ? engine.energy() : Energy{kinetic_energy(engine.bodies()), NAN};
 
   // A short energy history is always kept (about 200 points) for the instability report.
   const long history_stride = std::max(1L, max_steps / 200);
@@ -57,6 +65,40 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   nlohmann::json evacuation = nullptr;  // s from the exit opening to the last exit, once all have left
   double last_progress = 0;
   std::vector<ContactRecord> rec;
+
+  // Checkpoints: the engine, then the run loop's own records, then each writer's (checkpoint.hpp).
+  double wall_before = 0;  // s, stepping time before the checkpoint this run resumed from
+  const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
+  if ((opt.resume || p.measure.checkpoint_interval > 0) && !engine.has_checkpoints())
+    throw CheckpointError("this engine writes no checkpoints (measure.checkpoint_interval must be 0, no --resume)");
+  const auto save = [&] {
+    CheckpointOut out;
+    put_header(out, p);
+    engine.save(out);
+    out.put(e0);
+    out.put(history.dump());
+    out.put(wall_before + elapsed());
+    out.put(static_cast<std::uint64_t>(writers.size()));
+    for (const auto& w : writers) w->save(out);
+    write_atomic(checkpoint_path(opt.out_dir), out.bytes());
+  };
+  if (opt.resume) {
+    CheckpointIn in = read_checkpoint(opt.out_dir);
+    check_header(in, p);
+    engine.load(in);
+    in.get(e0);
+    std::string h;
+    in.get(h);
+    history = nlohmann::json::parse(h);
+    in.get(wall_before);
+    std::uint64_t n = 0;
+    in.get(n);
+    in.expect(n, writers.size(), "writers");
+    for (const auto& w : writers) w->load(in);
+    if (!in.at_end()) in.fail("bytes left after the last part");
+  }
+  const long checkpoint_stride =
+      p.measure.checkpoint_interval > 0 ? std::max(1L, std::lround(p.measure.checkpoint_interval / engine.dt())) : 0;
   try {
     while (engine.steps() < max_steps) {
       const double t_next = (engine.steps() + 1) * engine.dt();
@@ -77,6 +119,12 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
         r.status = RunStatus::clogged;
         break;
       }
+      if (checkpoint_stride > 0 && s % checkpoint_stride == 0) save();
+      if (stop_requested() || s == opt.stop_after_steps) {  // a signal: stop here, resumable
+        if (engine.has_checkpoints()) save();
+        r.status = RunStatus::interrupted;
+        break;
+      }
       if (opt.progress && s % 2000 == 0) {
         const double el = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
         if (el - last_progress > 0.5) {
@@ -91,7 +139,12 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
     r.error = e.what();
   }
   if (opt.progress) std::fprintf(stderr, "\n");
-  const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count();
+  const double wall = wall_before + elapsed();
+  if (r.status == RunStatus::interrupted) {  // no summary.json: not a result; the checkpoint continues it
+    r.summary = {{"status", to_string(r.status)}, {"sim_time", engine.time()}, {"steps", engine.steps()},
+                 {"checkpoint", engine.has_checkpoints() ? nlohmann::json(checkpoint_path(opt.out_dir)) : nullptr}};
+    return r;
+  }
 
   // The flow rate over the measurement window (cut short by a clog or an instability).
   nlohmann::json& j = r.summary;
@@ -117,10 +170,15 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   j["scene_sha256"] = sha256_hex(to_yaml(p));
   j["version"] = version();
   for (const auto& w : writers) w->finish(engine, r);  // summary.json last
+  std::filesystem::remove(checkpoint_path(opt.out_dir));  // a finished run is its summary.json
   return r;
 }
 
 RunResult run_scene(const Params& p, const RunOptions& opt) {
+  if (opt.resume) {  // refuse before begin_output touches the folder (a finished run keeps its summary)
+    CheckpointIn in = read_checkpoint(opt.out_dir);
+    check_header(in, p);
+  }
   begin_output(p, opt.out_dir);
   World world(p);
   return run(world, p, opt);

@@ -187,6 +187,58 @@ std::vector<ContactRecord> World::contacts_now() {
   return rec;
 }
 
+// The order of the parts is the file's layout (checkpoint.hpp); load() reads it back the same way.
+void World::save(CheckpointOut& out) const {
+  out.put(t_);
+  out.put(steps_);
+  out.put(rng_);
+  const Bodies& b = scene_.bodies;
+  for (const auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I})
+    out.put(*v);
+  out.put(b.sides);
+  out.put(b.active);
+  out.put(b.exited);
+  std::vector<std::uint8_t> enabled;
+  for (const Wall& w : scene_.walls) enabled.push_back(w.enabled);
+  out.put(enabled);
+  out.put(exits_);
+  out.put(parked_);
+  out.put(parked_now_);
+  out.put(times_);
+  neighbours_.save(out);
+  integrator_->save(out);
+  noise_.save(out);
+}
+
+void World::load(CheckpointIn& in) {
+  in.get(t_);
+  in.get(steps_);
+  in.get(rng_);
+  Bodies& b = scene_.bodies;
+  const size_t n = b.x.size();
+  for (auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I}) {
+    in.get(*v);
+    in.expect(v->size(), n, "bodies");
+  }
+  in.get(b.sides);
+  in.get(b.active);
+  in.get(b.exited);
+  in.expect(b.sides.size(), n, "bodies");
+  in.expect(b.active.size(), n, "bodies");
+  in.expect(b.exited.size(), n, "bodies");
+  std::vector<std::uint8_t> enabled;
+  in.get(enabled);
+  in.expect(enabled.size(), scene_.walls.size(), "walls");
+  for (size_t k = 0; k < enabled.size(); ++k) scene_.walls[k].enabled = enabled[k] != 0;
+  in.get(exits_);
+  in.get(parked_);
+  in.get(parked_now_);
+  in.get(times_);
+  neighbours_.load(in);
+  integrator_->load(in);
+  noise_.load(in);
+}
+
 void World::describe(nlohmann::json& j) const {
   j["t_c"] = ts_.t_c;
   j["dt_limit"] = ts_.dt_limit;

@@ -13,6 +13,7 @@
 #include <random>
 
 #include "exitflow/bodies.hpp"
+#include "exitflow/checkpoint.hpp"
 #include "exitflow/params.hpp"
 #include "exitflow/registry.hpp"
 
@@ -44,6 +45,8 @@ class Noise {
   Noise(const DrivingParams& d, std::uint64_t seed);
   bool active() const { return sigma_ > 0; }
   void apply(Bodies& b, double dt);
+  void save(CheckpointOut& out) const { out.put(rng_); }
+  void load(CheckpointIn& in) { in.get(rng_); }
 
  private:
   double sigma_, time_;

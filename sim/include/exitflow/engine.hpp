@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "exitflow/bunker.hpp"
+#include "exitflow/checkpoint.hpp"
 #include "exitflow/contacts.hpp"
 #include "exitflow/measure.hpp"
 
@@ -42,6 +43,11 @@ class Engine {
   virtual Energy energy() { return {kinetic_energy(bodies()), 0.0}; }
   // Keys of summary.json that only this engine has (time step data, stage times, settings).
   virtual void describe(nlohmann::json& summary) const = 0;
+  // Checkpoints (checkpoint.hpp): the engine's complete state, written and read in the same order.
+  // An engine without them (the Box2D twin) is stopped by a signal without one.
+  virtual bool has_checkpoints() const { return false; }
+  virtual void save(CheckpointOut& out) const { (void)out; }
+  virtual void load(CheckpointIn& in) { (void)in; }
 
   virtual const Scene& scene() const = 0;  // walls (the lid disabled once open), has_exit, bodies
   virtual const std::vector<ExitEvent>& exits() const = 0;

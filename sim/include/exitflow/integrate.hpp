@@ -35,6 +35,7 @@
 #include <string>
 
 #include "exitflow/bodies.hpp"
+#include "exitflow/checkpoint.hpp"
 #include "exitflow/registry.hpp"
 
 namespace exitflow {
@@ -46,6 +47,9 @@ class Integrator {
   virtual void after_forces(Bodies& b, double dt) = 0;
   // Re-initialise the scheme's private state of body i after it was placed by hand (re-injection).
   virtual void reset_body(const Bodies& b, int i) { (void)b; (void)i; }
+  // Checkpoints: the scheme's private state beyond the bodies (none for Verlet and Euler).
+  virtual void save(CheckpointOut& out) const { (void)out; }
+  virtual void load(CheckpointIn& in) { (void)in; }
   // Largest stable dt * omega0 for an undamped linear spring (omega0 = sqrt(k/m)).
   virtual double stability_omega_dt() const = 0;
   // Largest stable dt (s) for the damped spring q'' = -omega0^2 q - gamma q' (1/s, 1/s).

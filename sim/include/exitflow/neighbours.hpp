@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "exitflow/bodies.hpp"
+#include "exitflow/checkpoint.hpp"
 
 namespace exitflow {
 
@@ -43,6 +44,10 @@ class Neighbours {
   double skin() const { return skin_; }
   double extra_range() const { return range_; }
   int threads = 1;  // contact.threads: the displacement check (the build itself is serial)
+  // Checkpoints: the list (pairs, order, contact history, version), the rebuild count and the
+  // positions of the last build, so that a resumed run rebuilds at the same steps.
+  void save(CheckpointOut& out) const;
+  void load(CheckpointIn& in);
 
  private:
   void build(const Bodies& b, const std::vector<Wall>& walls);

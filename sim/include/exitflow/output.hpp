@@ -35,6 +35,10 @@ class Writer {
     (void)e;
     (void)r;
   }
+  // Checkpoints (checkpoint.hpp): what the writer has recorded so far (its next scheduled time, the
+  // rows it keeps for the end), so that a resumed run writes the same files. Stateless writers: none.
+  virtual void save(CheckpointOut& out) const { (void)out; }
+  virtual void load(CheckpointIn& in) { (void)in; }
 };
 
 // Before the engine is built: removes a stale summary.json and writes the resolved scene.yaml.

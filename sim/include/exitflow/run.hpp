@@ -17,10 +17,14 @@ namespace exitflow {
 struct RunOptions {
   std::string out_dir;
   bool progress = false;  // progress line on stderr
+  bool resume = false;    // continue from out_dir/checkpoint.bin (checkpoint.hpp) instead of the start
+  long stop_after_steps = -1;  // stop after this step as a signal would (tests); -1: never
 };
 
-enum class RunStatus { ok, clogged, unstable };
-const char* to_string(RunStatus s);  // "ok", "clogged", "unstable" (summary.json's status)
+// interrupted: stopped by a signal (checkpoint.hpp, request_stop) with a checkpoint written and no
+// summary.json: not a result yet; `exitflow run --resume DIR` continues it.
+enum class RunStatus { ok, clogged, unstable, interrupted };
+const char* to_string(RunStatus s);  // "ok", "clogged", "unstable", "interrupted" (summary.json's status)
 
 struct RunResult {
   RunStatus status = RunStatus::ok;
@@ -28,7 +32,8 @@ struct RunResult {
   nlohmann::json summary;    // summary.json, as written
 };
 
-// Runs `engine` for the scene `p` (built from it) and writes its outputs to opt.out_dir.
+// Runs `engine` for the scene `p` (built from it) and writes its outputs to opt.out_dir; with
+// measure.checkpoint_interval > 0 also DIR/checkpoint.bin (removed once summary.json is written).
 RunResult run(Engine& engine, const Params& p, const RunOptions& opt);
 // exitflow's own engine: begin_output, World, run. Scene errors (SceneError) propagate.
 RunResult run_scene(const Params& p, const RunOptions& opt);

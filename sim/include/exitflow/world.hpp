@@ -55,6 +55,9 @@ class World final : public Engine {
   bool has_energy() const override { return true; }
   // summary.json's keys of this engine: t_c, dt_limit, restitution, m_pair, contact_law, stage times, ...
   void describe(nlohmann::json& summary) const override;
+  bool has_checkpoints() const override { return true; }
+  void save(CheckpointOut& out) const override;
+  void load(CheckpointIn& in) override;
 
   const Params& params() const { return p_; }
   Bodies& bodies() { return scene_.bodies; }
