@@ -22,3 +22,11 @@ set_tests_properties(vtk_readback PROPERTIES SKIP_RETURN_CODE 77)
 # A real run stopped by SIGTERM and SIGINT and resumed (tests/cli/checkpoint_signal.sh).
 add_test(NAME checkpoint_signal COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/checkpoint_signal.sh $<TARGET_FILE:exitflow>
          WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+
+# Snakemake and the run it is executing killed with SIGKILL, then rerun (tests/cli/pipeline_kill.sh).
+find_program(SNAKEMAKE snakemake)
+if(SNAKEMAKE)
+  add_test(NAME pipeline_kill COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/cli/pipeline_kill.sh ${CMAKE_BINARY_DIR}
+           WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+  set_tests_properties(pipeline_kill PROPERTIES RUN_SERIAL TRUE)  # times a run; not beside the others
+endif()

@@ -128,6 +128,7 @@ int main(int argc, char** argv) {
     opt.out_dir = out;
     opt.progress = !quiet && isatty(2);
     opt.resume = !resume.empty();
+    if (opt.resume) std::cerr << "exitflow: resuming from " << exitflow::checkpoint_path(out) << "\n";
     std::signal(SIGTERM, on_stop_signal);
     std::signal(SIGINT, on_stop_signal);
     const exitflow::RunResult r = exitflow::run_scene(p, opt);

@@ -1,6 +1,11 @@
 # One job per simulation run: experiment x parameter value x exit width x seed.
 # The run directory names its parameters (workflow/scripts/sweeps.py); the simulator writes
 # summary.json last, so summary.json is the output that marks a complete run directory.
+#
+# A run stopped by SIGTERM (SLURM's time limit) or SIGINT leaves DIR/checkpoint.bin and exit code 75,
+# and so does a run killed outright once it has written a periodic checkpoint (measure.checkpoint_interval);
+# when the job is run again it resumes from there (docs/outputs.md, "Checkpoints"). A checkpoint the
+# simulator refuses (another exitflow version, exit code 2) is dropped and the run starts again.
 
 
 rule simulate:
@@ -23,5 +28,9 @@ rule simulate:
     conda:
         "../envs/exitflow.yaml"
     shell:
-        "{input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {wildcards.seed} --quiet > {log} 2>&1"
+        "rc=2; if [ -f {params.out}/checkpoint.bin ]; then rc=0;"
+        " {input.exitflow} run {input.scene} --resume {params.out} {params.sets}"
+        " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; fi;"
+        " if [ $rc -ne 2 ]; then exit $rc; fi; rm -f {params.out}/checkpoint.bin;"
+        " {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
+        " --seed {wildcards.seed} --quiet >> {log} 2>&1"
