@@ -92,7 +92,7 @@ void expect_same_outputs(const fs::path& a, const fs::path& b, const char* name)
   }
   EXPECT_FALSE(fs::exists(b / "checkpoint.bin")) << name << ": a finished run keeps no checkpoint";
   nlohmann::json sa = nlohmann::json::parse(slurp(a / "summary.json")), sb = nlohmann::json::parse(slurp(b / "summary.json"));
-  for (const char* k : {"wall_seconds", "particle_steps_per_second", "stage_seconds", "scene_sha256"}) {
+  for (const char* k : {"wall_seconds", "particle_steps_per_second", "stage_seconds", "scene_sha256", "checkpoints"}) {
     sa.erase(k);
     sb.erase(k);
   }

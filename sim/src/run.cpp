@@ -71,7 +71,11 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   const auto elapsed = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall0).count(); };
   if ((opt.resume || p.measure.checkpoint_interval > 0) && !engine.has_checkpoints())
     throw CheckpointError("this engine writes no checkpoints (measure.checkpoint_interval must be 0, no --resume)");
+  long checkpoint_writes = 0;  // summary.json: how many, how large, how long (the cost of checkpoints)
+  size_t checkpoint_bytes = 0;
+  double checkpoint_seconds = 0;
   const auto save = [&] {
+    const double t0 = elapsed();
     CheckpointOut out;
     put_header(out, p);
     engine.save(out);
@@ -81,6 +85,9 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
     out.put(static_cast<std::uint64_t>(writers.size()));
     for (const auto& w : writers) w->save(out);
     write_atomic(checkpoint_path(opt.out_dir), out.bytes());
+    ++checkpoint_writes;
+    checkpoint_bytes = out.bytes().size();
+    checkpoint_seconds += elapsed() - t0;
   };
   if (opt.resume) {
     CheckpointIn in = read_checkpoint(opt.out_dir);
@@ -165,6 +172,8 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
     j["energy_initial"] = e0.total();
     j["energy_final"] = r.status == RunStatus::unstable ? nlohmann::json(nullptr) : nlohmann::json(engine.energy().total());
   }
+  if (checkpoint_writes > 0)
+    j["checkpoints"] = {{"writes", checkpoint_writes}, {"bytes", checkpoint_bytes}, {"seconds", checkpoint_seconds}};
   engine.describe(j);
   j["seed"] = p.seed;
   j["scene_sha256"] = sha256_hex(to_yaml(p));

@@ -32,7 +32,7 @@ for sig in TERM INT; do
   python3 - "$work/whole/summary.json" "$dir/summary.json" <<'PY'
 import json, sys
 a, b = (json.load(open(f)) for f in sys.argv[1:])
-machine = {"wall_seconds", "particle_steps_per_second", "stage_seconds", "scene_sha256"}
+machine = {"wall_seconds", "particle_steps_per_second", "stage_seconds", "scene_sha256", "checkpoints"}
 diff = {k: (a.get(k), b.get(k)) for k in a.keys() | b.keys() if k not in machine and a.get(k) != b.get(k)}
 if diff:
     sys.exit(f"FAIL: summary differs after resume: {diff}")
