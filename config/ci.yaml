@@ -164,3 +164,16 @@ crosscheck:
   # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
   # Box2D's exact Coulomb impulses), at these widths and the same seeds
   probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}
+
+# Movies (workflow/rules/movies.smk): tiny, only to run the graph end to end.
+movies:
+  table1: [granular-2.0, pedestrian-2.0]
+  helbing: {v0: 5.0}
+  seed: 1
+  duration: 1.5
+  fps: 10
+  paraview: [pedestrian-2.0]
+  size: 160
+  color: force
+  poster: 0.5
+  gif: {frames: 5, size: 96, fps: 5}

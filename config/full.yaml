@@ -164,3 +164,17 @@ crosscheck:
   # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
   # Box2D's exact Coulomb impulses), at these widths and the same seeds
   probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [5, 6, 8]}
+
+# Movies (workflow/rules/movies.smk, paper/sections/movies.tex): one run per movie with frames every 1/fps s
+# (real time), drawn by exitflow-render into figures/out/movies/<name>.{mp4,gif,png}.
+movies:
+  table1: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]   # variants of the table1 experiment
+  helbing: {v0: 5.0}           # m/s, with driving.g = v0 / helbing.tau; helbing's `set:` applies
+  seed: 1
+  duration: 20.0               # s of simulated time shown, from 0.5 s before the first exit
+  fps: 25
+  paraview: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0, helbing-v0-5]   # + frames.pvd
+  size: 720                    # px, the longer side of the MP4 and the poster
+  color: speed                 # speed | force
+  poster: 0.6
+  gif: {frames: 40, size: 320, fps: 10}

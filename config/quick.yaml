@@ -163,3 +163,19 @@ crosscheck:
   # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
   # Box2D's exact Coulomb impulses), at these widths and the same seeds
   probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}
+
+# Movies (workflow/rules/movies.smk, paper/sections/movies.tex): one short run per movie, with frames every
+# 1/fps s of simulated time (so the MP4 plays in real time), drawn by exitflow-render (render/) into
+# figures/out/movies/<name>.{mp4,gif,png}. Each Table 1 model (its exit width, the config's defaults) and
+# Helbing's room at a desired speed where the door jams. Measured: together < 1 min on 2 cores (docs/pipeline.md).
+movies:
+  table1: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]   # variants of the table1 experiment
+  helbing: {v0: 5.0}           # m/s, with driving.g = v0 / helbing.tau; helbing's `set:` applies
+  seed: 1
+  duration: 6.0                # s of simulated time shown, from 0.5 s before the first exit
+  fps: 25
+  paraview: [pedestrian-2.0]   # these runs also write ParaView frames, frames.pvd (their cost: docs/performance.md)
+  size: 480                    # px, the longer side of the MP4 and the poster
+  color: speed                 # speed | force (the sum of a particle's contact-force magnitudes)
+  poster: 0.6                  # the poster frame, as a fraction of the movie
+  gif: {frames: 30, size: 240, fps: 10}

@@ -239,6 +239,55 @@ properties:
         properties:
           set: {$ref: "#/definitions/overrides"}
           D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+  movies:
+    type: object
+    description: "movies of the flow (workflow/rules/movies.smk): one short run with frames per movie, drawn by exitflow-render"
+    additionalProperties: false
+    default:
+      table1: [granular-2.0, pedestrian-2.0]
+      helbing: {v0: 5.0}
+      seed: 1
+      duration: 1.5
+      fps: 10
+      paraview: []
+      size: 160
+      color: speed
+      poster: 0.5
+      gif: {frames: 5, size: 96, fps: 5}
+    properties:
+      table1:
+        type: array
+        uniqueItems: true
+        items: {type: string}
+        description: "variants of the table1 experiment to film (its scene, exit width and the config's defaults)"
+      helbing:
+        description: "Helbing's room (the helbing block's scene and set) at desired speed v0, driving.g = v0 / tau; null for none"
+        oneOf:
+          - {type: "null"}
+          - type: object
+            additionalProperties: false
+            required: [v0]
+            properties:
+              v0: {type: number, exclusiveMinimum: 0, description: "m/s"}
+      seed: {type: integer, minimum: 0, default: 1}
+      duration: {type: number, exclusiveMinimum: 0, description: "s of simulated time shown, from 0.5 s before the first exit"}
+      fps: {type: number, exclusiveMinimum: 0, description: "frames per second; the runs write a frame every 1/fps s (real time)"}
+      paraview:
+        type: array
+        uniqueItems: true
+        items: {type: string}
+        default: []
+        description: "movies whose runs also write ParaView frames (vtk: frames.pvd, frames/*.vtp) beside the csv frames the renderer reads"
+      size: {type: integer, minimum: 16, description: "px, the longer side of the MP4 and the poster"}
+      color: {enum: [speed, force], default: speed, description: "particle colour: speed, or the sum of its contact-force magnitudes"}
+      poster: {type: number, minimum: 0, maximum: 1, default: 0.5, description: "the poster frame, as a fraction of the movie"}
+      gif:
+        type: object
+        additionalProperties: false
+        properties:
+          frames: {type: integer, minimum: 1, description: "frames spread over the movie"}
+          size: {type: integer, minimum: 16, description: "px, the longer side"}
+          fps: {type: number, exclusiveMinimum: 0}
   helbing:
     type: object
     description: "Helbing, Farkas & Vicsek's escape-panic room (workflow/rules/helbing.smk): escape time vs desired speed"

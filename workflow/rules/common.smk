@@ -132,3 +132,39 @@ def helbing_published_v0():
     """Helbing's desired speed of the shortest escape time, from the published values."""
     with open(PUBLISHED) as fh:
         return yaml.safe_load(fh)["helbing_escape_panic"]["v0_min"]
+
+
+# Movies (workflow/rules/movies.smk): the config's `movies:` block.
+MV = config["movies"]
+MOVIE_BUILD = f"{BUILD}-render"
+EXITFLOW_RENDER = f"{MOVIE_BUILD}/render/exitflow-render"  # render/CMakeLists.txt
+
+
+def movie_runs():
+    """name -> (scene file, ordered dict of --set overrides) of every movie run."""
+    runs = {}
+    kind, width = sweeps.widths(T1)[0]
+    for v in MV["table1"]:
+        sets = sweeps.overrides(config, TABLE1, v, kind, width)
+        sets.update({"measure.force_times": [], "measure.snapshot_times": []})
+        runs[v] = (sweeps.scene_of(config, TABLE1, v), sets)
+    if MV.get("helbing"):
+        v0 = MV["helbing"]["v0"]
+        sets = {**(HB.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(HB["tau"])}
+        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], sets)
+    for name, (scene, sets) in runs.items():
+        # the run ends 1 s more than `duration` after the exit opens (settle + transient + window):
+        # the movie starts 0.5 s before the first exit, which can take a while (Helbing's crowd
+        # walks about 1.7 s to the door)
+        sets.update(
+            {
+                "measure.transient": 0.0,
+                "measure.window": float(MV["duration"]) + 1.0,
+                "measure.frame_interval": 1.0 / float(MV["fps"]),
+                "measure.frame_formats": ["csv", "vtk"] if name in MV["paraview"] else ["csv"],
+            }
+        )
+    unknown = set(MV["paraview"]) - set(runs)
+    if unknown:
+        raise ValueError(f"movies.paraview: {sorted(unknown)} are not movies of this config ({sorted(runs)})")
+    return runs

@@ -130,6 +130,7 @@ rule paper:
         crosscheck=CROSSCHECK_OUTPUTS,
         numerics=NUMERICS_OUTPUTS,
         helbing=HELBING_OUTPUTS,
+        movies=MOVIE_OUTPUTS,
         social=SOCIAL_OUTPUTS,
     output:
         "paper/paper.pdf",
