@@ -21,6 +21,9 @@
 //       silo_disks_record (force recording on every step)
 //   (f) silo_disks_social, room_stadia_1.1_social: the same with social repulsion (forces at a
 //       distance, range 0.8 m), to state its cost against contacts only
+//   (g) room_stadia_2_frames: room_stadia_2 writing frames every 0.04 s in vtk and csv (as `exitflow run`
+//       does with measure.frame_interval, into a temporary folder, writers from t = 0), and _vtk, _csv
+//       each alone: the cost of frames against room_stadia_2 without them
 //   (e) wide_silo_N        N = 1e3 .. 1e6 disks in a silo 25 rows high and N/25 columns wide (g = 10 m/s^2
 //       so the rows settle into contact within the 0.3 s warm-up; then 300 timed steps for every N, so
 //       every N is timed in the same state and time per particle-step must stay flat: O(N)).
@@ -37,11 +40,16 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
-#include <fmt/format.h>
+#include <filesystem>
 
+#include <fmt/format.h>
+#include <fmt/ranges.h>
+
+#include "exitflow/output.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
 
@@ -63,6 +71,7 @@ struct Case {
   double warmup_time;  // s of simulated time before timing
   long steps;          // timed steps
   bool record = false; // use step_recording on every step
+  std::vector<std::string> frames = {};  // measure.frame_formats written by the run loop's writers
 };
 
 double cpu_seconds() {
@@ -83,7 +92,24 @@ struct Result {
   long steps = 0;
   double wall = 0, cpu = 0, contacts_per_particle = 0, bytes_per_particle = 0;
   exitflow::StageTimes st;
+  long frames = 0, frame_bytes = 0;  // frames written in the timed steps; bytes of the last one
 };
+
+// The size of every file of frame k (frame_K.csv, particles_K.vtp, ...) in dir/frames.
+long frame_size(const std::string& dir, long k) {
+  long bytes = 0;
+  const std::string key = fmt::format("_{:06d}", k);
+  for (const auto& e : std::filesystem::directory_iterator(dir + "/frames"))
+    if (e.path().filename().string().find(key) != std::string::npos) bytes += e.file_size();
+  return bytes;
+}
+
+long frames_in(const std::string& dir) {
+  if (!std::filesystem::exists(dir + "/frames")) return 0;
+  long k = 0;
+  while (frame_size(dir, k) > 0) ++k;
+  return k;
+}
 
 Result run_case(const Case& c, int threads) {
   std::vector<std::string> sets = c.sets;
@@ -94,18 +120,33 @@ Result run_case(const Case& c, int threads) {
   auto wp = std::make_unique<exitflow::World>(p);  // on the heap: timings do not depend on the stack layout
   exitflow::World& w = *wp;
   std::vector<exitflow::ContactRecord> rec;
-  const long warm = static_cast<long>(std::ceil(c.warmup_time / w.dt()));
-  for (long s = 0; s < warm; ++s) w.step();
-  const long rss1 = rss_bytes();
-  const exitflow::StageTimes before = w.stage_times();
-  const double cpu0 = cpu_seconds();
-  const auto t0 = std::chrono::steady_clock::now();
-  for (long s = 0; s < c.steps; ++s) {
-    if (c.record)
+  // Frame writers, as the run loop (run.cpp) serves them: a step records contacts when one asks.
+  std::string dir;
+  std::vector<std::unique_ptr<exitflow::Writer>> writers;
+  if (!c.frames.empty()) {
+    char tmpl[] = "/tmp/exitflow-bench-XXXXXX";
+    if (!mkdtemp(tmpl)) throw std::runtime_error("cannot make a temporary folder");
+    dir = tmpl;
+    for (const std::string& f : c.frames) writers.push_back(exitflow::frame_formats().at(f, "frame format").make(p, w, dir));
+  }
+  const auto step = [&] {
+    const double t_next = (w.steps() + 1) * w.dt();
+    const bool record = c.record || std::any_of(writers.begin(), writers.end(),
+                                                 [&](const auto& wr) { return wr->wants_contacts(t_next); });
+    if (record)
       w.step_recording(rec);
     else
       w.step();
-  }
+    for (const auto& wr : writers) wr->after_step(w, record ? &rec : nullptr);
+  };
+  const long warm = static_cast<long>(std::ceil(c.warmup_time / w.dt()));
+  for (long s = 0; s < warm; ++s) step();
+  const long rss1 = rss_bytes();
+  const long frames0 = frames_in(dir);
+  const exitflow::StageTimes before = w.stage_times();
+  const double cpu0 = cpu_seconds();
+  const auto t0 = std::chrono::steady_clock::now();
+  for (long s = 0; s < c.steps; ++s) step();
   Result r;
   r.wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   r.cpu = cpu_seconds() - cpu0;
@@ -120,6 +161,11 @@ Result run_case(const Case& c, int threads) {
   r.st.measure = a.measure - before.measure;
   r.contacts_per_particle = static_cast<double>(w.contacts_now().size()) / r.n;
   r.bytes_per_particle = static_cast<double>(rss1 - rss0) / r.n;
+  if (!dir.empty()) {
+    r.frames = frames_in(dir) - frames0;
+    r.frame_bytes = r.frames > 0 ? frame_size(dir, frames0 + r.frames - 1) : 0;
+    std::filesystem::remove_all(dir);
+  }
   return r;
 }
 
@@ -139,6 +185,13 @@ std::vector<Case> suite(bool quick) {
       {"silo_disks_social", "scenes/granular_silo.yaml", {"forces=[social]", "social.A=50"}, warm, steps},
       {"room_stadia_1.1_social", "scenes/pedestrian_room_aspect1.1.yaml", {"forces=[social]", "social.A=50"}, warm,
        steps},
+      // Frames every 0.04 s (25 per second, the movies' rate), both formats and each alone.
+      {"room_stadia_2_frames", "scenes/pedestrian_room_aspect2.yaml", {"measure.frame_interval=0.04"}, warm, steps,
+       false, {"vtk", "csv"}},
+      {"room_stadia_2_vtk", "scenes/pedestrian_room_aspect2.yaml", {"measure.frame_interval=0.04"}, warm, steps,
+       false, {"vtk"}},
+      {"room_stadia_2_csv", "scenes/pedestrian_room_aspect2.yaml", {"measure.frame_interval=0.04"}, warm, steps,
+       false, {"csv"}},
   };
   // (e) wide silo: 25 rows of pitch 1.05 d, N/25 columns.
   const double pitch = 1.05 * 0.36;
@@ -225,6 +278,9 @@ int main(int argc, char** argv) {
                "{:>7.0f}\n",
                c.name, r.n, r.steps, ps / r.wall / 1e6, ps / r.cpu / 1e6, 1e9 * r.cpu / ps, f[0], f[1], f_dist, f[2],
                f[3], f[4], r.contacts_per_particle, r.bytes_per_particle);
+    if (!c.frames.empty())
+      fmt::print("{:<22} {} frames ({}) in the timed steps, {:.0f} kB per frame\n", "", r.frames,
+                 fmt::join(c.frames, " + "), r.frame_bytes / 1e3);
     std::fflush(stdout);
     if (out) {
       std::fprintf(out, "%s,%s,%s,%s,%d,%s,%d,%ld,%.4f,%.4f,%.0f,%.0f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.0f,%.4f\n",
