@@ -87,8 +87,8 @@ TEST(SocialRepulsion, WallsRepelUnlessTurnedOff) {
   World w(scene(social_scene(fmt::format("  - {{x: 1, y: {}, diameter: 0.36}}\n", 0.18 + s), wall)));
   EXPECT_NEAR(w.bodies().fy[0], repulsion(s), 1e-9 * repulsion(s));
   EXPECT_NEAR(w.bodies().fx[0], 0.0, 1e-9);
-  World off(scene(social_scene(fmt::format("  - {{x: 1, y: {}, diameter: 0.36}}\n", 0.18 + s),
-                               wall + "social: {A: 2000, B: 0.08, range: 0.8, walls: false}\n")));
+  World off(parse_scene(social_scene(fmt::format("  - {{x: 1, y: {}, diameter: 0.36}}\n", 0.18 + s), wall), "test.yaml",
+                        {"social.walls=false"}));  // not a second `social:` in the text: a key given twice
   EXPECT_EQ(off.bodies().fy[0], 0.0);
 }
 

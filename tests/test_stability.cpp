@@ -99,14 +99,13 @@ TEST(Guards, UserDtAboveTheLimitIsRefusedWithTheLimit) {
 }
 
 TEST(Guards, DefaultDtFollowsTheStiffestAndLightestContact) {
-  const auto dt = [](const std::string& extra) {
-    return World(test::scene(std::string(kBox) + extra)).dt();
-  };
-  const double mono = dt("");
+  // Changes are --set strings: a second `contact:` or `particles:` in the text would be a key given twice.
+  const auto box = [](const std::vector<std::string>& sets) { return World(parse_scene(kBox, "test.yaml", sets)); };
+  const double mono = box({}).dt();
   // Four times the stiffness: half the step (the tangential spring scales along).
-  EXPECT_NEAR(dt("contact: {k_n: 4.0e6, k_t: 4.0e5, mu: 0.3, gamma_n: 0.0}\n") / mono, 0.5, 1e-9);
+  EXPECT_NEAR(box({"contact.k_n=4.0e6", "contact.k_t=4.0e5"}).dt() / mono, 0.5, 1e-9);
   // Polydisperse 0.2-0.44 m: the lightest particle present sets the step, dt ~ sqrt(m_min).
-  World poly(test::scene(std::string(kBox) + "particles: {count: 100, diameter_min: 0.2, diameter_max: 0.44, initial_speed: 1.0}\nbunker: {width: 6.0, height: 10.0}\n"));
+  World poly = box({"particles.diameter_min=0.2", "particles.diameter_max=0.44", "bunker.width=6.0", "bunker.height=10.0"});
   double m_min = 1e300;
   for (double m : poly.bodies().m) m_min = std::min(m_min, m);
   const double m_mono = World(test::scene(kBox)).bodies().m[0];

@@ -28,9 +28,11 @@ namespace {
 
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
+// An infinite end is open (the value must be finite) unless a field says otherwise: `.inf` for a
+// stiffness or a position would be accepted and then make the run NaN.
 struct Range {
   double lo = -kInf, hi = kInf;
-  bool lo_open = false, hi_open = false;
+  bool lo_open = true, hi_open = true;
 };
 
 struct Field {
@@ -42,8 +44,8 @@ struct Field {
   std::string doc;  // what the key means (params.hpp says the same beside the member)
 };
 
-Range closed(double lo, double hi) { return {lo, hi, false, false}; }
-Range open_lo(double lo, double hi) { return {lo, hi, true, false}; }
+Range closed(double lo, double hi) { return {lo, hi, std::isinf(lo), std::isinf(hi)}; }
+Range open_lo(double lo, double hi) { return {lo, hi, true, std::isinf(hi)}; }
 
 std::string fmt_num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -52,7 +54,7 @@ std::string fmt_num(double v) {
 
 std::string describe(const Range& r, const std::string& unit) {
   return fmt::format("{}{}, {}{}{}", r.lo_open ? "(" : "[", fmt_num(r.lo), fmt_num(r.hi),
-                     r.hi_open || std::isinf(r.hi) ? ")" : "]", unit.empty() ? "" : " " + unit);
+                     r.hi_open ? ")" : "]", unit.empty() ? "" : " " + unit);
 }
 
 std::vector<std::string> law_names() { return contact_laws().names(); }
@@ -186,6 +188,24 @@ class Reader {
  public:
   explicit Reader(std::string file) : file_(std::move(file)) {}
 
+  // The entries of map `n` (at key `where`; "" at the top level) in file order. A key must be a plain
+  // name (yaml-cpp would throw a bad-conversion error for `[1]: 2`) and come once: yaml-cpp keeps both
+  // of two equal keys, so the second would silently win over the first, and over a --set of the key.
+  std::vector<std::pair<std::string, YAML::Node>> entries(const YAML::Node& n, const std::string& where) const {
+    std::vector<std::pair<std::string, YAML::Node>> out;
+    for (const auto& kv : n) {
+      if (!kv.first.IsScalar())
+        throw SceneError(file_, where.empty() ? "(top level)" : where, scalar_text(kv.first),
+                         "is used as a key; a key must be a plain name");
+      const std::string key = kv.first.Scalar();
+      for (const auto& seen : out)
+        if (seen.first == key)
+          throw SceneError(file_, where.empty() ? key : where + "." + key, "", "is given twice");
+      out.emplace_back(key, kv.second);
+    }
+    return out;
+  }
+
   double number(const YAML::Node& n, const std::string& key) const {
     if (!n.IsScalar()) throw SceneError(file_, key, scalar_text(n), "must be a number");
     try {
@@ -272,31 +292,32 @@ class Reader {
       T item;
       const std::string base = fmt::format("{}[{}]", key, i);
       if (!n[i].IsMap()) throw SceneError(file_, base, scalar_text(n[i]), "must be a map");
-      for (const auto& kv : n[i]) {
-        const std::string k = kv.first.as<std::string>();
+      for (const auto& entry : entries(n[i], base)) {
+        const std::string& k = entry.first;
+        const YAML::Node& value = entry.second;
         const std::string full = base + "." + k;
         const ListField* lf = nullptr;
         for (const auto& c : keys) lf = c.key == k ? &c : lf;
-        if (!lf) throw SceneError(file_, full, scalar_text(kv.second), "unknown key; allowed: " + join(allowed));
+        if (!lf) throw SceneError(file_, full, scalar_text(value), "unknown key; allowed: " + join(allowed));
         if constexpr (std::is_same_v<T, BodyParams>) {
           if (k == "sides") {
-            const double v = number(kv.second, full);
+            const double v = number(value, full);
             check(v, lf->range, full, lf->unit);
-            if (v != std::floor(v)) throw SceneError(file_, full, kv.second.Scalar(), "must be a whole number");
+            if (v != std::floor(v)) throw SceneError(file_, full, value.Scalar(), "must be a whole number");
             item.sides = static_cast<int>(v);
             continue;
           }
           if (k == "fixed_rotation") {
             try {
-              item.fixed_rotation = kv.second.as<bool>();
+              item.fixed_rotation = value.as<bool>();
             } catch (const YAML::Exception&) {
-              throw SceneError(file_, full, scalar_text(kv.second), "must be true or false");
+              throw SceneError(file_, full, scalar_text(value), "must be true or false");
             }
             continue;
           }
         }
         double* dst = slot(item, k);
-        *dst = number(kv.second, full);
+        *dst = number(value, full);
         check(*dst, lf->range, full, lf->unit);
       }
       out.push_back(item);
@@ -323,14 +344,20 @@ void apply_override(YAML::Node& root, const std::string& text) {
   std::string part, last;
   std::vector<std::string> parts;
   while (std::getline(ss, part, '.')) parts.push_back(part);
+  // Assigning to node[key] would write into the node itself, which an alias (`k_t: *k`) shares with
+  // other keys: remove the entry and add a new one, so that the override changes its own key only.
+  const auto replace = [](YAML::Node& map, const std::string& key, const YAML::Node& v) {
+    map.remove(key);
+    map[key] = v;
+  };
   for (size_t i = 0; i + 1 < parts.size(); ++i) {
     YAML::Node next = node[parts[i]];
-    if (!next.IsDefined() || next.IsNull()) node[parts[i]] = YAML::Node(YAML::NodeType::Map);
+    if (!next.IsDefined() || next.IsNull()) replace(node, parts[i], YAML::Node(YAML::NodeType::Map));
     node.reset(node[parts[i]]);
     if (!node.IsMap())
       throw SceneError("--set", path, text.substr(eq + 1), "'" + parts[i] + "' is not a section");
   }
-  node[parts.back()] = value;
+  replace(node, parts.back(), value);
 }
 
 }  // namespace
@@ -355,6 +382,15 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   if ((root.IsNull() || root.size() == 0) && overrides.empty())
     throw SceneError(source, "(file)", "", "sets no key, so every value would be a default; to run the default scene "
                                            "say so with at least one key, e.g. `kind: bunker`");
+  // The file's own keys first: a --set of a key given twice would replace one of the two and hide the
+  // other, and a key that is no name would be reported against "(with --set)".
+  const Reader file_reader(source);
+  for (const auto& [key, value] : file_reader.entries(root, "")) {
+    if (value.IsMap()) file_reader.entries(value, key);
+    if (value.IsSequence())
+      for (size_t i = 0; i < value.size(); ++i)
+        if (value[i].IsMap()) file_reader.entries(value[i], fmt::format("{}[{}]", key, i));
+  }
   for (const auto& o : overrides) apply_override(root, o);
   const std::string where = overrides.empty() ? source : source + " (with --set)";
 
@@ -370,34 +406,33 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   }
   sections.push_back("bodies");
   sections.push_back("walls");
-  for (const auto& kv : root) {
-    const std::string key = kv.first.as<std::string>();
+  for (const auto& [key, value] : reader.entries(root, "")) {
     if (key == "bodies") {
-      reader.read_list(kv.second, key, kBodyKeys, p.bodies, body_slot);
+      reader.read_list(value, key, kBodyKeys, p.bodies, body_slot);
       continue;
     }
     if (key == "walls") {
-      reader.read_list(kv.second, key, kWallKeys, p.walls, wall_slot);
+      reader.read_list(value, key, kWallKeys, p.walls, wall_slot);
       continue;
     }
     const Field* direct = nullptr;
     for (const auto& f : table) direct = f.key == key ? &f : direct;
     if (direct) {
-      reader.read(*direct, kv.second);
+      reader.read(*direct, value);
       continue;
     }
     if (std::find(sections.begin(), sections.end(), key) == sections.end())
       throw SceneError(where, key, "", "unknown key; allowed: " + join(sections));
-    if (!kv.second.IsMap()) throw SceneError(where, key, scalar_text(kv.second), "must be a map");
+    if (!value.IsMap()) throw SceneError(where, key, scalar_text(value), "must be a map");
     std::vector<std::string> allowed;
     for (const auto& f : table)
       if (f.key.rfind(key + ".", 0) == 0) allowed.push_back(f.key.substr(key.size() + 1));
-    for (const auto& sub : kv.second) {
-      const std::string full = key + "." + sub.first.as<std::string>();
+    for (const auto& [name, sub] : reader.entries(value, key)) {
+      const std::string full = key + "." + name;
       const Field* f = nullptr;
       for (const auto& c : table) f = c.key == full ? &c : f;
-      if (!f) throw SceneError(where, full, scalar_text(sub.second), "unknown key; allowed in '" + key + "': " + join(allowed));
-      reader.read(*f, sub.second);
+      if (!f) throw SceneError(where, full, scalar_text(sub), "unknown key; allowed in '" + key + "': " + join(allowed));
+      reader.read(*f, sub);
     }
   }
   validate(p);
