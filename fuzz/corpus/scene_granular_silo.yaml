@@ -1,0 +1,9 @@
+# Granular silo: monodisperse disks (d = 0.36 m) driven by gravity g = v0/tau with drag g/v0,
+# discharging through the Table 1 exit (2.73 m). Every key and its unit: sim/include/exitflow/params.hpp.
+kind: bunker
+model: granular
+contact: {k_n: 1.0e6, k_t: 1.0e5, mu: 0.3, gamma_n: 40.0, gamma_t: 0.0}
+driving: {g: 1.0, v0: 6.0}
+particles: {count: 600, diameter: 0.36, aspect_ratio: 1.0, density: 1000.0}
+bunker: {width: 12.0, height: 14.0, exit_width: 2.73}
+measure: {transient: 10.0, window: 40.0, blocks: 8}

@@ -1,0 +1,8 @@
+# Extreme case: a very wide exit (11.5 m of a 12 m floor) without re-injection: everything leaves.
+kind: bunker
+model: granular
+contact: {k_n: 1.0e6, k_t: 1.0e5, mu: 0.3, gamma_n: 40.0, gamma_t: 0.0}
+driving: {g: 1.0, v0: 6.0}
+particles: {count: 600, diameter: 0.36, density: 1000.0}
+bunker: {width: 12.0, height: 14.0, exit_width: 11.5, reinject: false}
+measure: {clog_time: 5.0}
