@@ -143,8 +143,7 @@ Frame read_frame(const std::string& bodies_file, const std::string& contacts_fil
   return f;
 }
 
-// DIR/frames/frame_K.csv with its contacts, by K. The writer names the contacts frame_K.contacts.csv;
-// docs/outputs.md says frame_K_contacts.csv: either is read.
+// DIR/frames/frame_K.csv with its contacts (frame_K_contacts.csv, docs/outputs.md), by K.
 std::vector<std::pair<std::string, std::string>> frame_files(const std::string& dir) {
   const fs::path frames = fs::path(dir) / "frames";
   if (!fs::is_directory(frames))
@@ -157,8 +156,7 @@ std::vector<std::pair<std::string, std::string>> frame_files(const std::string& 
     if (n.rfind("frame_", 0) != 0 || n.substr(n.size() - 4) != ".csv" || k.empty() ||
         k.find_first_not_of("0123456789") != std::string::npos)
       continue;
-    fs::path contacts = frames / ("frame_" + k + ".contacts.csv");
-    if (!fs::exists(contacts)) contacts = frames / ("frame_" + k + "_contacts.csv");
+    const fs::path contacts = frames / ("frame_" + k + "_contacts.csv");
     if (!fs::exists(contacts)) throw std::runtime_error(e.path().string() + ": its contacts file is missing");
     byk[std::stol(k)] = {e.path().string(), contacts.string()};
   }

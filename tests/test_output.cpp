@@ -143,7 +143,13 @@ measure: {transient: 0.5, window: 1.5, blocks: 2, frame_interval: 0.25, frame_fo
     }
     EXPECT_EQ(static_cast<size_t>(count), csv.size());
   }
-  EXPECT_NE(pvd.find("frames/walls.vtp"), std::string::npos);
+  // Every frame names a walls file (written at the first frame, and again once the lid has opened).
+  EXPECT_NE(pvd.find("file=\"frames/walls_000000.vtp\""), std::string::npos);
+  const auto count = [&](const std::string& what) {
+    const std::regex re(what);
+    return std::distance(std::sregex_iterator(pvd.begin(), pvd.end(), re), std::sregex_iterator());
+  };
+  EXPECT_EQ(count("part=\"2\" file=\"frames/walls_\\d+\\.vtp\""), count("part=\"0\""));
   for (const auto& e : fs::recursive_directory_iterator(dir)) EXPECT_NE(e.path().extension(), ".tmp") << e.path();
   const std::string wkt = slurp(dir / "geometry.wkt");
   EXPECT_NE(wkt.find("LINESTRING (-0.6 0, 0.6 0)"), std::string::npos) << wkt;

@@ -9,6 +9,7 @@ Exit status: 0 all agree, 1 a mismatch (each one printed), 77 VTK is not importa
 
 import csv
 import math
+import re
 import os
 import shutil
 import subprocess
@@ -144,10 +145,11 @@ def check_run(run):
     sets = tree.getroot().findall("./Collection/DataSet")
     check(len(sets) == 3 * len(csvs), f"{run}/frames.pvd: {len(sets)} data sets for {len(csvs)} frames")
     n_contacts = n_wall_contacts = 0
+    walls_files = []  # part 2 of each frame
     for k, name in enumerate(csvs):
         bodies = read_csv(os.path.join(frames, name))
         stem = name[len("frame_"):-len(".csv")]
-        contacts = read_csv(os.path.join(frames, f"frame_{stem}.contacts.csv"))
+        contacts = read_csv(os.path.join(frames, f"frame_{stem}_contacts.csv"))
         n_contacts += len(contacts)
         n_wall_contacts += sum(1 for c in contacts if c["j"] < 0)
         part = {}
@@ -156,34 +158,36 @@ def check_run(run):
             if bodies:
                 check(close(float(d.get("timestep")), bodies[0]["t"]),
                       f"{run}/frames.pvd: timestep {d.get('timestep')}, {name} says {bodies[0]['t']}")
-        check(part == {"0": f"frames/particles_{stem}.vtp", "1": f"frames/contacts_{stem}.vtp", "2": "frames/walls.vtp"},
-              f"{run}/frames.pvd: frame {k}: {part}")
+        check(part.get("0") == f"frames/particles_{stem}.vtp" and part.get("1") == f"frames/contacts_{stem}.vtp"
+              and re.fullmatch(r"frames/walls_[0-9]+\.vtp", part.get("2", "")) is not None
+              and part["2"][len("frames/walls_"):-len(".vtp")] <= stem
+              and os.path.exists(os.path.join(run, part["2"])), f"{run}/frames.pvd: frame {k}: {part}")
+        walls_files.append(part["2"])
         check_particles(os.path.join(frames, f"particles_{stem}.vtp"), bodies)
         check_contacts(os.path.join(frames, f"contacts_{stem}.vtp"), contacts, bodies)
     # the checks above must have had something to compare
     check(n_contacts > 0 and n_wall_contacts > 0, f"{run}: {n_contacts} contacts, {n_wall_contacts} with walls")
-    # walls.vtp against walls.csv. walls.vtp is written with frame 0, walls.csv at the end of the run: a
-    # bunker's lid over the exit (enabled while the pile settles) is in the first only. Every wall of
-    # walls.csv must be in walls.vtp; an extra line is accepted only if it is that lid (on y = 0, across
-    # the exit) and is reported.
+    # The walls files against walls.csv (the walls at the end): the last one equals it; a bunker's lid over
+    # the exit (closed while the pile settles) makes an earlier file with exactly that one extra line.
     walls = read_csv(os.path.join(run, "walls.csv"))
-    poly = read_vtp(os.path.join(frames, "walls.vtp"))
-    pts = vtk_to_numpy(poly.GetPoints().GetData())
-    radius = cell_array(poly, "radius", "walls.vtp")
-    lines = [(pts[c[0]][0], pts[c[0]][1], pts[c[-1]][0], pts[c[-1]][1], radius[k] if radius is not None else 0.0)
-             for k, c in enumerate(cells(poly))]
     def same(w, l):
         return (math.hypot(l[0] - w["x1"], l[1] - w["y1"]) <= POINT_TOL
                 and math.hypot(l[2] - w["x2"], l[3] - w["y2"]) <= POINT_TOL and close(l[4], w["r"]))
-    for w in walls:
-        check(any(same(w, l) for l in lines), f"{frames}/walls.vtp: no line for wall {w}")
-    for l in lines:
-        if not any(same(w, l) for w in walls):
-            lid = abs(l[1]) < 1e-9 and abs(l[3]) < 1e-9 and l[0] < 0 < l[2]
-            check(lid, f"{frames}/walls.vtp: line {l} is not a wall of walls.csv")
-            if lid:
-                print(f"note: {frames}/walls.vtp has the exit's lid from {l[0]:g} to {l[2]:g} m (written at t = 0,"
-                      " while the exit was closed); walls.csv, written at the end, has not")
+    distinct = list(dict.fromkeys(walls_files))
+    for n, f in enumerate(distinct):
+        poly = read_vtp(os.path.join(run, f))
+        pts = vtk_to_numpy(poly.GetPoints().GetData())
+        radius = cell_array(poly, "radius", f)
+        lines = [(pts[c[0]][0], pts[c[0]][1], pts[c[-1]][0], pts[c[-1]][1], radius[k] if radius is not None else 0.0)
+                 for k, c in enumerate(cells(poly))]
+        for w in walls:
+            check(any(same(w, l) for l in lines), f"{run}/{f}: no line for wall {w}")
+        extra = [l for l in lines if not any(same(w, l) for w in walls)]
+        if n == len(distinct) - 1:
+            check(not extra, f"{run}/{f}: the last walls file has lines that walls.csv has not: {extra}")
+        else:
+            lid = len(extra) == 1 and abs(extra[0][1]) < 1e-9 and abs(extra[0][3]) < 1e-9 and extra[0][0] < 0 < extra[0][2]
+            check(lid, f"{run}/{f}: an earlier walls file should differ by the exit's lid only: {extra}")
     return len(csvs), n_contacts
 
 

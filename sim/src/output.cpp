@@ -212,7 +212,7 @@ class CsvFrames final : public Writer {
         s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, i, b.x[i], b.y[i], b.th[i], b.r[i], b.h[i],
                          b.sides[i], b.vx[i], b.vy[i], b.w[i], f.fx[i], f.fy[i]);
     write_atomic(in(dir_, "frames/" + frame_name(when_.next, "frame", "csv")), s);
-    write_atomic(in(dir_, "frames/" + frame_name(when_.next, "frame", "contacts.csv")), contacts_csv(*rec, t));
+    write_atomic(in(dir_, "frames/" + fmt::format("frame_{:06d}_contacts.csv", when_.next)), contacts_csv(*rec, t));
     ++when_.next;
   }
   void save(CheckpointOut& out) const override { out.put(when_.next); }
@@ -265,7 +265,8 @@ struct PolyData {
 // ParaView: frames/particles_K.vtp (every body as its outline polygon; cell data id, velocity, omega,
 // force = summed contact force, force_sum = sum of contact-force magnitudes), frames/contacts_K.vtp
 // (a line from body i's centre to body j's, or to the contact point on a wall; cell data fn, ft, f,
-// normal), frames/walls.vtp, and frames.pvd (written last) listing them by time: parts 0, 1, 2.
+// normal), frames/walls_K.vtp (the enabled walls, written again only when they change: the lid opens),
+// and frames.pvd (written last) listing them by time: parts 0, 1, 2.
 class VtkFrames final : public Writer {
  public:
   VtkFrames(double interval, std::string dir) : when_{interval}, dir_(std::move(dir)) {
@@ -274,22 +275,31 @@ class VtkFrames final : public Writer {
   bool wants_contacts(double t) const override { return when_.due(t); }
   void after_step(const Engine& e, const std::vector<ContactRecord>* rec) override {
     if (!rec || !when_.due(e.time())) return;
-    if (when_.next == 0) write_atomic(in(dir_, "frames/walls.vtp"), walls(e));
+    const long enabled = std::count_if(e.scene().walls.begin(), e.scene().walls.end(), [](const Wall& w) { return w.enabled; });
+    if (enabled != walls_enabled_) {  // the first frame, and after the lid has opened
+      walls_file_ = frame_name(when_.next, "walls", "vtp");
+      write_atomic(in(dir_, "frames/" + walls_file_), walls(e));
+      walls_enabled_ = enabled;
+    }
     const std::string pf = frame_name(when_.next, "particles", "vtp"), cf = frame_name(when_.next, "contacts", "vtp");
     write_atomic(in(dir_, "frames/" + pf), particles(e.bodies(), *rec));
     write_atomic(in(dir_, "frames/" + cf), contacts(e.bodies(), *rec));
     pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"0\" file=\"frames/{}\"/>\n", e.time(), pf);
     pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"1\" file=\"frames/{}\"/>\n", e.time(), cf);
-    pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"2\" file=\"frames/walls.vtp\"/>\n", e.time());
+    pvd_ += fmt::format("<DataSet timestep=\"{}\" part=\"2\" file=\"frames/{}\"/>\n", e.time(), walls_file_);
     ++when_.next;
   }
   void save(CheckpointOut& out) const override {
     out.put(when_.next);
     out.put(pvd_);
+    out.put(walls_file_);
+    out.put(walls_enabled_);
   }
   void load(CheckpointIn& in) override {
     in.get(when_.next);
     in.get(pvd_);
+    in.get(walls_file_);
+    in.get(walls_enabled_);
   }
   void finish(const Engine&, const RunResult&) override {
     write_atomic(in(dir_, "frames.pvd"), "<?xml version=\"1.0\"?>\n<VTKFile type=\"Collection\" version=\"0.1\">\n"
@@ -359,6 +369,8 @@ class VtkFrames final : public Writer {
   }
   Every when_;
   std::string dir_, pvd_;
+  std::string walls_file_;   // the walls file of the current frames (walls_K.vtp)
+  long walls_enabled_ = -1;  // enabled walls when it was written
 };
 
 // trajectories.txt in the PeTrack text format PedPy's load_trajectory_from_txt reads: `#` header with

@@ -8,8 +8,17 @@
 set -euo pipefail
 repo=$(pwd)
 build=$(realpath "$1")
+git -C "$repo" rev-parse --git-dir > /dev/null 2>&1 || { echo "pipeline_kill: needs a git checkout (it copies the tracked files)"; exit 1; }
 work=$(mktemp -d)
-trap 'pkill -KILL -g "$(cat "$work/pgid" 2>/dev/null || echo 0)" 2>/dev/null || true; rm -rf "$work"' EXIT
+# On the way out, kill what is left of the killed pipeline's process group, if it was started (never
+# group 0: that is this script's own group, and CTest's).
+cleanup() {
+  local g
+  g=$(cat "$work/pgid" 2>/dev/null || true)
+  if [[ "$g" =~ ^[1-9][0-9]*$ ]]; then kill -KILL -- "-$g" 2>/dev/null || true; fi
+  rm -rf "$work"
+}
+trap cleanup EXIT
 
 # A copy of the workflow (tracked and new files) whose build/ is this build: the build rule's outputs
 # are made newer than the copied sources, so the copy runs the binaries that CTest just built.
