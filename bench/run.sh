@@ -6,7 +6,7 @@
 # Builds Release into build/ (if needed), runs build/exitflow-bench and appends its rows to
 # bench/results/<hostname>.csv (date, host, commit, compiler, threads, case, throughput by wall and by
 # CPU time, stage fractions, contacts and memory per particle). --lammps also runs the LAMMPS
-# side-by-side comparison (bench/lammps/compare.py; needs Debian's `lammps` package).
+# side-by-side comparison (bench/lammps/compare.py; needs Debian's `lammps` and `python3-lammps`).
 # Each case runs 3 times and the fastest is kept (--repeat R to change it).
 # Timings on a shared machine are noisy: compare the cpu columns, or instruction counts
 # (valgrind --tool=callgrind build/exitflow-bench --quick --only silo_disks).

@@ -11,6 +11,8 @@ packages=(
   snakemake python3-yaml python3-numpy python3-scipy gnuplot-nox
   latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended
   poppler-utils
+  # movies (render/: Cairo draws, ffmpeg encodes), the ParaView read-back test and its screenshot (xvfb)
+  libcairo2-dev ffmpeg python3-vtk9 xvfb
   # the SLURM test of the cluster profile
   slurm-wlm munge
 )
