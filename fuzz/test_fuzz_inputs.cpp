@@ -23,8 +23,9 @@ int replay(const std::string& dir) {
     ss << in.rdbuf();
     const auto o = exitflow::fuzz::check_scene_input(ss.str());
     EXPECT_NE(o.verdict, Verdict::finding) << entry.path() << ": " << o.what;
-    if (entry.path().filename().string().rfind("reject-", 0) == 0)
+    if (entry.path().filename().string().rfind("reject-", 0) == 0) {  // (braces: EXPECT_* is an if/else)
       EXPECT_EQ(o.verdict, Verdict::rejected) << entry.path() << " must be refused";
+    }
     ++n;
   }
   return n;
