@@ -106,13 +106,14 @@ def clogging_panels(block, helbing_v0, fig2a, exp):
     """The sets of the three panels of figures/clogging.gp (at most 10 each) and their labels (no
     spaces): Helbing's room at every v0; the paper's model, steady runs at the first aspect, mu and
     width and the largest v0, every repulsion and desire; the granular silo sets and those of the
-    experiment `exp` (fig2a) at the widths fig2a["D_over_d"]."""
+    experiment `exp` (fig2a) at the widths fig2a["D_over_d"]. A label is one gnuplot word: no spaces,
+    so no enhanced-text markup such as {/Symbol m} (its space split a label in two)."""
     a, mu, D = texts(block["aspects"])[0], texts(block["mu"])[0], texts(block["D_over_d"])[0]
     v0 = texts([max(block["v0"])])[0]
     model = [(f"social/steady/{model_dir(a, mu, rep, de)}/D~{D}/v0~{v0}",
               f"{'repulsion' if rep == 'social' else 'contacts'},{de}")
              for rep in block["repulsion"] for de in block["desire"]]
-    silo = [(f"social/silo/mu~{m}/D~{w}", f"silo,{{/Symbol m}}={m},D/d={w}")
+    silo = [(f"social/silo/mu~{m}/D~{w}", f"silo,μ={m},D/d={w}")
             for m in texts(block["silo"]["mu"]) for w in texts(block["silo"]["D_over_d"])]
     silo += [(f"{fig2a['experiment']}/{exp['param']}~{m}/D~{w}", f"{fig2a['experiment']},{exp['param']}={m},D/d={w}")
              for m in sweeps.param_values(exp) for w in texts(fig2a["D_over_d"])]
