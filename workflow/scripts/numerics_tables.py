@@ -231,7 +231,7 @@ def main():
                        f"(the relative bias at {f(a.default)} steps per $t_c$ against {f(a.reference)}, {measured})")
         else:
             num_err = "its numerical error was not measured"
-        sent.append(f"\\item Table~1, {esc(model)}, aspect ratio {asp:.1f}: $Q = {fd(q, 2)} \\pm {fd(e, 2)}$\\,1/s "
+        sent.append(f"\\item original Table~1, {esc(model)}, aspect ratio {asp:.1f}: $Q = {fd(q, 2)} \\pm {fd(e, 2)}$\\,1/s "
                     f"(statistical) against the published {fd(ref, 2)}\\,1/s; {num_err}.")
     sent.append(r"\end{itemize}")
     write(a.comparisons, "\n".join(sent) + "\n")
