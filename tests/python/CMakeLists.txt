@@ -6,3 +6,6 @@ find_program(EXITFLOW_PYTHON3 NAMES python3)
 add_test(NAME python_clogging
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_clogging
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+add_test(NAME python_sweeps
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_sweeps
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

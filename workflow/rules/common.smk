@@ -29,6 +29,12 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
+def same_summary(w):
+    """simulate's input: the summary of the earlier run that simulates the same (sweeps.same_run), or none."""
+    d = sweeps.same_run(config, f"data/runs/{w.exp}/{w.param}~{w.value}/{w.wkind}~{w.width}/seed~{w.seed}")
+    return [os.path.join(d, "summary.json")] if d else []
+
+
 def figure_name(exp):
     name = sweeps.experiment(config, exp).get("figure", "sweep")
     return exp if name == "sweep" else name

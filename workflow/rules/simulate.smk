@@ -6,12 +6,16 @@
 # and so does a run killed outright once it has written a periodic checkpoint (measure.checkpoint_interval);
 # when the job is run again it resumes from there (docs/outputs.md, "Checkpoints"). A checkpoint the
 # simulator refuses (another exitflow version, exit code 2) is dropped and the run starts again.
+# A run that an earlier experiment already simulates (same scene, overrides and seed: sweeps.same_run)
+# copies that run's files instead (summary.json last; same_summary() is in common.smk).
 
 
 rule simulate:
     input:
         exitflow=rules.build.output.exitflow,
         scene=lambda w: sweeps.scene_of(config, w.exp, w.value, w.param),
+        # the same simulation in an earlier experiment (sweeps.same_run): copied, not run again
+        same=lambda w: same_summary(w),
     output:
         "data/runs/{exp}/{param}~{value}/{wkind}~{width}/seed~{seed}/summary.json",
     params:
@@ -28,7 +32,11 @@ rule simulate:
     conda:
         "../envs/exitflow.yaml"
     shell:
-        "rc=2; if [ -f {params.out}/checkpoint.bin ]; then rc=0;"
+        "if [ -n '{input.same}' ]; then src=$(dirname {input.same}); mkdir -p {params.out};"
+        " for f in $src/*; do [ $(basename $f) = summary.json ] || cp -r $f {params.out}/; done;"
+        " cp $src/summary.json {output}.tmp && mv {output}.tmp {output};"
+        " echo \"the same simulation as $src: its files copied\" > {log}; exit 0; fi;"
+        " rc=2; if [ -f {params.out}/checkpoint.bin ]; then rc=0;"
         " {input.exitflow} run {input.scene} --resume {params.out} {params.sets}"
         " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; fi;"
         " if [ $rc -ne 2 ]; then exit $rc; fi; rm -f {params.out}/checkpoint.bin;"

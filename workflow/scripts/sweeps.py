@@ -10,10 +10,17 @@ name of one of its `variants` (a scene and/or a set of overrides).
 
 The `--set` overrides of one run, later ones winning:
     config `defaults` < experiment `set` < value or variant < exit width.
+
+Two runs of different experiments may be the same simulation (the original Fig. 2c's v0 = 6 is the
+default of Fig. 2b's monodisperse series): same_run() finds the first of them in the config's order, and
+the simulate rule copies its result instead of computing it again.
 """
 
+import json
 import math
 import shlex
+
+import yaml  # PyYAML: a Snakemake dependency
 
 
 def fmt(v):
@@ -116,3 +123,65 @@ def set_args(sets):
 def fitted(config, name):
     exp = experiment(config, name)
     return exp.get("fit", len(widths(exp)) >= 3)
+
+
+def _flat(d, prefix=""):
+    """A scene's nested keys as a flat dict key.path -> value."""
+    out = {}
+    for k, v in d.items():
+        if isinstance(v, dict):
+            out.update(_flat(v, f"{prefix}{k}."))
+        else:
+            out[f"{prefix}{k}"] = v
+    return out
+
+
+def _norm(v):
+    """Numbers as floats (6 and 6.0 are the same value), recursively; booleans and strings as they are."""
+    if isinstance(v, bool) or isinstance(v, str) or v is None:
+        return v
+    if isinstance(v, (int, float)):
+        return float(v)
+    if isinstance(v, (list, tuple)):
+        return [_norm(x) for x in v]
+    if isinstance(v, dict):
+        return {k: _norm(x) for k, x in v.items()}
+    return v
+
+
+_scenes = {}
+
+
+def run_identity(config, name, value, kind, width, seed):
+    """What one run simulates: its scene file's keys with its overrides applied, and its seed. Equal
+    identities are the same simulation. (Keys are compared as written, not resolved against the
+    engine's defaults: a key given in one run and left at its default in another counts as different,
+    so two runs are never wrongly taken for one.)"""
+    path = scene_of(config, name, value)
+    if path not in _scenes:
+        with open(path) as f:
+            _scenes[path] = _flat(yaml.safe_load(f) or {})
+    keys = dict(_scenes[path])
+    keys.update(overrides(config, name, value, kind, width))
+    keys["seed"] = seed
+    return json.dumps(_norm(keys), sort_keys=True)
+
+
+_same = {}  # id(config) -> (config, {run directory: the first run directory simulating the same})
+
+
+def same_run(config, run_dir):
+    """The run directory of the first run, in the config's order, that simulates what `run_dir` does;
+    None when that is `run_dir` itself."""
+    if id(config) not in _same or _same[id(config)][0] is not config:  # (the config is kept: its id stays its own)
+        first, mapping = {}, {}
+        for name in experiment_names(config):
+            exp = experiment(config, name)
+            for v in param_values(exp):
+                for kind, w in widths(exp):
+                    for s in seeds(exp):
+                        d = f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}"
+                        mapping[d] = first.setdefault(run_identity(config, name, v, kind, w, s), d)
+        _same[id(config)] = (config, mapping)
+    d = _same[id(config)][1].get(run_dir)
+    return None if d is None or d == run_dir else d
