@@ -61,6 +61,21 @@ def fnum(x):
     return "%.10g" % x
 
 
+def read_run_files(summary_path):
+    """One run's summary.json, its resolved scene (scene.yaml beside it), its exit times (s, sorted) counted
+    from the exit's opening, and that opening time (bunker.settle_time): what the evacuation and clogging
+    scripts read of a run."""
+    folder = os.path.dirname(summary_path)
+    with open(summary_path) as fh:
+        s = json.load(fh)
+    with open(os.path.join(folder, "scene.yaml")) as fh:
+        scene = yaml.safe_load(fh) or {}
+    opened = float(get(scene, "bunker.settle_time", 0.0))
+    with open(os.path.join(folder, "exits.csv"), newline="") as fh:
+        times = sorted(float(r["t"]) - opened for r in csv.DictReader(fh))
+    return s, scene, times, opened
+
+
 def read_run(path, d_ref):
     m = RUN_RE.search(path.replace(os.sep, "/"))
     if not m:

@@ -49,11 +49,10 @@ import re
 import sys
 
 import numpy as np
-import yaml
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aggregate import fnum, get  # noqa: E402
+from aggregate import fnum, get, read_run_files  # noqa: E402
 from texutil import esc, f, write  # noqa: E402
 
 MIN_TAIL = 10  # uncensored lapses above Delta t_min for an exponent
@@ -66,14 +65,8 @@ def read_run(path):
     m = SET_RE.search(path.replace(os.sep, "/"))
     if not m:
         sys.exit(f"clogging.py: {path} is not data/runs/.../seed~S/summary.json")
-    folder = os.path.dirname(path)
-    with open(path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(folder, "scene.yaml")) as fh:
-        scene = yaml.safe_load(fh) or {}
-    opened = float(get(scene, "bunker.settle_time", 0.0))
-    with open(os.path.join(folder, "exits.csv"), newline="") as fh:
-        times = np.sort([float(r["t"]) - opened for r in csv.DictReader(fh)])
+    s, scene, times, opened = read_run_files(path)
+    times = np.asarray(times)
     status = s.get("status", "missing")
     end = float(s["sim_time"]) - opened
     everyone_left = s.get("evacuation_time") is not None

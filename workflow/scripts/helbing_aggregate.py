@@ -26,25 +26,18 @@ means: one row per v0 (config order):
 
 import argparse
 import csv
-import json
 import math
 import os
 import re
 import sys
 
-import yaml
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aggregate import fnum, get, git_commit  # noqa: E402
+from aggregate import fnum, get, git_commit, read_run_files  # noqa: E402
 
 RUN_RE = re.compile(r"data/runs/helbing/v0~(?P<v0>[^/]+)/seed~(?P<seed>\d+)/summary\.json$")
 LEVEL = 0.95
-
-
-def exit_times(path):
-    with open(path, newline="") as fh:
-        return sorted(float(r["t"]) for r in csv.DictReader(fh))
 
 
 def read_run(path, tau, fraction):
@@ -52,17 +45,12 @@ def read_run(path, tau, fraction):
     if not m:
         sys.exit(f"helbing_aggregate.py: {path} is not data/runs/helbing/v0~V/seed~S/summary.json")
     folder = os.path.dirname(path)
-    with open(path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(folder, "scene.yaml")) as fh:
-        scene = yaml.safe_load(fh) or {}
+    s, scene, times, _ = read_run_files(path)
     v0 = float(get(scene, "driving.v0"))
     g = float(get(scene, "driving.g"))
     if abs(v0 - float(m["v0"])) > 1e-12 or abs(g - v0 / tau) > 1e-9 * max(1.0, g):
         sys.exit(f"helbing_aggregate.py: {folder}: scene has v0 = {v0}, g = {g}; expected v0 = {m['v0']}, "
                  f"g = v0 / {tau}")
-    opened = float(get(scene, "bunker.settle_time", 0.0))
-    times = [t - opened for t in exit_times(os.path.join(folder, "exits.csv"))]
     n = int(s["particles"])
     k = math.ceil(fraction * n - 1e-9)
     evac = s.get("evacuation_time")

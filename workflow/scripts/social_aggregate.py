@@ -24,19 +24,16 @@ means: one row per model (aspect, mu, rep, desire), D/d and v0 (config order):
 """
 
 import argparse
-import csv
-import json
 import math
 import os
 import re
 import sys
 
 import numpy as np
-import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aggregate import fnum, get, git_commit  # noqa: E402
-from helbing_aggregate import exit_times, summary, write_csv  # noqa: E402
+from aggregate import fnum, get, git_commit, read_run_files  # noqa: E402
+from helbing_aggregate import summary, write_csv  # noqa: E402
 
 RUN_RE = re.compile(
     r"data/runs/social/(?P<kind>steady|evac)/a~(?P<aspect>[^/]+)/mu~(?P<mu>[^/]+)/rep~(?P<rep>[^/]+)/"
@@ -49,12 +46,7 @@ def read_run(path, fraction):
     if not m:
         sys.exit(f"social_aggregate.py: {path} is not a run path of workflow/scripts/social_design.py")
     folder = os.path.dirname(path)
-    with open(path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(folder, "scene.yaml")) as fh:
-        scene = yaml.safe_load(fh) or {}
-    opened = float(get(scene, "bunker.settle_time", 0.0))
-    times = [t - opened for t in exit_times(os.path.join(folder, "exits.csv"))]
+    s, scene, times, _ = read_run_files(path)
     status = s.get("status", "missing")
     n = int(s["particles"])
     row = {**{k: m[k] for k in KEYS}, "kind": m["kind"], "seed": int(m["seed"]), "status": status,
