@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exitflow/parallel.hpp"
 #include "exitflow/random.hpp"
 
 namespace exitflow {
@@ -11,27 +12,25 @@ namespace {
 
 void drive_granular(const Drive& d, Bodies& b) {
   const int n = b.size();
-#pragma omp parallel for num_threads(d.threads) if (d.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
+  for_each_index(d.threads, n, [&](int i) {
     b.fx[i] -= b.m[i] * d.gamma * b.vx[i];
     b.fy[i] -= b.m[i] * (d.g + d.gamma * b.vy[i]);
-  }
+  });
 }
 
 void drive_pedestrian(const Drive& d, Bodies& b) {
   const int n = b.size();
   const double w0 = d.ped.omega_rot, c = 2 * d.ped.zeta * d.ped.omega_rot;
-#pragma omp parallel for num_threads(d.threads) if (d.threads > 1) schedule(static)
-  for (int i = 0; i < n; ++i) {
-    if (!b.active[i]) continue;
+  for_each_index(d.threads, n, [&](int i) {
+    if (!b.active[i]) return;
     const Vec2 e = pedestrian_direction(d, b, i);
     b.fx[i] += b.m[i] * (d.g * e.x - d.gamma * b.vx[i]);
     b.fy[i] += b.m[i] * (d.g * e.y - d.gamma * b.vy[i]);
-    if (b.inv_I[i] == 0) continue;
+    if (b.inv_I[i] == 0) return;
     const double wanted = std::atan2(e.y, e.x) + 0.5 * M_PI;
     const double err = wrap_half_turn(b.th[i] - wanted);
     b.tq[i] += b.I[i] * (-w0 * w0 * err - c * b.w[i]);
-  }
+  });
 }
 
 }  // namespace

@@ -8,6 +8,8 @@
 #include <type_traits>
 #include <vector>
 
+#include "exitflow/parallel.hpp"
+
 namespace exitflow {
 namespace {
 
@@ -29,16 +31,14 @@ class Verlet final : public Integrator {
   // (v + 0 f = v, x + 0 v = x), so the loops have no data-dependent branches.
   void before_forces(Bodies& b, double dt) override {
     const int n = b.size();
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for_each_index(threads, n, [&](int i) {
       kick(b, i, b.active[i] ? 0.5 * dt : 0.0);
       drift(b, i, b.active[i] ? dt : 0.0);
-    }
+    });
   }
   void after_forces(Bodies& b, double dt) override {
     const int n = b.size();
-#pragma omp parallel for num_threads(threads) if (threads > 1) schedule(static)
-    for (int i = 0; i < n; ++i) kick(b, i, b.active[i] ? 0.5 * dt : 0.0);
+    for_each_index(threads, n, [&](int i) { kick(b, i, b.active[i] ? 0.5 * dt : 0.0); });
   }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 2; }

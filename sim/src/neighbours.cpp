@@ -6,6 +6,8 @@
 
 #include <omp.h>
 
+#include "exitflow/parallel.hpp"
+
 namespace exitflow {
 
 bool Neighbours::update(const Bodies& b, const std::vector<Wall>& walls, bool force) {
@@ -13,12 +15,10 @@ bool Neighbours::update(const Bodies& b, const std::vector<Wall>& walls, bool fo
   bool need = force || static_cast<int>(x0_.size()) != n;
   if (!need) {
     const double limit2 = 0.25 * skin_ * skin_;
-    const int T = threads;
-#pragma omp parallel for num_threads(T) if (T > 1) schedule(static) reduction(|| : need)
-    for (int i = 0; i < n; ++i) {
+    need = any_index(threads, n, [&](int i) {
       const double dx = b.x[i] - x0_[i], dy = b.y[i] - y0_[i];
-      need = need || dx * dx + dy * dy > limit2;
-    }
+      return dx * dx + dy * dy > limit2;
+    });
   }
   if (need) build(b, walls);
   return need;
@@ -133,27 +133,26 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
   list_.start[n] = static_cast<int>(list_.j.size());
   list_.i.resize(list_.j.size());
   list_.m_ij.resize(list_.j.size());
-#pragma omp parallel for num_threads(T) if (T > 1) schedule(static)
-  for (int i = 0; i < n; ++i)
+  for_each_index(T, n, [&](int i) {
     for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
       const int j = list_.j[k];
       list_.i[k] = i;
       list_.m_ij[k] = j < 0 ? b.m[i] : b.m[i] * b.m[j] / (b.m[i] + b.m[j]);
     }
+  });
   list_.version = old_.version + 1;
 
   // Carry the tangential springs over: rows of i in the old and new list are both sorted by j.
   list_.xi.assign(keep_history_ ? list_.j.size() : 0, 0.0);
   if (keep_history_ && old_.rows() == n && !old_.xi.empty()) {
-#pragma omp parallel for num_threads(T) if (T > 1) schedule(static)
-    for (int i = 0; i < n; ++i) {
+    for_each_index(T, n, [&](int i) {
       int o = old_.start[i];
       const int oend = old_.start[i + 1];
       for (int k = list_.start[i]; k < list_.start[i + 1] && o < oend; ++k) {
         while (o < oend && old_.j[o] < list_.j[k]) ++o;
         if (o < oend && old_.j[o] == list_.j[k]) list_.xi[k] = old_.xi[o];
       }
-    }
+    });
   }
 }
 

@@ -7,6 +7,7 @@
 
 #include <fmt/format.h>
 
+#include "exitflow/parallel.hpp"
 #include "exitflow/scene.hpp"
 
 namespace exitflow {
@@ -154,13 +155,10 @@ void World::check(long step) {
   // Finite state: one branch-free pass (x - x is 0 for every finite x, NaN otherwise); only when it
   // fails, a second pass names the first active particle at fault (parked ones do not move).
   auto state_sum = [&b](int i) { return b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]; };
-  bool finite = true;
-  const int T = contacts_.threads();
-#pragma omp parallel for num_threads(T) if (T > 1) schedule(static) reduction(&& : finite)
-  for (int i = 0; i < n; ++i) {
+  const bool finite = !any_index(contacts_.threads(), n, [&](int i) {
     const double s = state_sum(i);
-    finite = finite && (s - s == 0.0);
-  }
+    return !(s - s == 0.0);
+  });
   if (!finite)
     for (int i = 0; i < n; ++i)
       if (b.active[i] && !std::isfinite(state_sum(i)))

@@ -1,0 +1,35 @@
+// Loops over the particles on `threads` threads (OpenMP, static schedule: thread t always gets the
+// same block of indices), or as a plain loop with one thread.
+//
+// Why not `#pragma omp parallel for if (threads > 1)`: with the clause false, OpenMP still enters
+// libgomp at every loop, which sets up a team of one and, once a pool of threads exists, wakes it
+// through a futex system call. At six such loops per step that was 15-17 % of a one-thread 600-disk
+// step (perf, docs/performance.md); the plain loop costs nothing.
+#pragma once
+
+namespace exitflow {
+
+template <class F>
+inline void for_each_index(int threads, int n, F&& f) {
+  if (threads <= 1) {
+    for (int i = 0; i < n; ++i) f(i);
+    return;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int i = 0; i < n; ++i) f(i);
+}
+
+// Whether pred(i) holds for some i in [0, n) (every i may be evaluated).
+template <class P>
+inline bool any_index(int threads, int n, P&& pred) {
+  bool any = false;
+  if (threads <= 1) {
+    for (int i = 0; i < n; ++i) any = any | pred(i);  // no branch: the common answer is "none"
+    return any;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : any)
+  for (int i = 0; i < n; ++i) any = any || pred(i);
+  return any;
+}
+
+}  // namespace exitflow
