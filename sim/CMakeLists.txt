@@ -4,6 +4,7 @@ add_library(exitflow_core
   src/bodies.cpp        # shapes, masses, moments of inertia
   src/neighbours.cpp    # 1. neighbour search (cell grid + Verlet list with contact history)
   src/contacts.cpp      # 2. contacts: narrow phase + contact law over the list
+  src/contacts_simd.cpp # 2. contacts: their vector kernels for disks (Highway, chosen at run time)
   src/distance_forces.cpp # 3. forces at a distance (social repulsion, ...)
   src/driving.cpp       # 4. driving forces, pedestrian torque
   src/integrate.cpp     # 5. integrators
@@ -17,8 +18,10 @@ add_library(exitflow_core
 )
 target_include_directories(exitflow_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+# sim/ itself: Highway's foreach_target.h includes src/contacts_simd.cpp once per instruction set.
+target_include_directories(exitflow_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(exitflow_core PRIVATE EXITFLOW_VERSION="${EXITFLOW_GIT}")
-target_link_libraries(exitflow_core PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto OpenMP::OpenMP_CXX)
+target_link_libraries(exitflow_core PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto OpenMP::OpenMP_CXX hwy::hwy)
 
 add_executable(exitflow app/main.cpp)
 target_link_libraries(exitflow PRIVATE exitflow_core CLI11::CLI11)

@@ -122,9 +122,9 @@ TEST(Checkpoint, ResumedRunIsBitIdenticalAlsoWithAnotherThreadCount) {
     }
 
     // Stopped once in the middle (with periodic checkpoints before it, so the last one is what resumes),
-    // resumed with 2 threads, stopped again and resumed with 1.
+    // resumed with 2 threads and the scalar contact loops, stopped again and resumed with 1.
     const fs::path dir = root / c.name / "split";
-    const Params p2 = with(c, {"contact.threads=2", "measure.checkpoint_interval=0.2"});
+    const Params p2 = with(c, {"contact.threads=2", "contact.simd=false", "measure.checkpoint_interval=0.2"});
     const Outcome first = run_in(p1, dir, false, steps / 3);
     ASSERT_EQ(first.result.status, RunStatus::interrupted) << c.name;
     EXPECT_FALSE(fs::exists(dir / "summary.json")) << c.name << ": an interrupted run is not a result";
@@ -165,6 +165,8 @@ TEST(Checkpoint, AnotherSceneIsRefused) {
   EXPECT_EQ(error_of(with(c, {"seed=2"}), dir).empty(), false) << "another seed is another scene";
   // The refusal left the folder as it was: the checkpoint is still there to resume with the right scene.
   EXPECT_EQ(error_of(with(c, {"contact.threads=2"}), dir), "");
+  checkpoint_of(c, dir);
+  EXPECT_EQ(error_of(with(c, {"contact.simd=false"}), dir), "");
   fs::remove_all(dir);
 }
 

@@ -6,7 +6,7 @@ packages=(
   # build and libraries of the simulator
   git cmake make g++ pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
-  googletest libgtest-dev libbenchmark-dev libbox2d-dev
+  googletest libgtest-dev libbenchmark-dev libbox2d-dev libhwy-dev
   # workflow, figures, paper
   snakemake python3-yaml python3-numpy python3-scipy gnuplot-nox
   latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended

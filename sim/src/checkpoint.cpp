@@ -60,6 +60,7 @@ std::string scene_identity(const Params& p) {
   Params q = p;
   const Params defaults;
   q.contact.threads = defaults.contact.threads;
+  q.contact.simd = defaults.contact.simd;
   q.measure.checkpoint_interval = defaults.measure.checkpoint_interval;
   return sha256_hex(to_yaml(q));
 }
@@ -87,7 +88,7 @@ void check_header(CheckpointIn& in, const Params& p) {
   if (identity != scene_identity(p))
     throw CheckpointError(fmt::format("{}: written for another scene (identity {}, this scene's {}): resume with the "
                                       "scene and --set values of the interrupted run (its DIR/scene.yaml); only "
-                                      "contact.threads and measure.checkpoint_interval may change",
+                                      "contact.threads, contact.simd and measure.checkpoint_interval may change",
                                       in.file(), identity.substr(0, 12), scene_identity(p).substr(0, 12)));
 }
 

@@ -4,6 +4,9 @@
 #include <algorithm>
 #include <cmath>
 #include <omp.h>
+#include <type_traits>
+
+#include "exitflow/contacts_simd.hpp"
 
 #include "exitflow/laws/helbing.hpp"
 #include "exitflow/laws/spring_dashpot.hpp"
@@ -171,6 +174,63 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
   }
 }
 
+// The vector kernels (contacts_simd.hpp) cover disks and stadia with the default law; polygons,
+// other laws and steps that record their contacts take the scalar loops.
+template <class Law, int Mode, bool Record>
+constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<Law, SpringDashpot>;
+
+// Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then pass 2's arithmetic for
+// every kept entry into `out` (kOutputs x (entries of the rows)), then the scatter below in list order,
+// with the walls and the lanes the kernels leave out run by the scalar narrow_phase. Each pair's
+// numbers are the scalar narrow_phase's, bit for bit.
+template <bool Friction, int Mode>
+void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
+                      PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
+                      const Contacts::Scratch& sc, int* cand, double* out, const double* stored,
+                      const unsigned char* touched) {
+  const int k0 = list.start[r0], k1 = list.start[r1], cap = k1 - k0;
+  const int kept = broad_phase<Friction, Mode>(b, list, sc, k0, k1, cand);
+  const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
+                           b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
+                           list.i.data(), list.j.data(), list.m_ij.data()};
+  const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
+  simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand, kept, out, cap);
+  for (int c = 0; c < kept; ++c) {
+    const int k = cand[c], i = list.i[k], j = list.j[k];
+    if (j >= r1) {  // evaluated by cross_pass
+      if (!touched[k]) continue;
+      b.fx[i] += stored[4 * k];
+      b.fy[i] += stored[4 * k + 1];
+      b.tq[i] += stored[4 * k + 2];
+      continue;
+    }
+    double Fx, Fy, tq_i, tq_j;
+    if (j < 0 || (Mode == kSegments && out[6 * cap + c] != 0)) {
+      PairForce f;
+      if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
+        continue;
+      Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
+    } else {
+      const double delta = out[c];
+      if (delta <= 0) {
+        if constexpr (Friction) list.xi[k] = 0;
+        continue;
+      }
+      check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
+      if constexpr (Friction) list.xi[k] = out[5 * cap + c];
+      Fx = out[cap + c], Fy = out[2 * cap + c], tq_i = out[3 * cap + c], tq_j = out[4 * cap + c];
+    }
+    b.fx[i] += Fx;
+    b.fy[i] += Fy;
+    b.tq[i] += tq_i;
+    if (j >= 0) {
+      b.fx[j] -= Fx;
+      b.fy[j] -= Fy;
+      b.tq[j] -= tq_j;
+    }
+  }
+}
+
 // Rows [r0, r1): passes 1 and 2 over their entries, each force scattered at once, so the additions
 // into f_p come in list order: first the entries where p is the partner (rows < p), then row p's own.
 // Entries whose partner lies beyond r1 (in a later thread's rows) were evaluated before by cross_pass
@@ -179,12 +239,18 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
 template <class Law, bool Friction, int Mode, bool Record>
 void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
                int r0, int r1, std::vector<ContactRecord>* rec, OverlapViolation& viol, const Contacts::Scratch& sc,
-               int* cand, const double* stored, const unsigned char* touched) {
+               int* cand, double* out, const double* stored, const unsigned char* touched) {
   // Local copies of the constants: the stores into the force arrays below cannot alias them, so they
   // stay in registers (read through the references, they were reloaded for every pair, and how much
   // that cost depended on where the World happened to lie in memory: up to 15 % for disks).
   const Contacts::Setup s = setup;
   const Law law = *static_cast<const Law*>(s.law);
+  if constexpr (kVectorKernels<Law, Mode, Record>) {
+    if (s.simd) {
+      rows_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, out, stored, touched);
+      return;
+    }
+  }
   const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
   for (int c = 0; c < kept; ++c) {
     const int k = cand[c], i = list.i[k], j = list.j[k];
@@ -215,8 +281,9 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
   zero_forces(b);
   compute_shapes(b, sc, Mode, s.stride);
   sc.cand.resize(list.start[b.size()]);
-  rows_pass<Law, Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(), nullptr,
-                                    nullptr);
+  if (kVectorKernels<Law, Mode, Record> && s.simd) sc.pair_out.resize(simd::kOutputs * sc.cand.size());
+  rows_pass<Law, Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(),
+                                         sc.pair_out.data(), nullptr, nullptr);
 }
 
 // Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
@@ -247,8 +314,9 @@ void cross_pass(const Contacts::Setup& setup, const Bodies& b, const std::vector
 template <class Law, bool Friction, int Mode>
 void rows_pass_plain(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
                      double dt_xi, int r0, int r1, OverlapViolation& viol, const Contacts::Scratch& sc, int* cand,
-                     const double* stored, const unsigned char* touched) {
-  rows_pass<Law, Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, stored, touched);
+                     double* out, const double* stored, const unsigned char* touched) {
+  rows_pass<Law, Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, out, stored,
+                                        touched);
 }
 
 }  // namespace
@@ -291,7 +359,7 @@ std::unique_ptr<ContactLaw> make_contact_law(const ContactParams& p) {
 }
 
 Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
-    : law_(make_contact_law(p)), setup_{law_.get(), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2} {
+    : law_(make_contact_law(p)), setup_{law_.get(), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2, p.simd} {
   friction_ = p.k_t > 0 && (setup_.mu > 0 || setup_.mu_wall > 0);
   threads_ = std::max(1, p.threads);
   // The narrow phase the scene needs: centre distances for disks only, segment tests for disks and
@@ -366,6 +434,7 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
   scratch_.cand.resize(entries);
+  scratch_.pair_out.resize(setup_.simd && mode_ != kPolygons ? simd::kOutputs * static_cast<size_t>(entries) : 0);
   std::vector<OverlapViolation>& viol = thread_violations_;
   viol.assign(2 * T, OverlapViolation{});  // no allocation after the first step
   // One parallel region (OpenMP keeps its threads between steps).
@@ -393,7 +462,9 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
       b.tq[p] = tq;
     }
     passes_.rows(setup_, b, walls, list, dt_xi, r0, r1, viol[2 * t + 1], scratch_,
-                 scratch_.cand.data() + list.start[r0], pair_f_.data(), touched_.data());
+                 scratch_.cand.data() + list.start[r0],
+                 scratch_.pair_out.empty() ? nullptr : scratch_.pair_out.data() + simd::kOutputs * static_cast<size_t>(list.start[r0]),
+                 pair_f_.data(), touched_.data());
   }
   // The largest violation.
   for (const OverlapViolation& v : viol)

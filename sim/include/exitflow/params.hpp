@@ -36,6 +36,10 @@ struct ContactParams {
   // workflow runs one single-threaded simulation per core). Pays for large scenes: 2 threads give
   // about 1.5x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md); the list build is serial.
   int threads = 1;
+  // -, vector instructions for the contacts of disk scenes with the spring_dashpot law (Google
+  // Highway, the best instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance
+  // only: the results are bit-identical to the scalar loops (false), tests/test_simd.cpp.
+  bool simd = true;
 };
 
 // Driving force, Eq. (3): F0 = m (v0 e - v) / tau, i.e. g = v0/tau and drag gamma = g/v0.

@@ -1,0 +1,52 @@
+// Vector kernels of pass 2 of the contacts (contacts.cpp) for disks and stadia with the
+// spring_dashpot law: the narrow phase and the law over the entries pass 1 kept. One binary runs on
+// any x86-64: Google Highway compiles contacts_simd.cpp once per instruction set (SSE4, AVX2, AVX-512,
+// ...) and calls the best the CPU has, chosen at run time.
+//
+// Bit-identical to the scalar loops: each lane does the scalar path's operations in its order
+// (products grouped the same way, the same comparisons, sqrt and division correctly rounded in both),
+// the build forbids fused multiply-adds (-ffp-contract=off), and contacts.cpp still scatters the
+// forces one pair at a time in list order. What the vectors do not cover is marked and left to the
+// scalar code: walls, and for stadia a disk among them, crossing or (nearly) parallel segments.
+// Test: tests/test_simd.cpp runs scenes with contact.simd on (on every instruction set the CPU has)
+// and off and compares the trajectory hashes.
+#pragma once
+
+#include <cstdint>
+#include <string>
+#include <vector>
+
+namespace exitflow::simd {
+
+// What the kernels read: the bodies (SoA), their half axes for stadia, the list's entries.
+struct PairArrays {
+  const double *x, *y, *vx, *vy, *w, *r;
+  const double* axis;  // stadia: the half axis (x, y) of each body, interleaved; null: disks only
+  const int *li, *lj;  // list entries (i, j); j < 0 is a wall
+  const double* m_ij;  // reduced mass per entry
+};
+
+// The spring_dashpot law (laws/spring_dashpot.hpp) with the constants of the pairs between bodies.
+struct LawConstants {
+  double k_n, k_t, gamma_n, gamma_t, mu, dt_xi;
+  bool clamp_normal, friction;
+};
+
+// Pass 2's arithmetic for the kept entries cand[0, n), each as a pair of two bodies (wall entries give
+// values the caller ignores). Per entry c, out[q cap + c] holds, for q =
+//   0: the overlap delta (<= 0: not touching);
+//   1, 2: the force (x, y) on i; 3: the torque on i; 4: the torque subtracted from j;
+//   5: with friction, the tangential spring xi after the step (list.xi itself is only read);
+//   6: stadia only, 1 where the lane is left to the scalar narrow phase (its other values are void).
+constexpr int kOutputs = 7;
+void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+                 int cap);
+
+// The instruction set the kernels run on ("AVX3" is AVX-512), and every one the CPU and the build have.
+std::string target();
+std::vector<std::int64_t> targets();
+// Restricts the kernels to `target` (one of targets()); 0 lifts the restriction. For tests.
+void force_target(std::int64_t target);
+const char* target_name(std::int64_t target);
+
+}  // namespace exitflow::simd

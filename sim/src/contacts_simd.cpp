@@ -1,0 +1,229 @@
+// Vector kernels of pass 2 of the contacts; see contacts_simd.hpp. Highway's foreach_target.h
+// includes this file once per instruction set (the code between HWY_BEFORE_NAMESPACE and
+// HWY_AFTER_NAMESPACE), then once more with HWY_ONCE for the dispatching functions at the end.
+#undef HWY_TARGET_INCLUDE
+#define HWY_TARGET_INCLUDE "src/contacts_simd.cpp"
+#include <hwy/foreach_target.h>  // must come before highway.h
+
+#include <hwy/highway.h>
+
+#include <algorithm>
+
+#include "exitflow/contacts_simd.hpp"
+
+HWY_BEFORE_NAMESPACE();
+namespace exitflow::simd {
+namespace HWY_NAMESPACE {
+namespace hn = hwy::HWY_NAMESPACE;
+
+// std::max(0.0, v) and std::min(1.0, v) exactly: (0 < v) ? v : 0 and (v < 1) ? v : 1, NaN included.
+template <class D, class V>
+HWY_INLINE V Max0(D d, V v) { return hn::IfThenElse(hn::Lt(hn::Zero(d), v), v, hn::Zero(d)); }
+template <class D, class V>
+HWY_INLINE V Min1(D d, V v) { return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0)), v, hn::Set(d, 1.0)); }
+
+// All-false and all-true masks (Highway 1.0 has no MaskFalse).
+template <class D>
+HWY_INLINE hn::Mask<D> None(D d) { return hn::Lt(hn::Zero(d), hn::Zero(d)); }
+template <class D>
+HWY_INLINE hn::Mask<D> All(D d) { return hn::Eq(hn::Zero(d), hn::Zero(d)); }
+
+// The closest points of two skeletons, as narrow_phase in contacts.cpp needs them: the point pb on j's
+// skeleton, the unit normal n from j to i and the skeleton distance; `scalar` marks the lanes left to
+// the scalar code.
+template <class D>
+struct Skeletons {
+  hn::Vec<D> pbx, pby, nx, ny, dist;
+  hn::Mask<D> scalar;
+};
+
+// kDisks: the centres (contacts.cpp narrow_phase, the kDisks branch).
+template <class D, class V>
+HWY_INLINE Skeletons<D> Disks(D d, V xa, V ya, V xb, V yb) {
+  const auto zero = hn::Zero(d);
+  const auto dx = hn::Sub(xa, xb), dy = hn::Sub(ya, yb);
+  const auto dist = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
+  const auto inv_d = hn::Div(hn::Set(d, 1.0), dist);
+  const auto apart = hn::Gt(dist, zero);
+  return {xb, yb, hn::IfThenElse(apart, hn::Mul(dx, inv_d), zero),
+          hn::IfThenElse(apart, hn::Mul(dy, inv_d), hn::Set(d, 1.0)), dist, None(d)};
+}
+
+// kSegments: geometry.cpp's closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb) for the common
+// case, the closest endpoint of one segment against the other (vertex-edge). Lanes with a point
+// skeleton (a disk among stadia), crossing segments or (nearly) parallel ones are marked `scalar`.
+template <class D, class V>
+HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V ebx, V eby) {
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  const auto a0x = hn::Sub(xa, eax), a0y = hn::Sub(ya, eay), a1x = hn::Add(xa, eax), a1y = hn::Add(ya, eay);
+  const auto b0x = hn::Sub(xb, ebx), b0y = hn::Sub(yb, eby), b1x = hn::Add(xb, ebx), b1y = hn::Add(yb, eby);
+  const auto dax = hn::Sub(a1x, a0x), day = hn::Sub(a1y, a0y), dbx = hn::Sub(b1x, b0x), dby = hn::Sub(b1y, b0y);
+  const auto la2 = hn::Add(hn::Mul(dax, dax), hn::Mul(day, day));
+  const auto lb2 = hn::Add(hn::Mul(dbx, dbx), hn::Mul(dby, dby));
+  const auto denom = hn::Sub(hn::Mul(dax, dby), hn::Mul(day, dbx));
+  const auto rx = hn::Sub(b0x, a0x), ry = hn::Sub(b0y, a0y);
+  const auto sg = hn::IfThenElse(hn::Gt(denom, zero), one, hn::Set(d, -1.0));
+  const auto ns = hn::Mul(sg, hn::Sub(hn::Mul(rx, dby), hn::Mul(ry, dbx)));
+  const auto nu = hn::Mul(sg, hn::Sub(hn::Mul(rx, day), hn::Mul(ry, dax)));
+  const auto ad = hn::Mul(sg, denom);
+  const auto crossing = hn::And(hn::And(hn::And(hn::Gt(ad, zero), hn::Gt(ns, zero)), hn::And(hn::Lt(ns, ad), hn::Gt(nu, zero))),
+                                hn::Lt(nu, ad));
+  const auto parallel = hn::Lt(hn::Mul(denom, denom), hn::Mul(hn::Mul(hn::Set(d, 1e-12), la2), lb2));
+  const auto point = hn::Or(hn::Eq(la2, zero), hn::Eq(lb2, zero));
+  // Vertex-edge: candidates 0, 1 are A's endpoints on B, 2, 3 B's endpoints on A; the nearest by
+  // squared distance, strict < in that order.
+  const auto inv_lb2 = hn::Div(one, lb2), inv_la2 = hn::Div(one, la2);
+  const V px[4] = {a0x, a1x, b0x, b1x}, py[4] = {a0y, a1y, b0y, b1y};
+  V bd2 = zero, bpx = zero, bpy = zero, bqx = zero, bqy = zero;
+  auto on_b = None(d);
+  for (int k = 0; k < 4; ++k) {
+    const bool kb = k < 2;
+    const V s0x = kb ? b0x : a0x, s0y = kb ? b0y : a0y, sdx = kb ? dbx : dax, sdy = kb ? dby : day;
+    const V inv = kb ? inv_lb2 : inv_la2;
+    const auto ux = hn::Sub(px[k], s0x), uy = hn::Sub(py[k], s0y);
+    const auto t = Min1(d, Max0(d, hn::Mul(hn::Add(hn::Mul(ux, sdx), hn::Mul(uy, sdy)), inv)));
+    const auto qx = hn::Add(s0x, hn::Mul(t, sdx)), qy = hn::Add(s0y, hn::Mul(t, sdy));
+    const auto ex = hn::Sub(px[k], qx), ey = hn::Sub(py[k], qy);
+    const auto d2 = hn::Add(hn::Mul(ex, ex), hn::Mul(ey, ey));
+    const auto better = k == 0 ? All(d) : hn::Lt(d2, bd2);
+    bd2 = hn::IfThenElse(better, d2, bd2);
+    bpx = hn::IfThenElse(better, px[k], bpx);
+    bpy = hn::IfThenElse(better, py[k], bpy);
+    bqx = hn::IfThenElse(better, qx, bqx);
+    bqy = hn::IfThenElse(better, qy, bqy);
+    on_b = kb ? hn::Or(on_b, better) : hn::AndNot(better, on_b);
+  }
+  // pa, pb: (p, q) on B, (q, p) on A; e = pa - pb.
+  const auto pbx = hn::IfThenElse(on_b, bqx, bpx), pby = hn::IfThenElse(on_b, bqy, bpy);
+  const auto ex = hn::IfThenElse(on_b, hn::Sub(bpx, bqx), hn::Sub(bqx, bpx));
+  const auto ey = hn::IfThenElse(on_b, hn::Sub(bpy, bqy), hn::Sub(bqy, bpy));
+  const auto dist = hn::Sqrt(bd2);
+  const auto inv_d = hn::Div(one, dist);
+  const auto apart = hn::Gt(dist, hn::Set(d, 1e-300));
+  const auto nx = hn::IfThenElse(apart, hn::Mul(inv_d, ex), hn::IfThenElse(on_b, zero, hn::Set(d, -0.0)));
+  const auto ny = hn::IfThenElse(apart, hn::Mul(inv_d, ey), hn::IfThenElse(on_b, one, hn::Set(d, -1.0)));
+  return {pbx, pby, nx, ny, dist, hn::Or(hn::Or(crossing, parallel), point)};
+}
+
+// N entries ks[0, N): the rest of narrow_phase and law() in contacts.cpp and SpringDashpot::force, in
+// their order, into the N-lane slots out[q cap, q cap + N), q = 0..6 (contacts_simd.hpp).
+template <bool Friction, bool Segs, class D>
+HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const double* xi_in, const int* ks,
+                      double* out, int cap) {
+  const hn::RebindToSigned<D> di;
+  const hn::Rebind<int32_t, D> d32;
+  const auto k32 = hn::LoadU(d32, ks);
+  const auto k = hn::PromoteTo(di, k32);
+  const auto i32 = hn::GatherIndex(d32, a.li, k32);
+  const auto j32 = hn::GatherIndex(d32, a.lj, k32);
+  const auto i = hn::PromoteTo(di, i32);
+  const auto j = hn::PromoteTo(di, hn::IfThenElse(hn::Lt(j32, hn::Zero(d32)), i32, j32));  // walls: ignored
+  const auto xa = hn::GatherIndex(d, a.x, i), ya = hn::GatherIndex(d, a.y, i);
+  const auto xb = hn::GatherIndex(d, a.x, j), yb = hn::GatherIndex(d, a.y, j);
+  const auto ra = hn::GatherIndex(d, a.r, i), rb = hn::GatherIndex(d, a.r, j);
+  Skeletons<D> sk;
+  if constexpr (Segs) {
+    const auto i2 = hn::Add(i, i), j2 = hn::Add(j, j), one = hn::Set(di, 1);  // axis: (x, y) per body
+    sk = Segments(d, xa, ya, hn::GatherIndex(d, a.axis, i2), hn::GatherIndex(d, a.axis, hn::Add(i2, one)), xb, yb,
+                  hn::GatherIndex(d, a.axis, j2), hn::GatherIndex(d, a.axis, hn::Add(j2, one)));
+  } else {
+    sk = Disks(d, xa, ya, xb, yb);
+  }
+  const auto nx = sk.nx, ny = sk.ny;
+  const auto delta = hn::Sub(hn::Add(ra, rb), sk.dist);
+  // Contact point, middle of the overlap: c = pb + (r_j - delta/2) n.
+  const auto s = hn::Sub(rb, hn::Mul(hn::Set(d, 0.5), delta));
+  const auto cx = hn::Add(sk.pbx, hn::Mul(s, nx)), cy = hn::Add(sk.pby, hn::Mul(s, ny));
+  // Velocity of the contact point of i relative to j's.
+  const auto cax = hn::Sub(cx, xa), cay = hn::Sub(cy, ya);
+  const auto wa = hn::GatherIndex(d, a.w, i), wb = hn::GatherIndex(d, a.w, j);
+  auto vrx = hn::Sub(hn::GatherIndex(d, a.vx, i), hn::Mul(wa, cay));
+  auto vry = hn::Add(hn::GatherIndex(d, a.vy, i), hn::Mul(wa, cax));
+  const auto cbx = hn::Sub(cx, xb), cby = hn::Sub(cy, yb);
+  vrx = hn::Sub(vrx, hn::Sub(hn::GatherIndex(d, a.vx, j), hn::Mul(wb, cby)));
+  vry = hn::Sub(vry, hn::Add(hn::GatherIndex(d, a.vy, j), hn::Mul(wb, cbx)));
+  const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
+  const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
+  // The law.
+  const auto m = hn::GatherIndex(d, a.m_ij, k);
+  auto fn = hn::Sub(hn::Mul(hn::Set(d, L.k_n), delta), hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_n)), vn));
+  const auto fcap = Max0(d, fn);
+  if (L.clamp_normal) fn = fcap;
+  hn::Vec<D> ft;
+  if constexpr (Friction) {
+    auto xi = hn::Add(hn::GatherIndex(d, xi_in, k), hn::Mul(vt, hn::Set(d, L.dt_xi)));
+    auto fe = hn::Mul(hn::Set(d, -L.k_t), xi);
+    const auto limit = hn::Mul(hn::Set(d, L.mu), fcap);
+    const auto slip = hn::Gt(hn::Abs(fe), limit);
+    const auto capped = hn::CopySign(limit, fe);
+    xi = hn::IfThenElse(slip, hn::Div(hn::Neg(capped), hn::Set(d, L.k_t)), xi);
+    fe = hn::IfThenElse(slip, capped, fe);
+    ft = hn::Sub(fe, hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_t)), vt));
+    hn::StoreU(xi, d, out + 5 * cap);
+  } else {
+    ft = hn::Mul(hn::Mul(hn::Neg(m), hn::Set(d, L.gamma_t)), vt);
+  }
+  const auto Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny));
+  const auto Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
+  hn::StoreU(delta, d, out);
+  hn::StoreU(Fx, d, out + cap);
+  hn::StoreU(Fy, d, out + 2 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cax, Fy), hn::Mul(cay, Fx)), d, out + 3 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cbx, Fy), hn::Mul(cby, Fx)), d, out + 4 * cap);
+  if constexpr (Segs) hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 6 * cap);
+}
+
+template <bool Friction, bool Segs>
+void ForcesT(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+             int cap) {
+  const hn::ScalableTag<double> d;
+  const int N = static_cast<int>(hn::Lanes(d));
+  int c = 0;
+  for (; c + N <= n; c += N) Pairs<Friction, Segs>(d, L, a, xi, cand + c, out + c, cap);
+  if (c == n) return;
+  // The last n - c < N entries: a full vector over them, padded with the last one, into a local block.
+  constexpr int kMax = HWY_MAX_BYTES / sizeof(double);
+  HWY_ALIGN int ks[kMax];
+  HWY_ALIGN double tail[kOutputs * kMax];
+  for (int l = 0; l < N; ++l) ks[l] = cand[std::min(c + l, n - 1)];
+  Pairs<Friction, Segs>(d, L, a, xi, ks, tail, N);
+  for (int q = 0; q < kOutputs; ++q)
+    for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
+}
+
+void Forces(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+            int cap) {
+  if (a.axis) {
+    if (L.friction) ForcesT<true, true>(L, a, xi, cand, n, out, cap);
+    else ForcesT<false, true>(L, a, xi, cand, n, out, cap);
+  } else {
+    if (L.friction) ForcesT<true, false>(L, a, xi, cand, n, out, cap);
+    else ForcesT<false, false>(L, a, xi, cand, n, out, cap);
+  }
+}
+
+}  // namespace HWY_NAMESPACE
+}  // namespace exitflow::simd
+HWY_AFTER_NAMESPACE();
+
+#if HWY_ONCE
+namespace exitflow::simd {
+
+HWY_EXPORT(Forces);
+
+void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+                 int cap) {
+  HWY_DYNAMIC_DISPATCH(Forces)(law, a, xi, cand, n, out, cap);
+}
+
+std::vector<std::int64_t> targets() { return hwy::SupportedAndGeneratedTargets(); }
+const char* target_name(std::int64_t t) { return hwy::TargetName(t); }
+std::string target() {
+  // The best target both compiled here and supported by the CPU (or the one force_target chose).
+  const std::vector<std::int64_t> t = targets();
+  return t.empty() ? "none" : hwy::TargetName(t.front());
+}
+void force_target(std::int64_t t) { hwy::SetSupportedTargetsForTest(t); }
+
+}  // namespace exitflow::simd
+#endif

@@ -1,0 +1,131 @@
+// The vector kernels of the contacts (contacts_simd.hpp) against the scalar loops (contact.simd =
+// false): the same forces, torques and springs bit for bit, on every instruction set this CPU and the
+// build have, and the same trajectories for whole scenes.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstring>
+#include <random>
+
+#include "exitflow/contacts.hpp"
+#include "exitflow/contacts_simd.hpp"
+#include "exitflow/measure.hpp"
+#include "exitflow/neighbours.hpp"
+#include "exitflow/scene.hpp"
+#include "exitflow/world.hpp"
+
+namespace exitflow {
+namespace {
+
+bool same_bits(const std::vector<double>& a, const std::vector<double>& b) {
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(double)) == 0;
+}
+
+// A dense, random pile: stadia of several lengths with disks among them (mixed == true), random
+// orientations and velocities, some pairs exactly parallel, one pair with coincident centres, some
+// deep enough for their skeletons to cross; a floor. About half of the kept entries touch.
+Bodies pile(bool stadia, bool mixed, std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Bodies b;
+  for (int i = 0; i < 400; ++i) {
+    const double h = stadia && !(mixed && i % 5 == 0) ? 0.05 + 0.15 * u(rng) : 0.0;
+    const double th = i % 7 == 0 ? 0.25 : 6.3 * u(rng);  // every 7th: the same angle, parallel
+    b.add({0.1 + 0.05 * u(rng), h}, 1000, 6 * u(rng), 4 * u(rng), th, false);
+    b.vx.back() = u(rng) - 0.5;
+    b.vy.back() = u(rng) - 0.5;
+    b.w.back() = 4 * (u(rng) - 0.5);
+  }
+  b.x[1] = b.x[0];  // coincident centres
+  b.y[1] = b.y[0];
+  return b;
+}
+
+struct Forces {
+  std::vector<double> fx, fy, tq, xi;
+};
+
+// Two evaluations of the contacts (the second with the springs the first left), as a step does.
+Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp) {
+  ContactParams p;
+  p.mu = mu;
+  p.clamp_normal = clamp;
+  p.simd = simd;
+  p.threads = threads;
+  const std::vector<Wall> walls = {{{-1, 0.05}, {7, 0.05}, 0.05, true}};
+  Contacts c(p, 1e9, b);
+  Neighbours nb(0.05, true);
+  nb.threads = threads;
+  nb.update(b, walls, true);
+  for (size_t k = 0; k < nb.list().xi.size(); ++k) nb.list().xi[k] = 1e-5 * static_cast<double>(k % 11) - 4e-5;
+  c.compute(b, walls, nb.list(), 1e-4, nullptr);
+  for (int i = 0; i < b.size(); ++i) {  // move a little: some springs slip, some pairs part
+    b.x[i] += 1e-3 * b.vx[i];
+    b.th[i] += 1e-3 * b.w[i];
+  }
+  c.compute(b, walls, nb.list(), 1e-4, nullptr);
+  return {b.fx, b.fy, b.tq, nb.list().xi};
+}
+
+void expect_same(const Forces& a, const Forces& b, const std::string& what) {
+  EXPECT_TRUE(same_bits(a.fx, b.fx)) << what << ": fx";
+  EXPECT_TRUE(same_bits(a.fy, b.fy)) << what << ": fy";
+  EXPECT_TRUE(same_bits(a.tq, b.tq)) << what << ": torque";
+  EXPECT_TRUE(same_bits(a.xi, b.xi)) << what << ": springs";
+}
+
+TEST(Simd, TheBuildHasVectorTargets) {
+  ASSERT_FALSE(simd::targets().empty());
+  for (std::int64_t t : simd::targets()) std::printf("vector target: %s\n", simd::target_name(t));
+  EXPECT_NE(simd::target(), "none");
+}
+
+TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
+  struct Case {
+    const char* name;
+    bool stadia, mixed;
+    double mu;
+    bool clamp;
+  };
+  const Case cases[] = {{"disks", false, false, 0.3, false},       {"disks, no friction", false, false, 0.0, false},
+                        {"disks, clamped", false, false, 0.5, true}, {"stadia", true, false, 0.3, false},
+                        {"stadia and disks", true, true, 0.3, false}, {"stadia, no friction", true, false, 0.0, true}};
+  for (const Case& k : cases) {
+    const Bodies b = pile(k.stadia, k.mixed, 11);
+    const Forces scalar = contact_forces(b, false, 1, k.mu, k.clamp);
+    // The pile touches: the comparison is not one of zeros.
+    int touching = 0;
+    for (double f : scalar.fx) touching += f != 0;
+    ASSERT_GT(touching, 200) << k.name;
+    for (std::int64_t t : simd::targets()) {
+      simd::force_target(t);
+      const std::string what = std::string(k.name) + " on " + simd::target_name(t);
+      expect_same(contact_forces(b, true, 1, k.mu, k.clamp), scalar, what);
+      expect_same(contact_forces(b, true, 2, k.mu, k.clamp), scalar, what + ", 2 threads");
+    }
+    simd::force_target(0);
+  }
+}
+
+// Whole scenes, with exits, re-injection and the lid: the trajectory hash with the vector kernels is
+// the scalar loops' hash (on the best instruction set; the pinned hashes of test_pinned.cpp hold too).
+TEST(Simd, ScenesKeepTheirTrajectories) {
+  const std::vector<std::string> small = {"particles.count=150", "bunker.width=6", "bunker.height=10",
+                                          "bunker.exit_width=1.5", "bunker.settle_time=0.3"};
+  for (const char* scene : {"scenes/granular_silo_aspect2.yaml", "scenes/pedestrian_room_aspect1.1.yaml",
+                            "scenes/granular_silo_poly.yaml"}) {
+    std::uint64_t hash[2];
+    for (int simd = 0; simd < 2; ++simd) {
+      std::vector<std::string> sets = small;
+      sets.push_back(std::string("contact.simd=") + (simd ? "true" : "false"));
+      World w(load_scene(scene, sets));
+      for (int s = 0; s < 12000; ++s) w.step();
+      hash[simd] = state_hash(w.bodies());
+      EXPECT_GT(w.exits().size(), 0u) << scene << ": the run reaches the outflow";
+    }
+    EXPECT_EQ(hash[0], hash[1]) << scene;
+  }
+}
+
+}  // namespace
+}  // namespace exitflow
