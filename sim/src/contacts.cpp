@@ -179,55 +179,68 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
 template <class Law, int Mode, bool Record>
 constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<Law, SpringDashpot>;
 
-// Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then pass 2's arithmetic for
-// every kept entry into `out` (kOutputs x (entries of the rows)), then the scatter below in list order,
-// with the walls and the lanes the kernels leave out run by the scalar narrow_phase. Each pair's
-// numbers are the scalar narrow_phase's, bit for bit.
+// Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then, by blocks of kBlock
+// kept entries, pass 2's arithmetic into `out` and the scatter below in list order, with the walls and
+// the lanes the kernels leave out run by the scalar narrow_phase. Each pair's numbers are the scalar
+// narrow_phase's, bit for bit. The block keeps `out` in the L1 cache (one buffer for all kept entries
+// of 10^5 disks was 11 MB per step, and two threads were slower than one).
+constexpr int kBlock = 256;
+
+// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp).
+template <bool Friction, int Mode>
+inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
+                           PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
+                           int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
+  const int i = list.i[k], j = list.j[k];
+  if (j >= r1) {  // evaluated by cross_pass
+    if (!touched[k]) return;
+    b.fx[i] += stored[4 * k];
+    b.fy[i] += stored[4 * k + 1];
+    b.tq[i] += stored[4 * k + 2];
+    return;
+  }
+  double Fx, Fy, tq_i, tq_j;
+  if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
+    PairForce f;
+    if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
+      return;
+    Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
+  } else {
+    const double delta = out[0];
+    if (delta <= 0) {
+      if constexpr (Friction) list.xi[k] = 0;
+      return;
+    }
+    check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
+    if constexpr (Friction) list.xi[k] = out[5 * cap];
+    Fx = out[cap], Fy = out[2 * cap], tq_i = out[3 * cap], tq_j = out[4 * cap];
+  }
+  b.fx[i] += Fx;
+  b.fy[i] += Fy;
+  b.tq[i] += tq_i;
+  if (j >= 0) {
+    b.fx[j] -= Fx;
+    b.fy[j] -= Fy;
+    b.tq[j] -= tq_j;
+  }
+}
+
 template <bool Friction, int Mode>
 void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                       PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
-                      const Contacts::Scratch& sc, int* cand, double* out, const double* stored,
-                      const unsigned char* touched) {
-  const int k0 = list.start[r0], k1 = list.start[r1], cap = k1 - k0;
-  const int kept = broad_phase<Friction, Mode>(b, list, sc, k0, k1, cand);
+                      const Contacts::Scratch& sc, int* cand, const double* stored, const unsigned char* touched) {
+  const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
   const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
                            b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
                            list.i.data(), list.j.data(), list.m_ij.data()};
   const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
-  simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand, kept, out, cap);
-  for (int c = 0; c < kept; ++c) {
-    const int k = cand[c], i = list.i[k], j = list.j[k];
-    if (j >= r1) {  // evaluated by cross_pass
-      if (!touched[k]) continue;
-      b.fx[i] += stored[4 * k];
-      b.fy[i] += stored[4 * k + 1];
-      b.tq[i] += stored[4 * k + 2];
-      continue;
-    }
-    double Fx, Fy, tq_i, tq_j;
-    if (j < 0 || (Mode == kSegments && out[6 * cap + c] != 0)) {
-      PairForce f;
-      if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
-        continue;
-      Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
-    } else {
-      const double delta = out[c];
-      if (delta <= 0) {
-        if constexpr (Friction) list.xi[k] = 0;
-        continue;
-      }
-      check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
-      if constexpr (Friction) list.xi[k] = out[5 * cap + c];
-      Fx = out[cap + c], Fy = out[2 * cap + c], tq_i = out[3 * cap + c], tq_j = out[4 * cap + c];
-    }
-    b.fx[i] += Fx;
-    b.fy[i] += Fy;
-    b.tq[i] += tq_i;
-    if (j >= 0) {
-      b.fx[j] -= Fx;
-      b.fy[j] -= Fy;
-      b.tq[j] -= tq_j;
-    }
+  alignas(64) double block[simd::kOutputs * kBlock];
+  constexpr int cap = kBlock;
+  for (int c0 = 0; c0 < kept; c0 += kBlock) {
+    const int nb = std::min(kBlock, kept - c0);
+    simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand + c0, nb, block, cap);
+    for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
+                                                                 cand[c0 + c], block + c, cap, stored, touched);
   }
 }
 
@@ -239,7 +252,7 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
 template <class Law, bool Friction, int Mode, bool Record>
 void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
                int r0, int r1, std::vector<ContactRecord>* rec, OverlapViolation& viol, const Contacts::Scratch& sc,
-               int* cand, double* out, const double* stored, const unsigned char* touched) {
+               int* cand, const double* stored, const unsigned char* touched) {
   // Local copies of the constants: the stores into the force arrays below cannot alias them, so they
   // stay in registers (read through the references, they were reloaded for every pair, and how much
   // that cost depended on where the World happened to lie in memory: up to 15 % for disks).
@@ -247,7 +260,7 @@ void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>&
   const Law law = *static_cast<const Law*>(s.law);
   if constexpr (kVectorKernels<Law, Mode, Record>) {
     if (s.simd) {
-      rows_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, out, stored, touched);
+      rows_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
       return;
     }
   }
@@ -281,9 +294,8 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
   zero_forces(b);
   compute_shapes(b, sc, Mode, s.stride);
   sc.cand.resize(list.start[b.size()]);
-  if (kVectorKernels<Law, Mode, Record> && s.simd) sc.pair_out.resize(simd::kOutputs * sc.cand.size());
-  rows_pass<Law, Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(),
-                                         sc.pair_out.data(), nullptr, nullptr);
+  rows_pass<Law, Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(), nullptr,
+                                         nullptr);
 }
 
 // Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
@@ -314,9 +326,8 @@ void cross_pass(const Contacts::Setup& setup, const Bodies& b, const std::vector
 template <class Law, bool Friction, int Mode>
 void rows_pass_plain(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list,
                      double dt_xi, int r0, int r1, OverlapViolation& viol, const Contacts::Scratch& sc, int* cand,
-                     double* out, const double* stored, const unsigned char* touched) {
-  rows_pass<Law, Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, out, stored,
-                                        touched);
+                     const double* stored, const unsigned char* touched) {
+  rows_pass<Law, Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, stored, touched);
 }
 
 }  // namespace
@@ -434,7 +445,6 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
   pair_f_.resize(4 * static_cast<size_t>(entries));
   touched_.resize(entries);
   scratch_.cand.resize(entries);
-  scratch_.pair_out.resize(setup_.simd && mode_ != kPolygons ? simd::kOutputs * static_cast<size_t>(entries) : 0);
   std::vector<OverlapViolation>& viol = thread_violations_;
   viol.assign(2 * T, OverlapViolation{});  // no allocation after the first step
   // One parallel region (OpenMP keeps its threads between steps).
@@ -462,9 +472,7 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
       b.tq[p] = tq;
     }
     passes_.rows(setup_, b, walls, list, dt_xi, r0, r1, viol[2 * t + 1], scratch_,
-                 scratch_.cand.data() + list.start[r0],
-                 scratch_.pair_out.empty() ? nullptr : scratch_.pair_out.data() + simd::kOutputs * static_cast<size_t>(list.start[r0]),
-                 pair_f_.data(), touched_.data());
+                 scratch_.cand.data() + list.start[r0], pair_f_.data(), touched_.data());
   }
   // The largest violation.
   for (const OverlapViolation& v : viol)

@@ -76,7 +76,6 @@ class Contacts {
     std::vector<Vec2> axis;      // kSegments: half axis h (cos th, sin th) per body
     std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk), set once by the constructor
     std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
-    std::vector<double> pair_out;  // vector kernels: simd::kOutputs values per list entry (contacts_simd.hpp)
   };
 
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
@@ -84,7 +83,7 @@ class Contacts {
   using CrossPass = void (*)(const Setup&, const Bodies&, const std::vector<Wall>&, PairList&, double, const int*,
                              int, OverlapViolation&, const Scratch&, double*, unsigned char*);
   using RowsPass = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
-                            OverlapViolation&, const Scratch&, int*, double*, const double*, const unsigned char*);
+                            OverlapViolation&, const Scratch&, int*, const double*, const unsigned char*);
   // The loops specialised for the scene (contacts.cpp: kernel, cross_pass, rows_pass).
   struct Passes {
     Kernel kernel, kernel_record;
