@@ -33,8 +33,8 @@ struct ContactParams {
   double kappa = 2.4e5;     // kg/(m s), sliding friction kappa delta v_t
   // -, OpenMP threads of the step's loops: contacts, driving, integration, the list's displacement
   // check (performance only: results are bit-identical for any value, tests/test_scene.cpp; the
-  // workflow runs one single-threaded simulation per core). Pays for large scenes: 2 threads give
-  // about 1.5x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md); the list build is serial.
+  // workflow runs one single-threaded simulation per core). Pays for large scenes only: 2 threads give
+  // 1.25x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md, b118ee3).
   int threads = 1;
   // -, vector instructions for the contacts of disk scenes with the spring_dashpot law (Google
   // Highway, the best instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance
