@@ -78,7 +78,7 @@ int main(int argc, char** argv) {
   auto* run_out = run->add_option("--out", out, "output directory");
   run->add_option("--resume", resume,
                   "continue the interrupted run in DIR from DIR/checkpoint.bin (bit-identical; only "
-                  "contact.threads and measure.checkpoint_interval may be changed with --set)")
+                  "contact.threads, contact.simd and measure.checkpoint_interval may be changed with --set)")
       ->check(CLI::ExistingDirectory);
   run->add_option("--set", sets, "override a key: key.path=value (YAML value), repeatable");
   run->add_option("--seed", seed, "random seed (overrides the scene's seed)");

@@ -114,7 +114,7 @@ inline bool narrow_phase(const Contacts::Setup& s, const Law& L, const Bodies& b
       cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
     } else {
       const Vec2 ends[2] = {w.a, w.b};
-      cl = closest_skeletons(&sc.vertices[s.stride * i], b.vertex_count(i), ends, 2);
+      cl = closest_skeletons(&sc.vertices[s.stride * i], b.vertex_count(i), ends, 2, b.r[i] + w.r);
     }
     rb = w.r;
     rmin = b.r[i];
@@ -132,7 +132,7 @@ inline bool narrow_phase(const Contacts::Setup& s, const Law& L, const Bodies& b
       cl = closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb);
     } else {
       cl = closest_skeletons(&sc.vertices[s.stride * i], b.vertex_count(i), &sc.vertices[s.stride * j],
-                             b.vertex_count(j));
+                             b.vertex_count(j), b.r[i] + b.r[j]);  // ties matter only when touching
     }
     rb = b.r[j];
     rmin = std::min(b.r[i], b.r[j]);
@@ -174,6 +174,14 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
   }
 }
 
+// Entry k, whose partner lies in a later thread's rows, was evaluated by cross_pass: row i's share.
+inline void add_stored(Bodies& b, int i, int k, const double* stored, const unsigned char* touched) {
+  if (!touched[k]) return;
+  b.fx[i] += stored[4 * k];
+  b.fy[i] += stored[4 * k + 1];
+  b.tq[i] += stored[4 * k + 2];
+}
+
 // The vector kernels (contacts_simd.hpp) cover disks and stadia with the default law; polygons,
 // other laws and steps that record their contacts take the scalar loops.
 template <class Law, int Mode, bool Record>
@@ -192,11 +200,8 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
                            int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
   const int i = list.i[k], j = list.j[k];
-  if (j >= r1) {  // evaluated by cross_pass
-    if (!touched[k]) return;
-    b.fx[i] += stored[4 * k];
-    b.fy[i] += stored[4 * k + 1];
-    b.tq[i] += stored[4 * k + 2];
+  if (j >= r1) {
+    add_stored(b, i, k, stored, touched);
     return;
   }
   double Fx, Fy, tq_i, tq_j;
@@ -267,11 +272,8 @@ void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>&
   const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
   for (int c = 0; c < kept; ++c) {
     const int k = cand[c], i = list.i[k], j = list.j[k];
-    if (j >= r1) {  // evaluated by cross_pass
-      if (!touched[k]) continue;
-      b.fx[i] += stored[4 * k];
-      b.fy[i] += stored[4 * k + 1];
-      b.tq[i] += stored[4 * k + 2];
+    if (j >= r1) {
+      add_stored(b, i, k, stored, touched);
       continue;
     }
     PairForce f;

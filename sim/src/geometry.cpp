@@ -135,16 +135,21 @@ inline void edge(const Vec2* v, int n, int e, Vec2& p0, Vec2& p1) {
 inline int edges(int n) { return n >= 3 ? n : 1; }
 }  // namespace
 
-Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb) {
+Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach) {
   Closest best;
   best.distance = 1e300;
   bool crossed = false;
   Vec2 a0, a1, b0, b1;
+  // The edge pairs' results, kept for the tie pass below (up to 64 pairs: octagons; beyond, recomputed).
+  constexpr int kKept = 64;
+  Closest kept[kKept];
+  const bool keep = edges(na) * edges(nb) <= kKept;
   for (int ea = 0; ea < edges(na); ++ea)
     for (int eb = 0; eb < edges(nb); ++eb) {
       edge(a, na, ea, a0, a1);
       edge(b, nb, eb, b0, b1);
       const Closest c = closest_segment_segment(a0, a1, b0, b1);
+      if (keep) kept[ea * edges(nb) + eb] = c;
       if (c.crossed) {
         // among crossings, the shallowest (distance closest to zero from below)
         if (!crossed || c.distance > best.distance) best = c;
@@ -153,7 +158,7 @@ Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb) {
         best = c;
       }
     }
-  if (crossed || (na < 3 && nb < 3)) return best;
+  if (crossed || (na < 3 && nb < 3) || best.distance >= reach) return best;
   // Ties: average the closest points of every edge pair as close as the best one.
   const double tol = 1e-12 + 1e-9 * best.distance;
   Vec2 pa{0, 0}, pb{0, 0};
@@ -162,7 +167,7 @@ Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb) {
     for (int eb = 0; eb < edges(nb); ++eb) {
       edge(a, na, ea, a0, a1);
       edge(b, nb, eb, b0, b1);
-      const Closest c = closest_segment_segment(a0, a1, b0, b1);
+      const Closest c = keep ? kept[ea * edges(nb) + eb] : closest_segment_segment(a0, a1, b0, b1);
       if (c.distance > best.distance + tol) continue;
       pa = pa + c.pa;
       pb = pb + c.pb;

@@ -69,6 +69,9 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
 // pairs are equally close (a face lying flat on a wall or on another face also touches it with the
 // corners of that face), their closest points are averaged, so a flat face presses at the middle of
 // the common stretch. Crossing skeletons: the crossing edge pair that is cheapest to uncross.
-Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb);
+// `reach`: callers that need the closest points only when the skeletons are closer than reach (the
+// sum of the sweeping radii: touching) pass it, and a pair at reach or beyond skips the tie pass (its
+// distance is the same, its points those of the first closest edge pair).
+Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach = 1e300);
 
 }  // namespace exitflow
