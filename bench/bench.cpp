@@ -49,6 +49,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include "exitflow/contacts_simd.hpp"
 #include "exitflow/output.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
@@ -252,8 +253,8 @@ int main(int argc, char** argv) {
   char date[32];
   const std::time_t now = std::time(nullptr);
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::localtime(&now));
-  fmt::print("exitflow-bench  commit {}  compiler {}  host {}  threads {}\n", commit, EXITFLOW_COMPILER, host,
-             threads > 0 ? threads : 1);
+  fmt::print("exitflow-bench  commit {}  compiler {}  host {}  threads {}  vector kernels {}\n", commit,
+             EXITFLOW_COMPILER, host, threads > 0 ? threads : 1, exitflow::simd::target());
   fmt::print("{:<22} {:>8} {:>7} {:>10} {:>10} {:>8}  {:>5} {:>5} {:>5} {:>5} {:>5} {:>5}  {:>6} {:>7}\n", "case",
              "N", "steps", "M ps/s", "M ps/s", "ns/ps", "neigh", "cont", "dist", "drive", "integ", "meas", "cont/N",
              "B/part");

@@ -4,7 +4,7 @@ add_library(exitflow_core
   src/bodies.cpp        # shapes, masses, moments of inertia
   src/neighbours.cpp    # 1. neighbour search (cell grid + Verlet list with contact history)
   src/contacts.cpp      # 2. contacts: narrow phase + contact law over the list
-  src/contacts_simd.cpp # 2. contacts: their vector kernels for disks (Highway, chosen at run time)
+  src/contacts_simd.cpp # 2. contacts: their vector kernels for disks and stadia (Highway, chosen at run time)
   src/distance_forces.cpp # 3. forces at a distance (social repulsion, ...)
   src/driving.cpp       # 4. driving forces, pedestrian torque
   src/integrate.cpp     # 5. integrators

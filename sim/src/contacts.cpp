@@ -187,11 +187,8 @@ inline void add_stored(Bodies& b, int i, int k, const double* stored, const unsi
 template <class Law, int Mode, bool Record>
 constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<Law, SpringDashpot>;
 
-// Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then, by blocks of kBlock
-// kept entries, pass 2's arithmetic into `out` and the scatter below in list order, with the walls and
-// the lanes the kernels leave out run by the scalar narrow_phase. Each pair's numbers are the scalar
-// narrow_phase's, bit for bit. The block keeps `out` in the L1 cache (one buffer for all kept entries
-// of 10^5 disks was 11 MB per step, and two threads were slower than one).
+// Kept entries per call of the kernels: their outputs stay in the L1 cache (one buffer for all kept
+// entries of 10^5 disks was 11 MB per step, and two threads were slower than one).
 constexpr int kBlock = 256;
 
 // Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp).
@@ -230,6 +227,10 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
   }
 }
 
+// Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then, by blocks of kBlock
+// kept entries, pass 2's arithmetic into `block` and the scatter in list order, with the walls and the
+// lanes the kernels leave out run by the scalar narrow_phase. Each pair's numbers are the scalar
+// narrow_phase's, bit for bit.
 template <bool Friction, int Mode>
 void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                       PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,

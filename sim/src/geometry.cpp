@@ -165,9 +165,14 @@ Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double r
   int count = 0;
   for (int ea = 0; ea < edges(na); ++ea)
     for (int eb = 0; eb < edges(nb); ++eb) {
-      edge(a, na, ea, a0, a1);
-      edge(b, nb, eb, b0, b1);
-      const Closest c = keep ? kept[ea * edges(nb) + eb] : closest_segment_segment(a0, a1, b0, b1);
+      Closest c;
+      if (keep) {
+        c = kept[ea * edges(nb) + eb];
+      } else {
+        edge(a, na, ea, a0, a1);
+        edge(b, nb, eb, b0, b1);
+        c = closest_segment_segment(a0, a1, b0, b1);
+      }
       if (c.distance > best.distance + tol) continue;
       pa = pa + c.pa;
       pb = pb + c.pb;
