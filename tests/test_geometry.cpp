@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include <fmt/format.h>
@@ -179,6 +180,108 @@ TEST(Geometry, PolygonSkeletonDistanceMatchesBruteForce) {
     ++checked;
   }
   EXPECT_GT(checked, 100);
+}
+
+namespace {
+// closest_skeletons' rule (geometry.hpp) over every edge pair, without its skipping of far edge pairs.
+Closest every_edge_pair(const Vec2* a, int na, const Vec2* b, int nb) {
+  const int ma = na >= 3 ? na : 1, mb = nb >= 3 ? nb : 1;
+  auto pair = [&](int ea, int eb) {
+    return closest_segment_segment(a[ea], na == 1 ? a[0] : a[(ea + 1) % na], b[eb], nb == 1 ? b[0] : b[(eb + 1) % nb]);
+  };
+  Closest best;
+  best.distance = 1e300;
+  bool crossed = false;
+  for (int ea = 0; ea < ma; ++ea)
+    for (int eb = 0; eb < mb; ++eb) {
+      const Closest c = pair(ea, eb);
+      if (c.crossed) {
+        if (!crossed || c.distance > best.distance) best = c;
+        crossed = true;
+      } else if (!crossed && c.distance < best.distance) {
+        best = c;
+      }
+    }
+  if (crossed || (na < 3 && nb < 3)) return best;
+  const double tol = 1e-12 + 1e-9 * best.distance;
+  Vec2 pa{0, 0}, pb{0, 0};
+  int count = 0;
+  for (int ea = 0; ea < ma; ++ea)
+    for (int eb = 0; eb < mb; ++eb) {
+      const Closest c = pair(ea, eb);
+      if (c.distance > best.distance + tol) continue;
+      pa = pa + c.pa;
+      pb = pb + c.pb;
+      ++count;
+    }
+  best.pa = (1.0 / count) * pa;
+  best.pb = (1.0 / count) * pb;
+  return best;
+}
+
+bool same_bits(const Closest& x, const Closest& y) {
+  return x.distance == y.distance && x.crossed == y.crossed && x.pa.x == y.pa.x && x.pa.y == y.pa.y &&
+         x.pb.x == y.pb.x && x.pb.y == y.pb.y && x.normal.x == y.normal.x && x.normal.y == y.normal.y &&
+         std::signbit(x.normal.x) == std::signbit(y.normal.x) && std::signbit(x.normal.y) == std::signbit(y.normal.y);
+}
+}  // namespace
+
+TEST(Geometry, SkippingFarEdgePairsGivesTheSameBitsAsTestingEvery) {
+  // Polygons of 3-8 sides against polygons, segments, points and walls, at gaps around touching, with
+  // orientations on a grid of pi/4 in half the cases, so that faces lie flat on faces (ties) and edges
+  // cross; with and without `reach` (the contacts pass the sum of the sweeping radii).
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(0, 1);
+  int touching = 0, ties = 0, crossings = 0, beyond = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const int sides_a = 3 + k % 6, kind_b = k % 9;  // b: 0 point, 1 segment, 2 wall, else a polygon
+    const Shape sa{0.06, 0.25, sides_a}, sb{0.05, 0.2, kind_b < 3 ? 0 : 3 + (k / 9) % 6};
+    const bool grid = k % 2 == 0;
+    const double tha = grid ? M_PI / 4 * (k / 7 % 8) : 6 * u(rng), thb = grid ? M_PI / 4 * (k / 5 % 8) : 6 * u(rng);
+    Vec2 va[8], vb[8];
+    const int na = skeleton_vertices(sa, 0, 0, tha, va);
+    const double dir = 2 * M_PI * (grid ? (k / 3 % 8) / 8.0 : u(rng));
+    const double gap = 0.3 + 0.35 * u(rng);  // centre distance, m: crossing to apart
+    int nb;
+    double rb;
+    if (kind_b == 2) {  // a long wall across the direction dir, at distance gap
+      const Vec2 c{gap * std::cos(dir), gap * std::sin(dir)}, t{-std::sin(dir), std::cos(dir)};
+      vb[0] = c - 5.0 * t;
+      vb[1] = c + 5.0 * t;
+      nb = 2;
+      rb = 0;
+    } else if (kind_b < 2) {
+      const Shape seg{0.05, kind_b == 0 ? 0.0 : 0.2, 0};
+      nb = skeleton_vertices(seg, gap * std::cos(dir), gap * std::sin(dir), thb, vb);
+      rb = 0.05;
+    } else {
+      nb = skeleton_vertices(sb, gap * std::cos(dir), gap * std::sin(dir), thb, vb);
+      rb = sb.r;
+    }
+    const Closest all = every_edge_pair(va, na, vb, nb);
+    ASSERT_TRUE(same_bits(closest_skeletons(va, na, vb, nb), all)) << k;
+    const double reach = sa.r + rb;
+    const Closest c = closest_skeletons(va, na, vb, nb, reach);
+    if (all.distance < reach) {
+      ASSERT_TRUE(same_bits(c, all)) << k;
+      ++touching;
+      crossings += all.crossed;
+      int close = 0;
+      for (int ea = 0; ea < na; ++ea)
+        for (int eb = 0; eb < (nb >= 3 ? nb : 1); ++eb)
+          close += closest_segment_segment(va[ea], va[(ea + 1) % na], vb[eb], nb == 1 ? vb[0] : vb[(eb + 1) % nb])
+                       .distance <= all.distance + 1e-12 + 1e-9 * all.distance;
+      ties += !all.crossed && close > 1;
+    } else {
+      EXPECT_GE(c.distance, reach) << k;
+      ++beyond;
+    }
+  }
+  // The cases the test means to cover do occur.
+  EXPECT_GT(touching, 500);
+  EXPECT_GT(ties, 50);
+  EXPECT_GT(crossings, 50);
+  EXPECT_GT(beyond, 500);
 }
 
 TEST(ContactCounting, FlatFaceOnAWallPressesAtTheMiddleOfTheFace) {

@@ -70,8 +70,10 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
 // corners of that face), their closest points are averaged, so a flat face presses at the middle of
 // the common stretch. Crossing skeletons: the crossing edge pair that is cheapest to uncross.
 // `reach`: callers that need the closest points only when the skeletons are closer than reach (the
-// sum of the sweeping radii: touching) pass it, and a pair at reach or beyond skips the tie pass (its
-// distance is the same, its points those of the first closest edge pair).
+// sum of the sweeping radii: touching) pass it. Below reach the result is exact; at reach or beyond,
+// only `distance >= reach` is certain (1e300 where no edge pair comes near reach; the tie pass is
+// skipped). Edge pairs whose bounding circles lie farther apart than the best distance so far (or
+// reach) are skipped without their segment test; the bits of the result are those of testing all.
 Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach = 1e300);
 
 }  // namespace exitflow
