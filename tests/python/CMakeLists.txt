@@ -34,3 +34,7 @@ add_test(NAME python_timestep_choice
 add_test(NAME python_clog_breaker
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_clog_breaker
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# tools/profile_times.py (where a profile's time went, from Snakemake's log) on a synthetic log.
+add_test(NAME python_profile_times
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_profile_times
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
