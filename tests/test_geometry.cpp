@@ -277,6 +277,14 @@ TEST(Geometry, SkippingFarEdgePairsGivesTheSameBitsAsTestingEvery) {
       ++beyond;
     }
   }
+  // Points and segments (stadia, walls: one edge pair, a path of its own), crossing or apart.
+  for (int k = 0; k < 1000; ++k) {
+    Vec2 va[2], vb[2];
+    const int na = skeleton_vertices(Shape{0.05, k % 3 == 0 ? 0.0 : 0.2, 0}, 0, 0, 6 * u(rng), va);
+    const int nb = skeleton_vertices(Shape{0.05, k % 5 == 0 ? 0.0 : 0.2, 0}, 0.5 * u(rng), 0.5 * u(rng), 6 * u(rng), vb);
+    ASSERT_TRUE(same_bits(closest_skeletons(va, na, vb, nb), every_edge_pair(va, na, vb, nb))) << k;
+    ASSERT_TRUE(same_bits(closest_skeletons(va, na, vb, nb, 0.1), every_edge_pair(va, na, vb, nb))) << k;
+  }
   // The cases the test means to cover do occur.
   EXPECT_GT(touching, 500);
   EXPECT_GT(ties, 50);

@@ -150,6 +150,13 @@ inline double tie_tolerance(double distance) { return 1e-12 + 1e-9 * distance; }
 
 Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach) {
   const int ma = edges(na), mb = edges(nb);
+  if (ma * mb == 1) {  // points and segments (stadia, walls): one edge pair, what the loops below give
+    const Closest c = closest_segment_segment(a[0], na == 1 ? a[0] : a[1], b[0], nb == 1 ? b[0] : b[1]);
+    if (c.crossed || c.distance < 1e300) return c;
+    Closest none;
+    none.distance = 1e300;
+    return none;
+  }
   // Edge circles (up to 64 edges, the most scene.cpp allows; beyond, no edge pair is skipped).
   constexpr int kEdges = 64;
   const bool bounded = ma <= kEdges && mb <= kEdges;
