@@ -1,9 +1,10 @@
 // Forces at a distance (distance_forces.hpp): the social repulsion against its closed form for disks,
-// stadia (side to side, cap to side) and walls, its anisotropy, the cut-off range across neighbour
+// stadia (side to side, cap to side, and at random near the range, against closest_skeletons over all pairs) and walls, its anisotropy, the cut-off range across neighbour
 // list rebuilds (against brute force over all pairs), and the scene errors of its parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <random>
 
 #include <fmt/format.h>
 
@@ -200,4 +201,53 @@ TEST(SocialRepulsion, BadParametersAreClearErrors) {
     EXPECT_NE(std::string(e.what()).find("forces[0] = gravity_wells: must be one of social"), std::string::npos)
         << e.what();
   }
+}
+
+TEST(SocialRepulsion, StadiaNearTheRangeAreAllFound) {
+  // Pairs of stadia (aspect 2) at random orientations, their gaps straddling the range, 6 m apart
+  // from the other pairs: the force on each body against the sum over all pairs from
+  // closest_skeletons. Pass 1's tighter test for a stadium i (dist(skeleton of i, centre of j) - h_j)
+  // must not drop a pair within range; `decided` counts the pairs within range that a test without
+  // the h_j term would have dropped (cap towards side), so the check sees that case.
+  const double range = 0.8, A = 1e-3, B = 0.08;
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::string bodies;
+  for (int k = 0; k < 200; ++k) {
+    const double phi = 2 * M_PI * u(rng), c = 0.55 + 0.9 * u(rng);  // centre distance, m
+    bodies += fmt::format("  - {{x: 0, y: {}, theta: {}, diameter: 0.36, aspect_ratio: 2.0}}\n"
+                          "  - {{x: {}, y: {}, theta: {}, diameter: 0.36, aspect_ratio: 2.0}}\n",
+                          6.0 * k, 6 * u(rng), c * std::cos(phi), 6.0 * k + c * std::sin(phi), 6 * u(rng));
+  }
+  World w(scene(fmt::format(R"(
+kind: explicit
+driving: {{g: 0, v0: .inf}}
+forces: [social]
+social: {{A: {}, B: {}, range: {}}}
+bodies:
+{}
+)",
+                            A, B, range, bodies)));
+  const Bodies& b = w.bodies();
+  std::vector<Vec2> v(2 * b.size());
+  for (int i = 0; i < b.size(); ++i) skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &v[2 * i]);
+  int within = 0, decided = 0;
+  for (int i = 0; i < b.size(); ++i) {
+    double fx = 0, fy = 0;
+    for (int j = 0; j < b.size(); ++j) {
+      if (j == i) continue;
+      const Closest cl = closest_skeletons(&v[2 * i], 2, &v[2 * j], 2);
+      const double s = cl.distance - b.r[i] - b.r[j];
+      if (s >= range) continue;
+      ++within;
+      const Closest to_centre = closest_point_segment({b.x[j], b.y[j]}, v[2 * i], v[2 * i + 1]);
+      decided += to_centre.distance - b.r[i] - b.r[j] >= range;
+      fx += A * std::exp(-s / B) * cl.normal.x;
+      fy += A * std::exp(-s / B) * cl.normal.y;
+    }
+    ASSERT_NEAR(b.fx[i], fx, 1e-12 * A) << "body " << i;
+    ASSERT_NEAR(b.fy[i], fy, 1e-12 * A) << "body " << i;
+  }
+  EXPECT_GT(within, 100);
+  EXPECT_GT(decided, 10);
 }

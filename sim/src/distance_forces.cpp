@@ -109,7 +109,20 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
         cl.distance = d;
         cl.normal = d > 0 ? Vec2{-dx / d, -dy / d} : Vec2{0, 1};
       } else {
-        cl = closest_skeletons(&vertices_[stride_ * i], b.vertex_count(i), &vertices_[stride_ * j], b.vertex_count(j));
+        const Vec2* vi = &vertices_[stride_ * i];
+        if (b.vertex_count(i) == 2) {
+          // Tighter than the circles for a stadium i (pass 1 of the contacts does the same): every
+          // point of j's skeleton lies within h_j of its centre, so the skeletons are at least
+          // dist(skeleton of i, centre of j) - h_j apart. Beyond the range by more than 1e-9 m (far
+          // above rounding), the pair's gap would be found >= range below: skipped, the same result.
+          const Vec2 e = vi[1] - vi[0], u = Vec2{b.x[j], b.y[j]} - vi[0];
+          const double ee = dot(e, e);
+          const double t = ee > 0 ? std::clamp(dot(u, e) / ee, 0.0, 1.0) : 0.0;
+          const Vec2 w = u - t * e;
+          const double lim = range_ + b.r[i] + rj + b.h[j] + 1e-9;
+          if (dot(w, w) >= lim * lim) continue;
+        }
+        cl = closest_skeletons(vi, b.vertex_count(i), &vertices_[stride_ * j], b.vertex_count(j));
       }
     }
     const Gap g{i, j, cl.distance - b.r[i] - rj, cl.normal};
