@@ -1,14 +1,17 @@
 // The vector kernels of the contacts (contacts_simd.hpp) against the scalar loops (contact.simd =
 // false): the same forces, torques and springs bit for bit, on every instruction set this CPU and the
-// build have, and the same trajectories for whole scenes.
+// build have, the same closest points of stadium pairs for the forces at a distance, and the same
+// trajectories for whole scenes (social repulsion among stadia included).
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <random>
 
 #include "exitflow/contacts.hpp"
 #include "exitflow/contacts_simd.hpp"
+#include "exitflow/geometry.hpp"
 #include "exitflow/measure.hpp"
 #include "exitflow/neighbours.hpp"
 #include "exitflow/scene.hpp"
@@ -107,13 +110,61 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
   }
 }
 
+// The closest points of stadium pairs (the forces at a distance): every lane the kernels do not leave
+// to the scalar code is closest_segment_segment's result bit for bit, on every instruction set; the
+// lanes they leave are the crossing, (nearly) parallel and point ones, and those occur.
+TEST(Simd, SegmentPairsMatchClosestSegmentSegmentOnEveryInstructionSet) {
+  std::mt19937_64 rng(9);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int bodies = 300;
+  std::vector<Vec2> v(2 * bodies);
+  for (int i = 0; i < bodies; ++i) {
+    const double h = i % 13 == 0 ? 0.0 : 0.05 + 0.2 * u(rng), th = i % 7 == 0 ? 0.5 : 6.3 * u(rng);
+    const Vec2 c{2 * u(rng), 2 * u(rng)}, e{h * std::cos(th), h * std::sin(th)};
+    v[2 * i] = c - e;
+    v[2 * i + 1] = c + e;
+  }
+  std::vector<int> li, lj, cand;
+  for (int i = 0; i < bodies; ++i)
+    for (int j = i + 1; j < bodies; j += 7) {
+      li.push_back(i);
+      lj.push_back(j);
+    }
+  for (int k = 0; k < static_cast<int>(li.size()); k += 1 + k % 3) cand.push_back(k);  // gaps, as pass 1 leaves
+  const int n = static_cast<int>(cand.size()), cap = n;
+  for (const std::int64_t t : simd::targets()) {
+    simd::force_target(t);
+    std::vector<double> out(simd::kSegmentOutputs * cap);
+    simd::segment_pairs(&v[0].x, li.data(), lj.data(), cand.data(), n, out.data(), cap);
+    int left = 0, crossed = 0;
+    for (int c = 0; c < n; ++c) {
+      const int i = li[cand[c]], j = lj[cand[c]];
+      const Closest s = closest_segment_segment(v[2 * i], v[2 * i + 1], v[2 * j], v[2 * j + 1]);
+      if (out[7 * cap + c] != 0) {
+        ++left;
+        crossed += s.crossed;
+        continue;
+      }
+      ASSERT_FALSE(s.crossed) << simd::target_name(t) << " entry " << c;
+      const double got[7] = {out[c], out[cap + c], out[2 * cap + c], out[3 * cap + c], out[4 * cap + c],
+                             out[5 * cap + c], out[6 * cap + c]};
+      const double want[7] = {s.pa.x, s.pa.y, s.pb.x, s.pb.y, s.normal.x, s.normal.y, s.distance};
+      ASSERT_EQ(std::memcmp(got, want, sizeof got), 0) << simd::target_name(t) << " entry " << c;
+    }
+    EXPECT_GT(left, 10) << simd::target_name(t);
+    EXPECT_GT(crossed, 0) << simd::target_name(t);
+    EXPECT_LT(left, n / 4) << simd::target_name(t);
+  }
+  simd::force_target(0);
+}
+
 // Whole scenes, with exits, re-injection and the lid: the trajectory hash with the vector kernels is
 // the scalar loops' hash (on the best instruction set; the pinned hashes of test_pinned.cpp hold too).
 TEST(Simd, ScenesKeepTheirTrajectories) {
   const std::vector<std::string> small = {"particles.count=150", "bunker.width=6", "bunker.height=10",
                                           "bunker.exit_width=1.5", "bunker.settle_time=0.3"};
   for (const char* scene : {"scenes/granular_silo_aspect2.yaml", "scenes/pedestrian_room_aspect1.1.yaml",
-                            "scenes/granular_silo_poly.yaml"}) {
+                            "scenes/granular_silo_poly.yaml", "scenes/social_room.yaml"}) {
     std::uint64_t hash[2];
     for (int simd = 0; simd < 2; ++simd) {
       std::vector<std::string> sets = small;

@@ -33,7 +33,7 @@ HWY_INLINE hn::Mask<D> All(D d) { return hn::Eq(hn::Zero(d), hn::Zero(d)); }
 // the scalar code.
 template <class D>
 struct Skeletons {
-  hn::Vec<D> pbx, pby, nx, ny, dist;
+  hn::Vec<D> pax, pay, pbx, pby, nx, ny, dist;
   hn::Mask<D> scalar;
 };
 
@@ -45,18 +45,16 @@ HWY_INLINE Skeletons<D> Disks(D d, V xa, V ya, V xb, V yb) {
   const auto dist = hn::Sqrt(hn::Add(hn::Mul(dx, dx), hn::Mul(dy, dy)));
   const auto inv_d = hn::Div(hn::Set(d, 1.0), dist);
   const auto apart = hn::Gt(dist, zero);
-  return {xb, yb, hn::IfThenElse(apart, hn::Mul(dx, inv_d), zero),
+  return {xa, ya, xb, yb, hn::IfThenElse(apart, hn::Mul(dx, inv_d), zero),
           hn::IfThenElse(apart, hn::Mul(dy, inv_d), hn::Set(d, 1.0)), dist, None(d)};
 }
 
-// kSegments: geometry.cpp's closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb) for the common
-// case, the closest endpoint of one segment against the other (vertex-edge). Lanes with a point
-// skeleton (a disk among stadia), crossing segments or (nearly) parallel ones are marked `scalar`.
+// geometry.cpp's closest_segment_segment(a0, a1, b0, b1) for the common case, the closest endpoint of
+// one segment against the other (vertex-edge). Lanes with a point skeleton (a disk among stadia),
+// crossing segments or (nearly) parallel ones are marked `scalar`.
 template <class D, class V>
-HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V ebx, V eby) {
+HWY_INLINE Skeletons<D> SegmentEnds(D d, V a0x, V a0y, V a1x, V a1y, V b0x, V b0y, V b1x, V b1y) {
   const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
-  const auto a0x = hn::Sub(xa, eax), a0y = hn::Sub(ya, eay), a1x = hn::Add(xa, eax), a1y = hn::Add(ya, eay);
-  const auto b0x = hn::Sub(xb, ebx), b0y = hn::Sub(yb, eby), b1x = hn::Add(xb, ebx), b1y = hn::Add(yb, eby);
   const auto dax = hn::Sub(a1x, a0x), day = hn::Sub(a1y, a0y), dbx = hn::Sub(b1x, b0x), dby = hn::Sub(b1y, b0y);
   const auto la2 = hn::Add(hn::Mul(dax, dax), hn::Mul(day, day));
   const auto lb2 = hn::Add(hn::Mul(dbx, dbx), hn::Mul(dby, dby));
@@ -94,6 +92,7 @@ HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V eb
     on_b = kb ? hn::Or(on_b, better) : hn::AndNot(better, on_b);
   }
   // pa, pb: (p, q) on B, (q, p) on A; e = pa - pb.
+  const auto pax = hn::IfThenElse(on_b, bpx, bqx), pay = hn::IfThenElse(on_b, bpy, bqy);
   const auto pbx = hn::IfThenElse(on_b, bqx, bpx), pby = hn::IfThenElse(on_b, bqy, bpy);
   const auto ex = hn::IfThenElse(on_b, hn::Sub(bpx, bqx), hn::Sub(bqx, bpx));
   const auto ey = hn::IfThenElse(on_b, hn::Sub(bpy, bqy), hn::Sub(bqy, bpy));
@@ -102,7 +101,14 @@ HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V eb
   const auto apart = hn::Gt(dist, hn::Set(d, 1e-300));
   const auto nx = hn::IfThenElse(apart, hn::Mul(inv_d, ex), hn::IfThenElse(on_b, zero, hn::Set(d, -0.0)));
   const auto ny = hn::IfThenElse(apart, hn::Mul(inv_d, ey), hn::IfThenElse(on_b, one, hn::Set(d, -1.0)));
-  return {pbx, pby, nx, ny, dist, hn::Or(hn::Or(crossing, parallel), point)};
+  return {pax, pay, pbx, pby, nx, ny, dist, hn::Or(hn::Or(crossing, parallel), point)};
+}
+
+// kSegments: closest_segment_segment(xa - ea, xa + ea, xb - eb, xb + eb), the stadia of the contacts.
+template <class D, class V>
+HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V ebx, V eby) {
+  return SegmentEnds(d, hn::Sub(xa, eax), hn::Sub(ya, eay), hn::Add(xa, eax), hn::Add(ya, eay), hn::Sub(xb, ebx),
+                     hn::Sub(yb, eby), hn::Add(xb, ebx), hn::Add(yb, eby));
 }
 
 // N entries ks[0, N): the rest of narrow_phase and law() in contacts.cpp and SpringDashpot::force, in
@@ -202,6 +208,45 @@ void Forces(const LawConstants& L, const PairArrays& a, const double* xi, const 
   }
 }
 
+// Entries ks[0, N): closest_segment_segment of the skeletons of bodies li[k] and lj[k], their vertices
+// at v[4 i .. 4 i + 3] (x0, y0, x1, y1), into out[q cap, q cap + N) (contacts_simd.hpp).
+template <class D>
+HWY_INLINE void SegmentPairs(D d, const double* v, const int* li, const int* lj, const int* ks, double* out, int cap) {
+  const hn::RebindToSigned<D> di;
+  const hn::Rebind<int32_t, D> d32;
+  const auto k32 = hn::LoadU(d32, ks);
+  const auto i = hn::ShiftLeft<2>(hn::PromoteTo(di, hn::GatherIndex(d32, li, k32)));
+  const auto j = hn::ShiftLeft<2>(hn::PromoteTo(di, hn::GatherIndex(d32, lj, k32)));
+  const auto one = hn::Set(di, 1), two = hn::Set(di, 2), three = hn::Set(di, 3);
+  const Skeletons<D> sk =
+      SegmentEnds(d, hn::GatherIndex(d, v, i), hn::GatherIndex(d, v, hn::Add(i, one)), hn::GatherIndex(d, v, hn::Add(i, two)),
+                  hn::GatherIndex(d, v, hn::Add(i, three)), hn::GatherIndex(d, v, j), hn::GatherIndex(d, v, hn::Add(j, one)),
+                  hn::GatherIndex(d, v, hn::Add(j, two)), hn::GatherIndex(d, v, hn::Add(j, three)));
+  hn::StoreU(sk.pax, d, out);
+  hn::StoreU(sk.pay, d, out + cap);
+  hn::StoreU(sk.pbx, d, out + 2 * cap);
+  hn::StoreU(sk.pby, d, out + 3 * cap);
+  hn::StoreU(sk.nx, d, out + 4 * cap);
+  hn::StoreU(sk.ny, d, out + 5 * cap);
+  hn::StoreU(sk.dist, d, out + 6 * cap);
+  hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 7 * cap);
+}
+
+void Segs(const double* v, const int* li, const int* lj, const int* cand, int n, double* out, int cap) {
+  const hn::ScalableTag<double> d;
+  const int N = static_cast<int>(hn::Lanes(d));
+  int c = 0;
+  for (; c + N <= n; c += N) SegmentPairs(d, v, li, lj, cand + c, out + c, cap);
+  if (c == n) return;
+  constexpr int kMax = HWY_MAX_BYTES / sizeof(double);
+  HWY_ALIGN int ks[kMax];
+  HWY_ALIGN double tail[kSegmentOutputs * kMax];
+  for (int l = 0; l < N; ++l) ks[l] = cand[std::min(c + l, n - 1)];
+  SegmentPairs(d, v, li, lj, ks, tail, N);
+  for (int q = 0; q < kSegmentOutputs; ++q)
+    for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
+}
+
 }  // namespace HWY_NAMESPACE
 }  // namespace exitflow::simd
 HWY_AFTER_NAMESPACE();
@@ -210,10 +255,15 @@ HWY_AFTER_NAMESPACE();
 namespace exitflow::simd {
 
 HWY_EXPORT(Forces);
+HWY_EXPORT(Segs);
 
 void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap) {
   HWY_DYNAMIC_DISPATCH(Forces)(law, a, xi, cand, n, out, cap);
+}
+
+void segment_pairs(const double* vertices, const int* li, const int* lj, const int* cand, int n, double* out, int cap) {
+  HWY_DYNAMIC_DISPATCH(Segs)(vertices, li, lj, cand, n, out, cap);
 }
 
 std::vector<std::int64_t> targets() { return hwy::SupportedAndGeneratedTargets(); }

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exitflow/contacts_simd.hpp"
+
 namespace exitflow {
 namespace {
 
@@ -47,7 +49,7 @@ const Registry<DistanceForceKind>& distance_forces() {
   return r;
 }
 
-DistanceForces::DistanceForces(const Params& p, const Bodies& b) {
+DistanceForces::DistanceForces(const Params& p, const Bodies& b) : simd_(p.contact.simd) {
   for (const std::string& name : p.forces) {
     kinds_.push_back(distance_forces().at(name, "force at a distance").make(p));
     range_ = std::max(range_, kinds_.back()->range());
@@ -67,6 +69,75 @@ double DistanceForces::range_of(const Params& p) {
   return r;
 }
 
+// Entry k: whether the pair can be within range (the walls, the bounding circles, and for a stadium i
+// pass 1's tighter test), and for the pairs that need no segment test (walls, two disks) their
+// closest points. Returns 0: out of range; 1: `cl` set; 2: two stadia, the segment test to do.
+int DistanceForces::screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k,
+                           Closest& cl) const {
+  const int i = list.i[k], j = list.j[k];
+  if (j < 0) {
+    const Wall& w = walls[-1 - j];
+    if (!walls_ || !w.enabled) return 0;
+    if (b.h[i] == 0) {
+      cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
+    } else {
+      const Vec2 ends[2] = {w.a, w.b};
+      cl = closest_skeletons(&vertices_[stride_ * i], b.vertex_count(i), ends, 2);
+    }
+    return 1;
+  }
+  // Bounding circles farther apart than the range: nothing to do (most entries of a large range).
+  const double dx = b.x[j] - b.x[i], dy = b.y[j] - b.y[i];
+  const double reach = b.h[i] + b.r[i] + b.h[j] + b.r[j] + range_;
+  const double d2 = dx * dx + dy * dy;
+  if (d2 >= reach * reach) return 0;
+  if (b.h[i] == 0 && b.h[j] == 0) {  // two disks: the centres are the skeletons
+    const double d = std::sqrt(d2);
+    if (d - b.r[i] - b.r[j] >= range_) return 0;
+    cl.pa = {b.x[i], b.y[i]};
+    cl.pb = {b.x[j], b.y[j]};
+    cl.distance = d;
+    cl.normal = d > 0 ? Vec2{-dx / d, -dy / d} : Vec2{0, 1};
+    return 1;
+  }
+  const Vec2* vi = &vertices_[stride_ * i];
+  if (b.vertex_count(i) == 2) {
+    // Tighter than the circles for a stadium i (pass 1 of the contacts does the same): every point of
+    // j's skeleton lies within h_j of its centre, so the skeletons are at least
+    // dist(skeleton of i, centre of j) - h_j apart. Beyond the range by more than 1e-9 m (far above
+    // rounding), the pair's gap would be found >= range: skipped, the same result.
+    const Vec2 e = vi[1] - vi[0], u = Vec2{b.x[j], b.y[j]} - vi[0];
+    const double ee = dot(e, e);
+    const double t = ee > 0 ? std::clamp(dot(u, e) / ee, 0.0, 1.0) : 0.0;
+    const Vec2 w = u - t * e;
+    const double lim = range_ + b.r[i] + b.r[j] + b.h[j] + 1e-9;
+    if (dot(w, w) >= lim * lim) return 0;
+    if (b.vertex_count(j) == 2) return 2;
+  }
+  cl = closest_skeletons(vi, b.vertex_count(i), &vertices_[stride_ * j], b.vertex_count(j));
+  return 1;
+}
+
+// Entry k with its closest points: the forces of every kind within range, added to i and j.
+void DistanceForces::apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls) {
+  const int i = list.i[k], j = list.j[k];
+  const bool wall = j < 0;
+  const double rj = wall ? walls[-1 - j].r : b.r[j];
+  const Gap g{i, j, cl.distance - b.r[i] - rj, cl.normal};
+  if (g.s >= range_) return;
+  Vec2 Fi{0, 0}, Fj{0, 0};
+  for (size_t q = 0; q < kinds_.size(); ++q) {
+    const Kind& f = info_[q];
+    if (g.s >= f.range || (wall && !f.walls)) continue;
+    const Vec2 fi = kinds_[q]->on_i(g, b, desired_);
+    Fi = Fi + fi;
+    if (wall) continue;
+    Fj = Fj + (f.symmetric ? -1.0 * fi : kinds_[q]->on_i(Gap{j, i, g.s, -1.0 * g.n}, b, desired_));
+  }
+  apply(b, i, cl.pa - b.r[i] * g.n, Fi);
+  if (!wall) apply(b, j, cl.pb + rj * g.n, Fj);
+}
+
 void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const PairList& list, const Drive& drive,
                              const Model& model) {
   const int n = b.size();
@@ -79,65 +150,51 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
     for (int i = 0; i < n; ++i) desired_[i] = b.active[i] ? model.direction(drive, b, i) : Vec2{0, -1};
   }
   const int entries = list.start[n];
-  for (int k = 0; k < entries; ++k) {
-    const int i = list.i[k], j = list.j[k];
-    const bool wall = j < 0;
-    Closest cl;
-    double rj;
-    if (wall) {
-      const Wall& w = walls[-1 - j];
-      if (!walls_ || !w.enabled) continue;
-      if (b.h[i] == 0) {
-        cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
-      } else {
-        const Vec2 ends[2] = {w.a, w.b};
-        cl = closest_skeletons(&vertices_[stride_ * i], b.vertex_count(i), ends, 2);
-      }
-      rj = w.r;
-    } else {
-      // Bounding circles farther apart than the range: nothing to do (most entries of a large range).
-      const double dx = b.x[j] - b.x[i], dy = b.y[j] - b.y[i];
-      const double reach = b.h[i] + b.r[i] + b.h[j] + b.r[j] + range_;
-      const double d2 = dx * dx + dy * dy;
-      if (d2 >= reach * reach) continue;
-      rj = b.r[j];
-      if (b.h[i] == 0 && b.h[j] == 0) {  // two disks: the centres are the skeletons
-        const double d = std::sqrt(d2);
-        if (d - b.r[i] - rj >= range_) continue;
-        cl.pa = {b.x[i], b.y[i]};
-        cl.pb = {b.x[j], b.y[j]};
-        cl.distance = d;
-        cl.normal = d > 0 ? Vec2{-dx / d, -dy / d} : Vec2{0, 1};
-      } else {
-        const Vec2* vi = &vertices_[stride_ * i];
-        if (b.vertex_count(i) == 2) {
-          // Tighter than the circles for a stadium i (pass 1 of the contacts does the same): every
-          // point of j's skeleton lies within h_j of its centre, so the skeletons are at least
-          // dist(skeleton of i, centre of j) - h_j apart. Beyond the range by more than 1e-9 m (far
-          // above rounding), the pair's gap would be found >= range below: skipped, the same result.
-          const Vec2 e = vi[1] - vi[0], u = Vec2{b.x[j], b.y[j]} - vi[0];
-          const double ee = dot(e, e);
-          const double t = ee > 0 ? std::clamp(dot(u, e) / ee, 0.0, 1.0) : 0.0;
-          const Vec2 w = u - t * e;
-          const double lim = range_ + b.r[i] + rj + b.h[j] + 1e-9;
-          if (dot(w, w) >= lim * lim) continue;
+  if (!simd_ || !shapes_ || stride_ != 2) {  // the scalar loop
+    for (int k = 0; k < entries; ++k) {
+      Closest cl;
+      const int kind = screen(b, walls, list, k, cl);
+      if (kind == 0) continue;
+      if (kind == 2) cl = closest_skeletons(&vertices_[2 * list.i[k]], 2, &vertices_[2 * list.j[k]], 2);
+      apply_pair(b, list, k, cl, walls);
+    }
+    return;
+  }
+  // Stadia (and disks): by blocks of entries, the stadium pairs' closest points from the vector
+  // kernels (contacts_simd.hpp), then every pair's forces in list order, as the scalar loop adds them.
+  constexpr int kBlock = 256;
+  alignas(64) double out[simd::kSegmentOutputs * kBlock];
+  int segs[kBlock];
+  for (int k0 = 0; k0 < entries;) {
+    // The next entries, up to kBlock stadium pairs among them.
+    int ns = 0, k1 = k0;
+    screened_.clear();
+    for (; k1 < entries && ns < kBlock; ++k1) {
+      Closest c;
+      const int kind = screen(b, walls, list, k1, c);
+      if (kind == 0) continue;
+      if (kind == 2) segs[ns++] = k1;
+      screened_.push_back({k1, kind, c});
+    }
+    simd::segment_pairs(&vertices_[0].x, list.i.data(), list.j.data(), segs, ns, out, kBlock);
+    int s = 0;
+    for (const Screened& e : screened_) {
+      Closest c = e.cl;
+      if (e.kind == 2) {
+        const double* o = out + s++;
+        if (o[7 * kBlock] != 0 || !(o[6 * kBlock] < 1e300)) {  // left to the scalar code (or not finite)
+          c = closest_skeletons(&vertices_[2 * list.i[e.k]], 2, &vertices_[2 * list.j[e.k]], 2);
+        } else {
+          c.pa = {o[0], o[kBlock]};
+          c.pb = {o[2 * kBlock], o[3 * kBlock]};
+          c.normal = {o[4 * kBlock], o[5 * kBlock]};
+          c.distance = o[6 * kBlock];
+          c.crossed = false;
         }
-        cl = closest_skeletons(vi, b.vertex_count(i), &vertices_[stride_ * j], b.vertex_count(j));
       }
+      apply_pair(b, list, e.k, c, walls);
     }
-    const Gap g{i, j, cl.distance - b.r[i] - rj, cl.normal};
-    if (g.s >= range_) continue;
-    Vec2 Fi{0, 0}, Fj{0, 0};
-    for (size_t q = 0; q < kinds_.size(); ++q) {
-      const Kind& f = info_[q];
-      if (g.s >= f.range || (wall && !f.walls)) continue;
-      const Vec2 fi = kinds_[q]->on_i(g, b, desired_);
-      Fi = Fi + fi;
-      if (wall) continue;
-      Fj = Fj + (f.symmetric ? -1.0 * fi : kinds_[q]->on_i(Gap{j, i, g.s, -1.0 * g.n}, b, desired_));
-    }
-    apply(b, i, cl.pa - b.r[i] * g.n, Fi);
-    if (!wall) apply(b, j, cl.pb + rj * g.n, Fj);
+    k0 = k1;
   }
 }
 

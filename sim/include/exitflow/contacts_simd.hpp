@@ -1,5 +1,6 @@
 // Vector kernels of pass 2 of the contacts (contacts.cpp) for disks and stadia with the
-// spring_dashpot law: the narrow phase and the law over the entries pass 1 kept. One binary runs on
+// spring_dashpot law: the narrow phase and the law over the entries pass 1 kept; and the closest
+// points of stadium pairs for the forces at a distance (distance_forces.cpp). One binary runs on
 // any x86-64: Google Highway compiles contacts_simd.cpp once per instruction set (SSE4, AVX2, AVX-512,
 // ...) and calls the best the CPU has, chosen at run time.
 //
@@ -41,6 +42,15 @@ struct LawConstants {
 constexpr int kOutputs = 7;
 void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap);
+
+// The closest points of two stadia's skeletons for the forces at a distance (distance_forces.cpp):
+// closest_segment_segment(v[2 i], v[2 i + 1], v[2 j], v[2 j + 1]) of the bodies i = li[k], j = lj[k]
+// of the entries k = cand[0, n), with v the skeleton vertices (x, y), two per body. Per entry c,
+// out[q cap + c] holds, for q = 0, 1: pa; 2, 3: pb; 4, 5: the normal; 6: the distance; 7: 1 where the
+// lane is left to the scalar closest_segment_segment (crossing or (nearly) parallel segments, a
+// point), its other values void.
+constexpr int kSegmentOutputs = 8;
+void segment_pairs(const double* vertices, const int* li, const int* lj, const int* cand, int n, double* out, int cap);
 
 // The instruction set the kernels run on ("AVX3" is AVX-512), and every one the CPU and the build have.
 std::string target();

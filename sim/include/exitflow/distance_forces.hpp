@@ -13,6 +13,10 @@
 // disks, stadia and polygons alike) give the surface gap s = distance - r_i - r_j (< 0 when they
 // overlap) and the unit normal n from j to i. The force on i acts at i's surface point facing j
 // (pa - r_i n), the force on j at j's (pb + r_j n): stadia and polygons feel a torque, disks none.
+// Cost: the entries are screened first (bounding circles; for a stadium i the distance from its
+// skeleton to j's centre, less h_j); in scenes of disks and stadia (contact.simd), the closest points
+// of the stadium pairs left come from the vector kernels (contacts_simd.hpp) by blocks of 256, and
+// every pair's force is then added in list order, as the scalar loop adds it: the same bits.
 //
 // A new kind: a class deriving from DistanceForce in distance_forces.cpp, its parameters in
 // params.hpp (a section of its own, keys in scene.cpp's table), one line in distance_forces(), and a
@@ -82,6 +86,15 @@ class DistanceForces {
   int stride_ = 2;             // vertex slots per body
   std::vector<Vec2> vertices_;  // world-frame skeleton vertices, stride_ per body
   std::vector<Vec2> desired_;   // desired directions (when a kind needs them)
+  bool simd_ = true;            // contact.simd: stadium pairs' closest points by the vector kernels
+  struct Screened {
+    int k, kind;  // entry; 1: its closest points `cl` known, 2: two stadia (the kernels' or scalar)
+    Closest cl;
+  };
+  std::vector<Screened> screened_;  // a block's entries within reach, in list order
+
+  int screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k, Closest& cl) const;
+  void apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls);
 };
 
 }  // namespace exitflow

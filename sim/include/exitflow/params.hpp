@@ -36,9 +36,10 @@ struct ContactParams {
   // workflow runs one single-threaded simulation per core). Pays for large scenes only: 2 threads give
   // 1.25x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md, b118ee3).
   int threads = 1;
-  // -, vector instructions for the contacts of disk and stadium scenes with the spring_dashpot law (Google
-  // Highway, the best instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance
-  // only: the results are bit-identical to the scalar loops (false), tests/test_simd.cpp.
+  // -, vector instructions for the contacts of disk and stadium scenes with the spring_dashpot law, and
+  // for the closest points of stadium pairs in the forces at a distance (Google Highway, the best
+  // instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance only: the results
+  // are bit-identical to the scalar loops (false), tests/test_simd.cpp.
   bool simd = true;
 };
 
