@@ -72,7 +72,8 @@ double DistanceForces::range_of(const Params& p) {
 // Entry k: whether the pair can be within range (the walls, the bounding circles, and for a stadium i
 // pass 1's tighter test), and for the pairs that need no segment test (walls, two disks) their
 // closest points. Returns 0: out of range; 1: `cl` set; 2: two stadia, the segment test to do.
-int DistanceForces::screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k,
+// Forced inline (as apply_pair): called once per entry, as calls they cost disk scenes 25 % of a step.
+[[gnu::always_inline]] inline int DistanceForces::screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k,
                            Closest& cl) const {
   const int i = list.i[k], j = list.j[k];
   if (j < 0) {
@@ -119,7 +120,7 @@ int DistanceForces::screen(const Bodies& b, const std::vector<Wall>& walls, cons
 }
 
 // Entry k with its closest points: the forces of every kind within range, added to i and j.
-void DistanceForces::apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls) {
+[[gnu::always_inline]] inline void DistanceForces::apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls) {
   const int i = list.i[k], j = list.j[k];
   const bool wall = j < 0;
   const double rj = wall ? walls[-1 - j].r : b.r[j];
