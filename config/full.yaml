@@ -124,8 +124,8 @@ social:
   seeds: 3
   alpha: 0.05                      # faster-is-slower tests (Bonferroni over the neighbouring pairs)
   fraction: 0.9                    # T_k = time of the ceil(0.9 N)-th exit
-  # 16 models x 6 v0 x 3 seeds = 288 runs of each kind: about 45 min of simulator time (not measured;
-  # from the quick runs' cost, 0.5-1.4 M particle-steps/s with repulsion)
+  # 16 models x 6 v0 x 3 seeds = 288 runs of each kind: 5667 s of job time for the 576 at a85530b on a
+  # loaded machine (docs/performance.md, "Round two, part three"; the social scene is 2-3x faster since)
   steady: {set: {particles.count: 150, measure.transient: 5.0, measure.window: 20.0, measure.blocks: 5, measure.clog_time: 15.0}}
   evacuation: {set: {particles.count: 150, measure.transient: 0.0, measure.window: 300.0, measure.clog_time: 30.0}}
   # the granular silo (fig2a's settings) below fig2a's narrowest width, for the clogging statistics
