@@ -179,22 +179,29 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   if constexpr (Segs) hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 6 * cap);
 }
 
+// kernel(ks, out, cap) over the entries cand[0, n), N at a time; the last n mod N as a full vector padded
+// with the last entry, into a local block whose first lanes are copied to out (kOut slots per entry).
+template <int kOut, class D, class Kernel>
+HWY_INLINE void ByVectors(D d, const int* cand, int n, double* out, int cap, const Kernel& kernel) {
+  const int N = static_cast<int>(hn::Lanes(d));
+  int c = 0;
+  for (; c + N <= n; c += N) kernel(cand + c, out + c, cap);
+  if (c == n) return;
+  constexpr int kMax = HWY_MAX_BYTES / sizeof(double);
+  HWY_ALIGN int ks[kMax];
+  HWY_ALIGN double tail[kOut * kMax];
+  for (int l = 0; l < N; ++l) ks[l] = cand[std::min(c + l, n - 1)];
+  kernel(ks, tail, N);
+  for (int q = 0; q < kOut; ++q)
+    for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
+}
+
 template <bool Friction, bool Segs>
 void ForcesT(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
              int cap) {
   const hn::ScalableTag<double> d;
-  const int N = static_cast<int>(hn::Lanes(d));
-  int c = 0;
-  for (; c + N <= n; c += N) Pairs<Friction, Segs>(d, L, a, xi, cand + c, out + c, cap);
-  if (c == n) return;
-  // The last n - c < N entries: a full vector over them, padded with the last one, into a local block.
-  constexpr int kMax = HWY_MAX_BYTES / sizeof(double);
-  HWY_ALIGN int ks[kMax];
-  HWY_ALIGN double tail[kOutputs * kMax];
-  for (int l = 0; l < N; ++l) ks[l] = cand[std::min(c + l, n - 1)];
-  Pairs<Friction, Segs>(d, L, a, xi, ks, tail, N);
-  for (int q = 0; q < kOutputs; ++q)
-    for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
+  ByVectors<kOutputs>(d, cand, n, out, cap,
+                      [&](const int* ks, double* o, int c) { Pairs<Friction, Segs>(d, L, a, xi, ks, o, c); });
 }
 
 void Forces(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
@@ -234,17 +241,8 @@ HWY_INLINE void SegmentPairs(D d, const double* v, const int* li, const int* lj,
 
 void Segs(const double* v, const int* li, const int* lj, const int* cand, int n, double* out, int cap) {
   const hn::ScalableTag<double> d;
-  const int N = static_cast<int>(hn::Lanes(d));
-  int c = 0;
-  for (; c + N <= n; c += N) SegmentPairs(d, v, li, lj, cand + c, out + c, cap);
-  if (c == n) return;
-  constexpr int kMax = HWY_MAX_BYTES / sizeof(double);
-  HWY_ALIGN int ks[kMax];
-  HWY_ALIGN double tail[kSegmentOutputs * kMax];
-  for (int l = 0; l < N; ++l) ks[l] = cand[std::min(c + l, n - 1)];
-  SegmentPairs(d, v, li, lj, ks, tail, N);
-  for (int q = 0; q < kSegmentOutputs; ++q)
-    for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
+  ByVectors<kSegmentOutputs>(d, cand, n, out, cap,
+                             [&](const int* ks, double* o, int c) { SegmentPairs(d, v, li, lj, ks, o, c); });
 }
 
 }  // namespace HWY_NAMESPACE
