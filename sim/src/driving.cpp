@@ -10,11 +10,20 @@
 namespace exitflow {
 namespace {
 
+// Bodies [i0, i1) as a kernel over raw arrays (parallel.hpp, for_each_block: no reloads of g and gamma
+// after each store, and the loop vectorises).
+void drive_granular_block(int i0, int i1, double g, double gamma, const double* __restrict m,
+                          const double* __restrict vx, const double* __restrict vy, double* __restrict fx,
+                          double* __restrict fy) {
+  for (int i = i0; i < i1; ++i) {
+    fx[i] -= m[i] * gamma * vx[i];
+    fy[i] -= m[i] * (g + gamma * vy[i]);
+  }
+}
+
 void drive_granular(const Drive& d, Bodies& b) {
-  const int n = b.size();
-  for_each_index(d.threads, n, [&](int i) {
-    b.fx[i] -= b.m[i] * d.gamma * b.vx[i];
-    b.fy[i] -= b.m[i] * (d.g + d.gamma * b.vy[i]);
+  for_each_block(d.threads, b.size(), [&](int i0, int i1) {
+    drive_granular_block(i0, i1, d.g, d.gamma, b.m.data(), b.vx.data(), b.vy.data(), b.fx.data(), b.fy.data());
   });
 }
 

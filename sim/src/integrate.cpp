@@ -25,20 +25,46 @@ inline void drift(Bodies& b, int i, double h) {
   b.th[i] += h * b.w[i];
 }
 
+// Verlet's loops over bodies [i0, i1), as kernels over raw arrays (parallel.hpp, for_each_block): the
+// same operations as kick() and drift(), in the same order. Parked bodies (active = 0) get a step of 0
+// instead of a branch (v + 0 f = v, x + 0 v = x), so the loops have no data-dependent branches.
+void kick_block(int i0, int i1, double h, const std::uint8_t* __restrict active, const double* __restrict fx,
+                const double* __restrict fy, const double* __restrict tq, const double* __restrict inv_m,
+                const double* __restrict inv_I, double* __restrict vx, double* __restrict vy, double* __restrict w) {
+  for (int i = i0; i < i1; ++i) {
+    const double hi = active[i] ? h : 0.0;
+    vx[i] += hi * fx[i] * inv_m[i];
+    vy[i] += hi * fy[i] * inv_m[i];
+    w[i] += hi * tq[i] * inv_I[i];
+  }
+}
+void drift_block(int i0, int i1, double h, const std::uint8_t* __restrict active, const double* __restrict vx,
+                 const double* __restrict vy, const double* __restrict w, double* __restrict x, double* __restrict y,
+                 double* __restrict th) {
+  for (int i = i0; i < i1; ++i) {
+    const double hi = active[i] ? h : 0.0;
+    x[i] += hi * vx[i];
+    y[i] += hi * vy[i];
+    th[i] += hi * w[i];
+  }
+}
+void kick(Bodies& b, int i0, int i1, double h) {
+  kick_block(i0, i1, h, b.active.data(), b.fx.data(), b.fy.data(), b.tq.data(), b.inv_m.data(), b.inv_I.data(),
+             b.vx.data(), b.vy.data(), b.w.data());
+}
+
 class Verlet final : public Integrator {
  public:
-  // One pass: half kick, then drift. Parked bodies (active = 0) get a step of 0 instead of a branch
-  // (v + 0 f = v, x + 0 v = x), so the loops have no data-dependent branches.
+  // One pass: half kick, then drift.
   void before_forces(Bodies& b, double dt) override {
-    const int n = b.size();
-    for_each_index(threads, n, [&](int i) {
-      kick(b, i, b.active[i] ? 0.5 * dt : 0.0);
-      drift(b, i, b.active[i] ? dt : 0.0);
+    for_each_block(threads, b.size(), [&b, dt](int i0, int i1) {
+      kick(b, i0, i1, 0.5 * dt);
+      drift_block(i0, i1, dt, b.active.data(), b.vx.data(), b.vy.data(), b.w.data(), b.x.data(), b.y.data(),
+                  b.th.data());
     });
   }
   void after_forces(Bodies& b, double dt) override {
-    const int n = b.size();
-    for_each_index(threads, n, [&](int i) { kick(b, i, b.active[i] ? 0.5 * dt : 0.0); });
+    for_each_block(threads, b.size(), [&b, dt](int i0, int i1) { kick(b, i0, i1, 0.5 * dt); });
   }
   double stability_omega_dt() const override { return 2.0; }
   int order() const override { return 2; }
