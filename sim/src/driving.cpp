@@ -27,18 +27,31 @@ void drive_granular(const Drive& d, Bodies& b) {
   });
 }
 
+// By blocks of bodies, in two passes: first each body's direction e and the angle it should face (the
+// atan2 calls one after the other, none waiting on a force), then the forces and torques, in the same
+// operations as one pass would do them.
 void drive_pedestrian(const Drive& d, Bodies& b) {
-  const int n = b.size();
   const double w0 = d.ped.omega_rot, c = 2 * d.ped.zeta * d.ped.omega_rot;
-  for_each_index(d.threads, n, [&](int i) {
-    if (!b.active[i]) return;
-    const Vec2 e = pedestrian_direction(d, b, i);
-    b.fx[i] += b.m[i] * (d.g * e.x - d.gamma * b.vx[i]);
-    b.fy[i] += b.m[i] * (d.g * e.y - d.gamma * b.vy[i]);
-    if (b.inv_I[i] == 0) return;
-    const double wanted = std::atan2(e.y, e.x) + 0.5 * M_PI;
-    const double err = wrap_half_turn(b.th[i] - wanted);
-    b.tq[i] += b.I[i] * (-w0 * w0 * err - c * b.w[i]);
+  for_each_block(d.threads, b.size(), [&](int i0, int i1) {
+    constexpr int kBlock = 256;
+    Vec2 e[kBlock];
+    double wanted[kBlock];
+    for (int k0 = i0; k0 < i1; k0 += kBlock) {
+      const int k1 = std::min(i1, k0 + kBlock);
+      for (int i = k0; i < k1; ++i) {
+        if (!b.active[i]) continue;
+        e[i - k0] = pedestrian_direction(d, b, i);
+        if (b.inv_I[i] != 0) wanted[i - k0] = std::atan2(e[i - k0].y, e[i - k0].x) + 0.5 * M_PI;
+      }
+      for (int i = k0; i < k1; ++i) {
+        if (!b.active[i]) continue;
+        b.fx[i] += b.m[i] * (d.g * e[i - k0].x - d.gamma * b.vx[i]);
+        b.fy[i] += b.m[i] * (d.g * e[i - k0].y - d.gamma * b.vy[i]);
+        if (b.inv_I[i] == 0) continue;
+        const double err = wrap_half_turn(b.th[i] - wanted[i - k0]);
+        b.tq[i] += b.I[i] * (-w0 * w0 * err - c * b.w[i]);
+      }
+    }
   });
 }
 
