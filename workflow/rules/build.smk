@@ -1,13 +1,15 @@
-# The one build: configure the one CMake tree (Release) once and build every target in it. Its
+# The one build: configure the one CMake tree (Release) once and build the workflow's binaries in it. Its
 # outputs are all the binaries the workflow runs; each rule that runs one takes it from this rule's
 # outputs (rules.build.output.<name>), so Snakemake orders every run after the build and only one
 # job ever configures the tree. An edit of any input reruns this rule (CMake recompiles only what
 # the edit touches) and with it every job downstream of any of the binaries: with one rule,
 # Snakemake cannot tell which binary an edit changed.
 # Inputs: the top-level CMakeLists.txt and cmake/, and every file of sim/, analysis/, crosscheck/ and
-# study/ except their tests/ folders. tests/ and bench/ are built too (all targets), but are not
-# inputs: none of the workflow's binaries is made from them, so editing a test or a benchmark does
-# not rerun the simulations. (BUILD, the binaries' paths and sources() are in workflow/rules/common.smk.)
+# study/ except their tests/ folders. Only the binaries below are built (each output's file name is
+# its CMake target): the tests and benchmarks are not needed by any job, and leaving them to
+# `tools/test.sh` (same tree) takes 26 s off a fresh build on 2 cores (91 s instead of 117 s,
+# measured at 56e35e5), on the path of every job. tests/ and bench/ are not inputs either, so editing
+# a test or a benchmark does not rerun the simulations. (BUILD, the binaries' paths and sources() are in workflow/rules/common.smk.)
 
 
 rule build:
@@ -22,6 +24,7 @@ rule build:
     params:
         build=lambda w: BUILD,
         type=config["build"]["type"],
+        targets=lambda w, output: " ".join(os.path.basename(f) for f in output),
     threads: config["build"]["jobs"]
     resources:
         mem_mb=4000,
@@ -32,7 +35,7 @@ rule build:
         "../envs/exitflow.yaml"
     shell:
         "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
-        " && cmake --build {params.build} -j{threads}) > {log} 2>&1"
+        " && cmake --build {params.build} -j{threads} --target {params.targets}) > {log} 2>&1"
         # CMake leaves a binary that the edit did not change as it was; older than the edited
         # input, it would make Snakemake rerun this rule every time.
         " && touch {output}"
