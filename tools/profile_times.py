@@ -3,6 +3,8 @@
 `tools/regenerate.sh PROFILE` writes to logs/regenerate-PROFILE.log) and prints, per rule, the jobs,
 their summed and longest wall time, and their share; then the run's wall time, the cores, how much of
 cores x wall the jobs kept busy, and how long the end of the run had fewer jobs running than cores.
+Busy core time and the tail count a job's threads (its `threads:` line; 1 when there is none): the
+two-thread build keeps both cores busy.
 
     /usr/bin/python3 tools/profile_times.py logs/regenerate-full.log [--markdown] [--top N]
 
@@ -20,18 +22,19 @@ RULE = re.compile(r"^(?:local)?rule (\w+):$")
 JOBID = re.compile(r"^\s+jobid: (\d+)$")
 FINISHED = re.compile(r"^Finished job (\d+)\.$")
 CORES = re.compile(r"^Provided cores: (\d+)")
+THREADS = re.compile(r"^\s+threads: (\d+)$")
 
 
 def parse(lines):
-    """(jobs, cores): jobs maps jobid -> {"rule", "start", "end"} (end None while running)."""
+    """(jobs, cores): jobs maps jobid -> {"rule", "start", "end", "threads"} (end None while running)."""
     jobs, cores = {}, None
-    stamp, rule = None, None
+    stamp, rule, last = None, None, None
     for raw in lines:
         line = raw.rstrip("\n")
         m = STAMP.match(line)
         if m:
             stamp = datetime.datetime.strptime(" ".join(m.group(1).split()), "%a %b %d %H:%M:%S %Y")
-            rule = None
+            rule, last = None, None
             continue
         m = CORES.match(line)
         if m:
@@ -43,8 +46,13 @@ def parse(lines):
             continue
         m = JOBID.match(line)
         if m and rule is not None and stamp is not None:
-            jobs[int(m.group(1))] = {"rule": rule, "start": stamp, "end": None}
+            last = int(m.group(1))
+            jobs[last] = {"rule": rule, "start": stamp, "end": None, "threads": 1}
             rule = None
+            continue
+        m = THREADS.match(line)
+        if m and last is not None:
+            jobs[last]["threads"] = int(m.group(1))
             continue
         m = FINISHED.match(line)
         if m and stamp is not None and int(m.group(1)) in jobs:
@@ -67,11 +75,12 @@ def summarise(jobs, cores):
         r["seconds"] += s
         r["longest"] = max(r["longest"], s)
     busy = sum(r["seconds"] for r in per_rule.values())
-    # The tail: from the moment the count of running jobs fell below the cores for the last time to
-    # the end (jobs are counted, not their threads).
+    core_seconds = sum((j["end"] - j["start"]).total_seconds() * j["threads"] for j in done)
+    # The tail: from the moment the running jobs' threads fell below the cores for the last time to
+    # the end.
     tail = None
     if cores:
-        events = sorted([(j["start"], 1) for j in done] + [(j["end"], -1) for j in done])
+        events = sorted([(j["start"], j["threads"]) for j in done] + [(j["end"], -j["threads"]) for j in done])
         running, fell = 0, t0
         for t, d in events:
             was = running
@@ -80,7 +89,7 @@ def summarise(jobs, cores):
                 fell = t
         tail = (t1 - fell).total_seconds()
     running = sorted(j["rule"] for j in jobs.values() if j["end"] is None)
-    return {"wall": wall, "cores": cores, "busy": busy, "per_rule": per_rule, "tail": tail,
+    return {"wall": wall, "cores": cores, "busy": busy, "core_seconds": core_seconds, "per_rule": per_rule, "tail": tail,
             "running": running, "finished": len(done)}
 
 
@@ -107,9 +116,9 @@ def report(s, markdown=False, top=None):
     out.append(f"finished jobs: {s['finished']}; wall time (first start to last finish): {s['wall']:.0f} s "
                f"({s['wall'] / 60:.1f} min); job time summed: {s['busy']:.0f} s")
     if s["cores"]:
-        use = s["busy"] / (s["cores"] * s["wall"]) if s["wall"] > 0 else float("nan")
-        out.append(f"cores: {s['cores']}; busy: {100 * use:.0f} % of cores x wall; "
-                   f"fewer jobs than cores for the last {s['tail']:.0f} s")
+        use = s["core_seconds"] / (s["cores"] * s["wall"]) if s["wall"] > 0 else float("nan")
+        out.append(f"cores: {s['cores']}; busy: {100 * use:.0f} % of cores x wall (jobs x their threads); "
+                   f"fewer threads running than cores for the last {s['tail']:.0f} s")
     if s["running"]:
         out.append(f"still running when the log ends: {len(s['running'])} ({', '.join(sorted(set(s['running'])))})")
     return "\n".join(out)

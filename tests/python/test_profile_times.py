@@ -71,8 +71,11 @@ class ProfileTimes(unittest.TestCase):
         s = self.s
         self.assertEqual(s["cores"], 2)
         self.assertEqual(s["wall"], 110.0)  # 00:00:00 to the last finish, 00:01:50
-        self.assertEqual(s["busy"], 140.0)
-        # Two jobs ran at once (both cores busy) until 00:01:30, one after: a tail of 20 s.
+        self.assertEqual(s["busy"], 140.0)  # job time: the build's 60 s once
+        self.assertEqual(s["core_seconds"], 200.0)  # the build's two threads: 120 core-seconds
+        self.assertIn("busy: 91 % of cores x wall", pt.report(s))  # 200 / (2 x 110)
+        # The two-thread build, then two jobs at once (both cores busy) until 00:01:30, one after: a tail
+        # of 20 s.
         self.assertEqual(s["tail"], 20.0)
         self.assertEqual(s["finished"], 4)
         self.assertEqual(s["running"], ["simulate"])  # job 9 never finished: listed, not counted
