@@ -1,6 +1,7 @@
 // Forces at a distance (distance_forces.hpp): the social repulsion against its closed form for disks,
-// stadia (side to side, cap to side, and at random near the range, against closest_skeletons over all pairs) and walls, its anisotropy, the cut-off range across neighbour
-// list rebuilds (against brute force over all pairs), and the scene errors of its parameters.
+// stadia (side to side, cap to side, and at random near the range, against closest_skeletons over all
+// pairs) and walls, its anisotropy, the cut-off range across neighbour list rebuilds (against brute
+// force over all pairs), and the scene errors of its parameters.
 #include <gtest/gtest.h>
 
 #include <cmath>

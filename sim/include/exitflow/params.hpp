@@ -34,7 +34,8 @@ struct ContactParams {
   // -, OpenMP threads of the step's loops: contacts, driving, integration, the list's displacement
   // check (performance only: results are bit-identical for any value, tests/test_scene.cpp; the
   // workflow runs one single-threaded simulation per core). Pays for large scenes only: 2 threads give
-  // 1.25x on 10^5 disks (bench/run.sh --threads 2, docs/performance.md, b118ee3).
+  // 1.34-1.38x on 10^5 disks (exitflow-bench --only wide_silo_1e5 --threads 2, docs/performance.md,
+  // round two, part four, 56e35e5).
   int threads = 1;
   // -, vector instructions for the contacts of disk and stadium scenes with the spring_dashpot law, and
   // for the closest points of stadium pairs in the forces at a distance (Google Highway, the best
