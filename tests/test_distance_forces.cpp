@@ -1,7 +1,8 @@
 // Forces at a distance (distance_forces.hpp): the social repulsion against its closed form for disks,
 // stadia (side to side, cap to side, and at random near the range, against closest_skeletons over all
 // pairs) and walls, its anisotropy, the cut-off range across neighbour list rebuilds (against brute
-// force over all pairs), and the scene errors of its parameters.
+// force over all pairs), the scene errors of its parameters, and the vector path's blocks against the
+// scalar loop.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -251,4 +252,38 @@ bodies:
   }
   EXPECT_GT(within, 100);
   EXPECT_GT(decided, 10);
+}
+
+TEST(SocialRepulsion, VectorBlocksGiveTheScalarLoopsBits) {
+  // Many disks and a few stadia (every disk pair and wall within range is screened in place, and a
+  // block of the vector path ends at 1024 such entries long before it holds 256 stadium pairs): the
+  // forces after some steps with contact.simd on and off, bit for bit, and the stadia moved.
+  std::string bodies;
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-0.02, 0.02);
+  int stadia = 0;
+  for (int r = 0; r < 30; ++r)
+    for (int c = 0; c < 40; ++c) {
+      const bool stadium = (r * 40 + c) % 37 == 0;
+      stadia += stadium;
+      bodies += fmt::format("  - {{x: {}, y: {}, theta: {}, diameter: 0.3, aspect_ratio: {}}}\n", 0.45 * c + u(rng),
+                            0.45 * r + u(rng), 50 * u(rng), stadium ? 2.0 : 1.0);
+    }
+  const std::string walls = "walls:\n  - {x1: -1, y1: -1, x2: 19, y2: -1}\n  - {x1: -1, y1: -1, x2: -1, y2: 14}\n";
+  auto run = [&](bool simd) {
+    World w(parse_scene(social_scene(bodies, walls), "test.yaml", {fmt::format("contact.simd={}", simd)}));
+    for (int s = 0; s < 50; ++s) w.step();
+    return w.bodies();
+  };
+  const Bodies on = run(true), off = run(false);
+  ASSERT_GT(stadia, 20);
+  for (int i = 0; i < on.size(); ++i) {
+    ASSERT_EQ(on.fx[i], off.fx[i]) << "body " << i;
+    ASSERT_EQ(on.fy[i], off.fy[i]) << "body " << i;
+    ASSERT_EQ(on.tq[i], off.tq[i]) << "body " << i;
+    ASSERT_EQ(on.x[i], off.x[i]) << "body " << i;
+  }
+  double moved = 0;
+  for (int i = 0; i < on.size(); ++i) moved = std::max(moved, std::abs(on.w[i]));
+  EXPECT_GT(moved, 0);
 }

@@ -163,37 +163,39 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
   }
   // Stadia (and disks): by blocks of entries, the stadium pairs' closest points from the vector
   // kernels (contacts_simd.hpp), then every pair's forces in list order, as the scalar loop adds them.
-  constexpr int kBlock = 256;
+  constexpr int kBlock = 256, kScreened = 4 * kBlock;
   alignas(64) double out[simd::kSegmentOutputs * kBlock];
-  int segs[kBlock];
+  int segs[kBlock], sk[kScreened];
+  unsigned char kind[kScreened];
+  screened_cl_.resize(kScreened);
   for (int k0 = 0; k0 < entries;) {
-    // The next entries, up to kBlock stadium pairs among them.
-    int ns = 0, k1 = k0;
-    screened_.clear();
-    for (; k1 < entries && ns < kBlock; ++k1) {
-      Closest c;
-      const int kind = screen(b, walls, list, k1, c);
-      if (kind == 0) continue;
-      if (kind == 2) segs[ns++] = k1;
-      screened_.push_back({k1, kind, c});
+    // The next entries, up to kBlock stadium pairs and kScreened entries within reach among them.
+    int ns = 0, m = 0, k1 = k0;
+    for (; k1 < entries && ns < kBlock && m < kScreened; ++k1) {
+      kind[m] = static_cast<unsigned char>(screen(b, walls, list, k1, screened_cl_[m]));
+      if (kind[m] == 0) continue;
+      if (kind[m] == 2) segs[ns++] = k1;
+      sk[m++] = k1;
     }
     simd::segment_pairs(&vertices_[0].x, list.i.data(), list.j.data(), segs, ns, out, kBlock);
     int s = 0;
-    for (const Screened& e : screened_) {
-      Closest c = e.cl;
-      if (e.kind == 2) {
-        const double* o = out + s++;
-        if (o[7 * kBlock] != 0 || !(o[6 * kBlock] < 1e300)) {  // left to the scalar code (or not finite)
-          c = closest_skeletons(&vertices_[2 * list.i[e.k]], 2, &vertices_[2 * list.j[e.k]], 2);
-        } else {
-          c.pa = {o[0], o[kBlock]};
-          c.pb = {o[2 * kBlock], o[3 * kBlock]};
-          c.normal = {o[4 * kBlock], o[5 * kBlock]};
-          c.distance = o[6 * kBlock];
-          c.crossed = false;
-        }
+    for (int q = 0; q < m; ++q) {
+      const int k = sk[q];
+      if (kind[q] == 1) {
+        apply_pair(b, list, k, screened_cl_[q], walls);
+        continue;
       }
-      apply_pair(b, list, e.k, c, walls);
+      const double* o = out + s++;
+      Closest c;
+      if (o[7 * kBlock] != 0 || !(o[6 * kBlock] < 1e300)) {  // left to the scalar code (or not finite)
+        c = closest_skeletons(&vertices_[2 * list.i[k]], 2, &vertices_[2 * list.j[k]], 2);
+      } else {
+        c.pa = {o[0], o[kBlock]};
+        c.pb = {o[2 * kBlock], o[3 * kBlock]};
+        c.normal = {o[4 * kBlock], o[5 * kBlock]};
+        c.distance = o[6 * kBlock];
+      }
+      apply_pair(b, list, k, c, walls);
     }
     k0 = k1;
   }

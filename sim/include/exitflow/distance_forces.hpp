@@ -87,11 +87,11 @@ class DistanceForces {
   std::vector<Vec2> vertices_;  // world-frame skeleton vertices, stride_ per body
   std::vector<Vec2> desired_;   // desired directions (when a kind needs them)
   bool simd_ = true;            // contact.simd: stadium pairs' closest points by the vector kernels
-  struct Screened {
-    int k, kind;  // entry; 1: its closest points `cl` known, 2: two stadia (the kernels' or scalar)
-    Closest cl;
-  };
-  std::vector<Screened> screened_;  // a block's entries within reach, in list order
+  // A block's entries within reach, in list order, written in place by screen(): the closest points
+  // of an entry of kind 1 (walls, disks; the pairs of kind 2, two stadia, get theirs from the
+  // kernels or the scalar code). Copying a whole Closest per entry into a vector of structs, as
+  // before, cost a failed store-to-load forwarding per entry: about 10 % of a social room's step.
+  std::vector<Closest> screened_cl_;
 
   int screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k, Closest& cl) const;
   void apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls);
