@@ -269,7 +269,7 @@ TEST(SocialRepulsion, VectorBlocksGiveTheScalarLoopsBits) {
       bodies += fmt::format("  - {{x: {}, y: {}, theta: {}, diameter: 0.3, aspect_ratio: {}}}\n", 0.45 * c + u(rng),
                             0.45 * r + u(rng), 50 * u(rng), stadium ? 2.0 : 1.0);
     }
-  const std::string walls = "walls:\n  - {x1: -1, y1: -1, x2: 19, y2: -1}\n  - {x1: -1, y1: -1, x2: -1, y2: 14}\n";
+  const std::string walls = "walls:\n  - {x1: -0.5, y1: -0.5, x2: 19, y2: -0.5}\n  - {x1: -0.5, y1: -0.5, x2: -0.5, y2: 14}\n";
   auto run = [&](bool simd) {
     World w(parse_scene(social_scene(bodies, walls), "test.yaml", {fmt::format("contact.simd={}", simd)}));
     for (int s = 0; s < 50; ++s) w.step();

@@ -71,7 +71,8 @@ double DistanceForces::range_of(const Params& p) {
 
 // Entry k: whether the pair can be within range (the walls, the bounding circles, and for a stadium i
 // pass 1's tighter test), and for the pairs that need no segment test (walls, two disks) their
-// closest points. Returns 0: out of range; 1: `cl` set; 2: two stadia, the segment test to do.
+// closest points. Returns 0: out of range; 1: `cl` set; 2: two stadia, the segment test to do; 3: a
+// stadium against wall -1 - j, the segment test to do (segment_test below).
 // Forced inline (as apply_pair): called once per entry, as calls they cost disk scenes 25 % of a step.
 [[gnu::always_inline]] inline int DistanceForces::screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k,
                            Closest& cl) const {
@@ -81,6 +82,8 @@ double DistanceForces::range_of(const Params& p) {
     if (!walls_ || !w.enabled) return 0;
     if (b.h[i] == 0) {
       cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
+    } else if (b.vertex_count(i) == 2) {
+      return 3;
     } else {
       const Vec2 ends[2] = {w.a, w.b};
       cl = closest_skeletons(&vertices_[stride_ * i], b.vertex_count(i), ends, 2);
@@ -117,6 +120,14 @@ double DistanceForces::range_of(const Params& p) {
   }
   cl = closest_skeletons(vi, b.vertex_count(i), &vertices_[stride_ * j], b.vertex_count(j));
   return 1;
+}
+
+// The segment test of an entry of kind 2 (two stadia) or 3 (a stadium and a wall), in scalar code.
+inline Closest DistanceForces::segment_test(const std::vector<Wall>& walls, const PairList& list, int k) const {
+  const int i = list.i[k], j = list.j[k];
+  if (j >= 0) return closest_skeletons(&vertices_[2 * i], 2, &vertices_[2 * j], 2);
+  const Vec2 ends[2] = {walls[-1 - j].a, walls[-1 - j].b};
+  return closest_skeletons(&vertices_[2 * i], 2, ends, 2);
 }
 
 // Entry k with its closest points: the forces of every kind within range, added to i and j.
@@ -156,28 +167,44 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
       Closest cl;
       const int kind = screen(b, walls, list, k, cl);
       if (kind == 0) continue;
-      if (kind == 2) cl = closest_skeletons(&vertices_[2 * list.i[k]], 2, &vertices_[2 * list.j[k]], 2);
+      if (kind >= 2) cl = segment_test(walls, list, k);
       apply_pair(b, list, k, cl, walls);
     }
     return;
   }
-  // Stadia (and disks): by blocks of entries, the stadium pairs' closest points from the vector
-  // kernels (contacts_simd.hpp), then every pair's forces in list order, as the scalar loop adds them.
+  // Stadia (and disks): by blocks of entries, the closest points of the stadium pairs and of the
+  // stadia against walls from the vector kernels (contacts_simd.hpp), then every pair's forces in list
+  // order, as the scalar loop adds them. The walls' ends follow the bodies' vertices, wall w as body
+  // n + w; the kernels' pairs (bodies pi, pj) are in seg_i_, seg_j_, each lane c its own entry.
   constexpr int kBlock = 256, kScreened = 4 * kBlock;
+  vertices_.resize(2 * (static_cast<size_t>(n) + walls.size()));
+  for (size_t w = 0; w < walls.size(); ++w) {
+    vertices_[2 * (n + w)] = walls[w].a;
+    vertices_[2 * (n + w) + 1] = walls[w].b;
+  }
   alignas(64) double out[simd::kSegmentOutputs * kBlock];
-  int segs[kBlock], sk[kScreened];
+  int seg_i[kBlock], seg_j[kBlock], sk[kScreened];
   unsigned char kind[kScreened];
+  static const std::vector<int> lanes = [] {
+    std::vector<int> v(kBlock);
+    for (int c = 0; c < kBlock; ++c) v[c] = c;
+    return v;
+  }();
   screened_cl_.resize(kScreened);
   for (int k0 = 0; k0 < entries;) {
-    // The next entries, up to kBlock stadium pairs and kScreened entries within reach among them.
+    // The next entries, up to kBlock segment tests and kScreened entries within reach among them.
     int ns = 0, m = 0, k1 = k0;
     for (; k1 < entries && ns < kBlock && m < kScreened; ++k1) {
       kind[m] = static_cast<unsigned char>(screen(b, walls, list, k1, screened_cl_[m]));
       if (kind[m] == 0) continue;
-      if (kind[m] == 2) segs[ns++] = k1;
+      if (kind[m] >= 2) {
+        const int j = list.j[k1];
+        seg_i[ns] = list.i[k1];
+        seg_j[ns++] = j >= 0 ? j : n - 1 - j;
+      }
       sk[m++] = k1;
     }
-    simd::segment_pairs(&vertices_[0].x, list.i.data(), list.j.data(), segs, ns, out, kBlock);
+    simd::segment_pairs(&vertices_[0].x, seg_i, seg_j, lanes.data(), ns, out, kBlock);
     int s = 0;
     for (int q = 0; q < m; ++q) {
       const int k = sk[q];
@@ -188,7 +215,7 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
       const double* o = out + s++;
       Closest c;
       if (o[7 * kBlock] != 0 || !(o[6 * kBlock] < 1e300)) {  // left to the scalar code (or not finite)
-        c = closest_skeletons(&vertices_[2 * list.i[k]], 2, &vertices_[2 * list.j[k]], 2);
+        c = segment_test(walls, list, k);
       } else {
         c.pa = {o[0], o[kBlock]};
         c.pb = {o[2 * kBlock], o[3 * kBlock]};

@@ -84,16 +84,18 @@ class DistanceForces {
   bool walls_ = false, direction_ = false;
   bool shapes_ = false;        // some body is not a disk: skeleton vertices are needed
   int stride_ = 2;             // vertex slots per body
-  std::vector<Vec2> vertices_;  // world-frame skeleton vertices, stride_ per body
+  std::vector<Vec2> vertices_;  // world-frame skeleton vertices, stride_ per body (the vector path: then
+                                // the walls' ends, two per wall)
   std::vector<Vec2> desired_;   // desired directions (when a kind needs them)
   bool simd_ = true;            // contact.simd: stadium pairs' closest points by the vector kernels
   // A block's entries within reach, in list order, written in place by screen(): the closest points
-  // of an entry of kind 1 (walls, disks; the pairs of kind 2, two stadia, get theirs from the
-  // kernels or the scalar code). Copying a whole Closest per entry into a vector of structs, as
+  // of an entry of kind 1 (disks, and walls against disks; the pairs of kinds 2 and 3, a stadium
+  // against a stadium or a wall, get theirs from the kernels or the scalar code). Copying a whole Closest per entry into a vector of structs, as
   // before, cost a failed store-to-load forwarding per entry: about 10 % of a social room's step.
   std::vector<Closest> screened_cl_;
 
   int screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k, Closest& cl) const;
+  Closest segment_test(const std::vector<Wall>& walls, const PairList& list, int k) const;
   void apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls);
 };
 
