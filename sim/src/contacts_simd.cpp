@@ -264,6 +264,15 @@ void segment_pairs(const double* vertices, const int* li, const int* lj, const i
   HWY_DYNAMIC_DISPATCH(Segs)(vertices, li, lj, cand, n, out, cap);
 }
 
+const int* lanes() {
+  static const std::vector<int> v = [] {
+    std::vector<int> l(kLanes);
+    for (int c = 0; c < kLanes; ++c) l[c] = c;
+    return l;
+  }();
+  return v.data();
+}
+
 std::vector<std::int64_t> targets() { return hwy::SupportedAndGeneratedTargets(); }
 const char* target_name(std::int64_t t) { return hwy::TargetName(t); }
 std::string target() {

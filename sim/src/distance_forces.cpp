@@ -177,6 +177,7 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
   // order, as the scalar loop adds them. The walls' ends follow the bodies' vertices, wall w as body
   // n + w; the kernels' pairs (bodies pi, pj) are in seg_i_, seg_j_, each lane c its own entry.
   constexpr int kBlock = 256, kScreened = 4 * kBlock;
+  static_assert(kBlock <= simd::kLanes);
   vertices_.resize(2 * (static_cast<size_t>(n) + walls.size()));
   for (size_t w = 0; w < walls.size(); ++w) {
     vertices_[2 * (n + w)] = walls[w].a;
@@ -185,11 +186,6 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
   alignas(64) double out[simd::kSegmentOutputs * kBlock];
   int seg_i[kBlock], seg_j[kBlock], sk[kScreened];
   unsigned char kind[kScreened];
-  static const std::vector<int> lanes = [] {
-    std::vector<int> v(kBlock);
-    for (int c = 0; c < kBlock; ++c) v[c] = c;
-    return v;
-  }();
   screened_cl_.resize(kScreened);
   for (int k0 = 0; k0 < entries;) {
     // The next entries, up to kBlock segment tests and kScreened entries within reach among them.
@@ -204,7 +200,7 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
       }
       sk[m++] = k1;
     }
-    simd::segment_pairs(&vertices_[0].x, seg_i, seg_j, lanes.data(), ns, out, kBlock);
+    simd::segment_pairs(&vertices_[0].x, seg_i, seg_j, simd::lanes(), ns, out, kBlock);
     int s = 0;
     for (int q = 0; q < m; ++q) {
       const int k = sk[q];

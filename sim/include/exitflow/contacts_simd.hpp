@@ -51,6 +51,9 @@ void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi,
 // point), its other values void.
 constexpr int kSegmentOutputs = 8;
 void segment_pairs(const double* vertices, const int* li, const int* lj, const int* cand, int n, double* out, int cap);
+// 0, 1, ..., kLanes - 1: the `cand` of pairs whose li, lj are already in lane order.
+constexpr int kLanes = 1024;
+const int* lanes();
 
 // The instruction set the kernels run on ("AVX3" is AVX-512), and every one the CPU and the build have.
 std::string target();
