@@ -25,13 +25,14 @@ find_package(OpenSSL REQUIRED)
 find_package(OpenMP REQUIRED)  # contact.threads > 1: the parallel contact pass (sim/src/contacts.cpp)
 find_package(hwy REQUIRED)     # contact.simd: vector kernels dispatched at run time (sim/src/contacts_simd.cpp)
 
-# Version string for provenance: git describe of the source tree.
-execute_process(COMMAND git describe --always --dirty --tags
-                WORKING_DIRECTORY ${CMAKE_SOURCE_DIR} OUTPUT_VARIABLE EXITFLOW_GIT
-                OUTPUT_STRIP_TRAILING_WHITESPACE ERROR_QUIET)
-if(NOT EXITFLOW_GIT)
-  set(EXITFLOW_GIT "unknown")
-endif()
+# Version string for provenance: git describe of the source tree, written at every build into
+# build/generated/exitflow_version.hpp (cmake/version.cmake; read by sim/src/run.cpp, version()).
+set(EXITFLOW_VERSION_HEADER ${CMAKE_BINARY_DIR}/generated/exitflow_version.hpp)
+add_custom_target(exitflow_version
+                  COMMAND ${CMAKE_COMMAND} -DSRC=${CMAKE_SOURCE_DIR} -DOUT=${EXITFLOW_VERSION_HEADER}
+                          -P ${CMAKE_SOURCE_DIR}/cmake/version.cmake
+                  BYPRODUCTS ${EXITFLOW_VERSION_HEADER}
+                  COMMENT "git describe into ${EXITFLOW_VERSION_HEADER}")
 
 include(GNUInstallDirs)  # install destinations: bin/, lib/, include/ (README.md, "Using the engine from another project")
 add_subdirectory(sim)

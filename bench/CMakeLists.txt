@@ -2,7 +2,6 @@
 add_executable(exitflow-bench bench.cpp)
 target_link_libraries(exitflow-bench PRIVATE exitflow_core)
 target_compile_definitions(exitflow-bench PRIVATE
-  EXITFLOW_VERSION="${EXITFLOW_GIT}"
   EXITFLOW_COMPILER="${CMAKE_CXX_COMPILER_ID} ${CMAKE_CXX_COMPILER_VERSION}"
   EXITFLOW_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
 set_target_properties(exitflow-bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})

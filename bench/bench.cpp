@@ -51,12 +51,10 @@
 
 #include "exitflow/contacts_simd.hpp"
 #include "exitflow/output.hpp"
+#include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
 
-#ifndef EXITFLOW_VERSION
-#define EXITFLOW_VERSION "unknown"
-#endif
 #ifndef EXITFLOW_COMPILER
 #define EXITFLOW_COMPILER "unknown"
 #endif
@@ -214,7 +212,7 @@ std::vector<Case> suite(bool quick) {
 
 int main(int argc, char** argv) {
   bool quick = false;
-  std::string only, csv, commit = EXITFLOW_VERSION;
+  std::string only, csv, commit = exitflow::version();  // the build's git describe (run.hpp)
   int threads = 0, repeat = 1;
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];

@@ -20,7 +20,8 @@ target_include_directories(exitflow_core PUBLIC $<BUILD_INTERFACE:${CMAKE_CURREN
                                                   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 # sim/ itself: Highway's foreach_target.h includes src/contacts_simd.cpp once per instruction set.
 target_include_directories(exitflow_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
-target_compile_definitions(exitflow_core PRIVATE EXITFLOW_VERSION="${EXITFLOW_GIT}")
+target_include_directories(exitflow_core PRIVATE ${CMAKE_BINARY_DIR}/generated)  # exitflow_version.hpp
+add_dependencies(exitflow_core exitflow_version)
 target_link_libraries(exitflow_core PUBLIC yaml-cpp fmt::fmt nlohmann_json::nlohmann_json PRIVATE OpenSSL::Crypto OpenMP::OpenMP_CXX hwy::hwy)
 
 add_executable(exitflow app/main.cpp)

@@ -14,9 +14,7 @@
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
 
-#ifndef EXITFLOW_VERSION
-#define EXITFLOW_VERSION "unknown"
-#endif
+#include "exitflow_version.hpp"  // EXITFLOW_VERSION, written at build time (cmake/version.cmake)
 
 namespace exitflow {
 

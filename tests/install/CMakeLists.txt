@@ -6,7 +6,7 @@ add_test(NAME install_consumer
                  -DBUILD_DIR=${CMAKE_BINARY_DIR} -DSOURCE_DIR=${CMAKE_SOURCE_DIR}
                  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work
                  -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DGENERATOR=${CMAKE_GENERATOR}
-                 -DVERSION=${EXITFLOW_GIT}
+                 -DBUILT=$<TARGET_FILE:exitflow>
                  -DHAVE_FIT=$<TARGET_EXISTS:exitflow-fit> -DHAVE_BOX2D=$<TARGET_EXISTS:exitflow-box2d>
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)

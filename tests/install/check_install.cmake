@@ -2,7 +2,7 @@
 # checks what is there, runs the installed `exitflow --version`, then configures, builds and runs
 # consumer/, a project that finds the engine with find_package(exitflow) and links exitflow::core.
 # Run as cmake -DBUILD_DIR=.. -DSOURCE_DIR=.. -DWORK_DIR=.. -DCXX=.. -DBUILD_TYPE=.. -DGENERATOR=..
-#   -DVERSION=.. -DHAVE_FIT=0|1 -DHAVE_BOX2D=0|1 -P check_install.cmake
+#   -DBUILT=<build/exitflow> -DHAVE_FIT=0|1 -DHAVE_BOX2D=0|1 -P check_install.cmake
 cmake_minimum_required(VERSION 3.18)
 
 function(run_step what)
@@ -47,10 +47,12 @@ if(NOT libs OR NOT configs)
                       "lib/cmake/exitflow/exitflowConfig.cmake ('${configs}') is not installed")
 endif()
 
-# 3. The installed program runs and is this build.
+# 3. The installed program runs and is this build: the same version as the built build/exitflow.
+run_step("build/exitflow --version" ${BUILT} --version)
+string(STRIP "${step_out}" VERSION)
 run_step("bin/exitflow --version" ${prefix}/bin/exitflow --version)
 string(STRIP "${step_out}" printed)
-if(NOT printed STREQUAL VERSION)
+if(NOT printed STREQUAL VERSION OR VERSION STREQUAL "")
   message(FATAL_ERROR "install_consumer: bin/exitflow --version printed '${printed}', expected '${VERSION}'")
 endif()
 
