@@ -1,7 +1,8 @@
 // The vector kernels of the contacts (contacts_simd.hpp) against the scalar loops (contact.simd =
 // false): the same forces, torques and springs bit for bit, on every instruction set this CPU and the
-// build have, the same closest points of stadium pairs for the forces at a distance, and the same
-// trajectories for whole scenes (social repulsion among stadia included).
+// build have (polygons too), the same closest points of stadium pairs for the forces at a distance,
+// and the same trajectories for whole scenes (social repulsion among stadia, and rounded squares,
+// included).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -41,6 +42,25 @@ Bodies pile(bool stadia, bool mixed, std::uint64_t seed) {
   }
   b.x[1] = b.x[0];  // coincident centres
   b.y[1] = b.y[0];
+  return b;
+}
+
+// A dense, random pile of sphero-polygons of 3 to 9 sides (so some pairs have more than the 64 edge
+// pairs the vector path takes, 9 x 8) with disks and stadia among them; every 7th at the same angle
+// (parallel edges), random placement (some skeletons cross).
+Bodies polygon_pile(std::uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  Bodies b;
+  for (int i = 0; i < 400; ++i) {
+    Shape s{0.03 + 0.05 * u(rng), 0.08 + 0.08 * u(rng), i % 6 < 2 ? 0 : 3 + i % 7};
+    if (i % 6 == 0) s.h = 0;  // a disk
+    const double th = i % 7 == 0 ? 0.25 : 6.3 * u(rng);
+    b.add(s, 1000, 6 * u(rng), 4 * u(rng), th, false);
+    b.vx.back() = u(rng) - 0.5;
+    b.vy.back() = u(rng) - 0.5;
+    b.w.back() = 4 * (u(rng) - 0.5);
+  }
   return b;
 }
 
@@ -110,6 +130,26 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
   }
 }
 
+// Polygons: the segment tests of their edge pairs by the vector kernel (contacts.cpp,
+// rows_pass_polygons) give the scalar loop's forces, torques and springs, on every instruction set, on
+// one thread and two.
+TEST(Simd, PolygonsMatchTheScalarLoopBitForBitOnEveryInstructionSet) {
+  for (const double mu : {0.3, 0.0}) {
+    const Bodies b = polygon_pile(13);
+    const Forces scalar = contact_forces(b, false, 1, mu, false);
+    int touching = 0;
+    for (double f : scalar.fx) touching += f != 0;
+    ASSERT_GT(touching, 200) << "mu " << mu;
+    for (std::int64_t t : simd::targets()) {
+      simd::force_target(t);
+      const std::string what = std::string("polygons, mu ") + std::to_string(mu) + " on " + simd::target_name(t);
+      expect_same(contact_forces(b, true, 1, mu, false), scalar, what);
+      expect_same(contact_forces(b, true, 2, mu, false), scalar, what + ", 2 threads");
+    }
+    simd::force_target(0);
+  }
+}
+
 // The closest points of stadium pairs (the forces at a distance): every lane the kernels do not leave
 // to the scalar code is closest_segment_segment's result bit for bit, on every instruction set; the
 // lanes they leave are the crossing, (nearly) parallel and point ones, and those occur.
@@ -164,7 +204,8 @@ TEST(Simd, ScenesKeepTheirTrajectories) {
   const std::vector<std::string> small = {"particles.count=150", "bunker.width=6", "bunker.height=10",
                                           "bunker.exit_width=1.5", "bunker.settle_time=0.3"};
   for (const char* scene : {"scenes/granular_silo_aspect2.yaml", "scenes/pedestrian_room_aspect1.1.yaml",
-                            "scenes/granular_silo_poly.yaml", "scenes/social_room.yaml"}) {
+                            "scenes/granular_silo_poly.yaml", "scenes/social_room.yaml",
+                            "scenes/granular_silo_squares.yaml"}) {
     std::uint64_t hash[2];
     for (int simd = 0; simd < 2; ++simd) {
       std::vector<std::string> sets = small;

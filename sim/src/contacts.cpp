@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <omp.h>
 #include <type_traits>
 
@@ -92,6 +93,28 @@ int broad_phase(const Bodies& b, PairList& list, const Contacts::Scratch& sc, in
   return kept;
 }
 
+// The end of pass 2 for entry k (row i), the closest points `cl` of the skeletons known: whether the
+// pair touches (else the spring is reset and false returned), then the law. rb: the radius of j (or of
+// the wall); rmin: the smaller radius of the pair.
+template <class Law, bool Friction, bool Record>
+inline bool touch(const Contacts::Setup& s, const Law& L, const Bodies& b, int k, bool wall, const Closest& cl,
+                  double rb, double rmin, PairList& list, double dt_xi, std::vector<ContactRecord>* rec,
+                  OverlapViolation& viol, PairForce& out) {
+  const int i = list.i[k], j = list.j[k];
+  double* xi = Friction ? &list.xi[k] : nullptr;
+  const double delta = b.r[i] + rb - cl.distance;
+  if (delta <= 0) {
+    if constexpr (Friction) *xi = 0;
+    return false;
+  }
+  check_overlap(viol, delta, rmin, s.max_overlap, i, j);
+  // Contact point: middle of the overlap, on the line of the two closest skeleton points.
+  const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
+  out = law<Law, Friction, Record>(L, b, i, j, wall, cl.normal, delta, c, list.m_ij[k], wall ? s.mu_wall : s.mu, dt_xi,
+                                   xi, rec);
+  return true;
+}
+
 // Pass 2 for one kept entry k (row i): exact narrow phase, then the law. Returns false (and resets the
 // spring) when the pair does not touch.
 template <class Law, bool Friction, int Mode, bool Record>
@@ -99,7 +122,6 @@ inline bool narrow_phase(const Contacts::Setup& s, const Law& L, const Bodies& b
                          PairList& list, double dt_xi, std::vector<ContactRecord>* rec, OverlapViolation& viol,
                          const Contacts::Scratch& sc, PairForce& out) {
   const int i = list.i[k], j = list.j[k];
-  double* xi = Friction ? &list.xi[k] : nullptr;
   const Vec2 xa{b.x[i], b.y[i]};
   Closest cl;
   double rb, rmin;
@@ -137,17 +159,7 @@ inline bool narrow_phase(const Contacts::Setup& s, const Law& L, const Bodies& b
     rb = b.r[j];
     rmin = std::min(b.r[i], b.r[j]);
   }
-  const double delta = b.r[i] + rb - cl.distance;
-  if (delta <= 0) {
-    if constexpr (Friction) *xi = 0;
-    return false;
-  }
-  check_overlap(viol, delta, rmin, s.max_overlap, i, j);
-  // Contact point: middle of the overlap, on the line of the two closest skeleton points.
-  const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
-  out = law<Law, Friction, Record>(L, b, i, j, wall, cl.normal, delta, c, list.m_ij[k], wall ? s.mu_wall : s.mu, dt_xi,
-                             xi, rec);
-  return true;
+  return touch<Law, Friction, Record>(s, L, b, k, wall, cl, rb, rmin, list, dt_xi, rec, viol, out);
 }
 
 void zero_forces(Bodies& b) {
@@ -163,7 +175,21 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
   const int n = b.size();
   if (mode == kPolygons) {
     sc.vertices.resize(static_cast<size_t>(stride) * n);
-    for (int i = 0; i < n; ++i) skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &sc.vertices[stride * i]);
+    sc.circles.resize(3 * static_cast<size_t>(stride) * n);
+    sc.edge_ends.resize(4 * static_cast<size_t>(stride) * n);
+    for (int i = 0; i < n; ++i) {
+      const Vec2* v = &sc.vertices[stride * i];
+      skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &sc.vertices[stride * i]);
+      const int nv = b.vertex_count(i);
+      double* c = &sc.circles[3 * stride * i];
+      edge_circles(v, nv, c, c + stride, c + 2 * stride);
+      for (int e = 0; e < skeleton_edges(nv); ++e) {
+        Vec2 p0, p1;
+        skeleton_edge(v, nv, e, p0, p1);
+        double* o = &sc.edge_ends[4 * (stride * i + e)];
+        o[0] = p0.x, o[1] = p0.y, o[2] = p1.x, o[3] = p1.y;
+      }
+    }
   } else if (mode == kSegments) {
     sc.axis.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -182,8 +208,8 @@ inline void add_stored(Bodies& b, int i, int k, const double* stored, const unsi
   b.tq[i] += stored[4 * k + 2];
 }
 
-// The vector kernels (contacts_simd.hpp) cover disks and stadia with the default law; polygons,
-// other laws and steps that record their contacts take the scalar loops.
+// The vector kernels (contacts_simd.hpp) cover disks and stadia with the default law; other laws and
+// steps that record their contacts take the scalar loops, and polygons rows_pass_polygons (below).
 template <class Law, int Mode, bool Record>
 constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<Law, SpringDashpot>;
 
@@ -250,6 +276,100 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
   }
 }
 
+inline EdgeCircles circles_of(const Contacts::Scratch& sc, int stride, int i) {
+  const double* c = &sc.circles[3 * stride * i];
+  return {c, c + stride, c + 2 * stride};
+}
+
+// Rows [r0, r1) of polygons: pass 1, then by blocks of kept entries the segment tests of their edge
+// pairs by the vector kernel (simd::segment_pairs over the edges' ends of Scratch::edge_ends), then
+// per entry in list order closest_skeletons_by() over those results and the law, scattered at once.
+// Lanes: every edge pair of two bodies whose circles come within reach (the loosest bound the
+// skipping of closest_skeletons uses), so every pair it tests has a lane; a pair without one, or a
+// lane the kernel leaves out (crossing, parallel, a point), is tested by the scalar code. Walls, and
+// pairs of a point or segment with a point or segment, take narrow_phase. The same bits as the scalar
+// loop: each segment test's result is closest_segment_segment's, and the rest is its code.
+template <class Law, bool Friction>
+void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
+                        PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
+                        const Contacts::Scratch& sc, int* cand, const double* stored, const unsigned char* touched) {
+  const int kept = broad_phase<Friction, kPolygons>(b, list, sc, list.start[r0], list.start[r1], cand);
+  constexpr int kEntries = 256, cap = 512;
+  static_assert(cap <= simd::kLanes);
+  alignas(64) double out[simd::kSegmentOutputs * cap];
+  int lane_i[cap], lane_j[cap], base[kEntries];
+  std::uint64_t lanes[kEntries];  // bit ea * mb + eb: the edge pair has a lane
+  const int stride = s.stride;
+  for (int c0 = 0; c0 < kept;) {
+    int ne = 0, nl = 0;
+    for (; c0 + ne < kept && ne < kEntries; ++ne) {
+      const int k = cand[c0 + ne], i = list.i[k], j = list.j[k];
+      lanes[ne] = 0;
+      base[ne] = nl;
+      if (j < 0 || j >= r1) continue;
+      const int ma = skeleton_edges(b.vertex_count(i)), mb = skeleton_edges(b.vertex_count(j));
+      if (ma * mb == 1 || ma * mb > 64) continue;
+      if (nl + ma * mb > cap) break;
+      const EdgeCircles ca = circles_of(sc, stride, i), cb = circles_of(sc, stride, j);
+      const double bound = std::max(0.0, b.r[i] + b.r[j]);
+      for (int ea = 0; ea < ma; ++ea)
+        for (int eb = 0; eb < mb; ++eb)
+          if (edge_pair_may_matter(ca, cb, ea, eb, bound)) {
+            lanes[ne] |= std::uint64_t{1} << (ea * mb + eb);
+            lane_i[nl] = stride * i + ea;
+            lane_j[nl++] = stride * j + eb;
+          }
+    }
+    if (nl) simd::segment_pairs(sc.edge_ends.data(), lane_i, lane_j, simd::lanes(), nl, out, cap);
+    for (int e = 0; e < ne; ++e) {
+      const int k = cand[c0 + e], i = list.i[k], j = list.j[k];
+      if (j >= r1) {
+        add_stored(b, i, k, stored, touched);
+        continue;
+      }
+      PairForce f;
+      if (lanes[e] == 0) {
+        if (!narrow_phase<Law, Friction, kPolygons, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
+          continue;
+      } else {
+        const int na = b.vertex_count(i), nb = b.vertex_count(j), mb = skeleton_edges(nb);
+        const std::uint64_t has = lanes[e];
+        const double* o0 = out + base[e];
+        auto segment = [&](int ea, int eb, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
+          const std::uint64_t bit = std::uint64_t{1} << (ea * mb + eb);
+          if (has & bit) {
+            const double* o = o0 + __builtin_popcountll(has & (bit - 1));
+            if (o[7 * cap] == 0 && o[6 * cap] < 1e300) {
+              Closest c;
+              c.pa = {o[0], o[cap]};
+              c.pb = {o[2 * cap], o[3 * cap]};
+              c.normal = {o[4 * cap], o[5 * cap]};
+              c.distance = o[6 * cap];
+              return c;
+            }
+          }
+          return closest_segment_segment(a0, a1, b0, b1);
+        };
+        const EdgeCircles ca = circles_of(sc, stride, i), cb = circles_of(sc, stride, j);
+        const Closest cl = closest_skeletons_by(&sc.vertices[stride * i], na, &sc.vertices[stride * j], nb,
+                                                b.r[i] + b.r[j], &ca, &cb, segment);
+        if (!touch<Law, Friction, false>(s, law, b, k, false, cl, b.r[j], std::min(b.r[i], b.r[j]), list, dt_xi,
+                                         nullptr, viol, f))
+          continue;
+      }
+      b.fx[i] += f.Fx;
+      b.fy[i] += f.Fy;
+      b.tq[i] += f.tq_i;
+      if (j >= 0) {
+        b.fx[j] -= f.Fx;
+        b.fy[j] -= f.Fy;
+        b.tq[j] -= f.tq_j;
+      }
+    }
+    c0 += ne;
+  }
+}
+
 // Rows [r0, r1): passes 1 and 2 over their entries, each force scattered at once, so the additions
 // into f_p come in list order: first the entries where p is the partner (rows < p), then row p's own.
 // Entries whose partner lies beyond r1 (in a later thread's rows) were evaluated before by cross_pass
@@ -267,6 +387,12 @@ void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>&
   if constexpr (kVectorKernels<Law, Mode, Record>) {
     if (s.simd) {
       rows_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
+      return;
+    }
+  }
+  if constexpr (Mode == kPolygons && !Record) {
+    if (s.simd) {
+      rows_pass_polygons<Law, Friction>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
       return;
     }
   }

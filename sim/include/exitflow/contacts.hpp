@@ -76,6 +76,8 @@ class Contacts {
     std::vector<Vec2> axis;      // kSegments: half axis h (cos th, sin th) per body
     std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk), set once by the constructor
     std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
+    std::vector<double> circles;    // kPolygons: per body, its edges' circles: `stride` middles x, y, half lengths
+    std::vector<double> edge_ends;  // kPolygons: per body, `stride` edges (x0, y0, x1, y1): the vector kernel's input
   };
 
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,

@@ -76,4 +76,113 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
 // reach) are skipped without their segment test; the bits of the result are those of testing all.
 Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach = 1e300);
 
+// The parts of closest_skeletons, for callers that keep the edge circles per body and compute the edge
+// pairs' closest points their own way (contacts.cpp: the polygons' segment tests by vector kernels).
+constexpr int kMaxEdges = 64;  // the most edges scene.cpp allows a skeleton
+inline int skeleton_edges(int n) { return n >= 3 ? n : 1; }
+// Edge e of a skeleton with n vertices: [p0, p1] (a point, p0 = p1, for n = 1).
+inline void skeleton_edge(const Vec2* v, int n, int e, Vec2& p0, Vec2& p1) {
+  p0 = v[e];
+  p1 = n == 1 ? v[0] : v[(e + 1) % n];
+}
+// Each edge's middle and half length (a circle around the edge): two edges are at least
+// |m_a - m_b| - l_a - l_b apart.
+inline void edge_circles(const Vec2* v, int n, double* mx, double* my, double* hl) {
+  Vec2 p0, p1;
+  for (int e = 0; e < skeleton_edges(n); ++e) {
+    skeleton_edge(v, n, e, p0, p1);
+    mx[e] = 0.5 * (p0.x + p1.x);
+    my[e] = 0.5 * (p0.y + p1.y);
+    hl[e] = 0.5 * norm(p1 - p0);
+  }
+}
+struct EdgeCircles {
+  const double *mx, *my, *hl;
+};
+inline double tie_tolerance(double distance) { return 1e-12 + 1e-9 * distance; }
+// Whether edge pair (ea, eb) can change a result found so far at `bound` (the best distance, or reach
+// if smaller; 0 once crossed): its circles lie within bound, plus the tie tolerance, of each other. The
+// 1e-9 m allowance is far above the rounding of the circles (~1e-14 m at coordinates of 10^2 m), so no
+// pair that could matter is skipped and the result is the same bits as without the test.
+inline bool edge_pair_may_matter(const EdgeCircles& a, const EdgeCircles& b, int ea, int eb, double bound) {
+  const double dx = a.mx[ea] - b.mx[eb], dy = a.my[ea] - b.my[eb];
+  const double lim = bound + tie_tolerance(bound) + a.hl[ea] + b.hl[eb] + 1e-9;
+  return dx * dx + dy * dy <= lim * lim;
+}
+
+// closest_skeletons with the edge circles given (null: no pair is skipped) and each edge pair's closest
+// points from segment(ea, eb, a0, a1, b0, b1), which must return closest_segment_segment(a0, a1, b0, b1).
+template <class Segment>
+Closest closest_skeletons_by(const Vec2* a, int na, const Vec2* b, int nb, double reach, const EdgeCircles* ca,
+                             const EdgeCircles* cb, Segment&& segment) {
+  const int ma = skeleton_edges(na), mb = skeleton_edges(nb);
+  Vec2 a0, a1, b0, b1;
+  if (ma * mb == 1) {  // points and segments (stadia, walls): one edge pair, what the loops below give
+    const Closest c = segment(0, 0, a[0], na == 1 ? a[0] : a[1], b[0], nb == 1 ? b[0] : b[1]);
+    if (c.crossed || c.distance < 1e300) return c;
+    Closest none;
+    none.distance = 1e300;
+    return none;
+  }
+  auto may_matter = [&](int ea, int eb, double bound) {
+    return !ca || !cb || edge_pair_may_matter(*ca, *cb, ea, eb, bound);
+  };
+  Closest best;
+  best.distance = 1e300;
+  bool crossed = false;
+  // The edge pairs' results, kept for the tie pass below (up to 64 pairs: octagons; beyond, recomputed);
+  // a skipped pair keeps distance 1e300. Plain arrays: a Closest[64] would be zeroed at every call.
+  constexpr int kKept = 64;
+  double kd[kKept], kax[kKept], kay[kKept], kbx[kKept], kby[kKept];
+  const bool keep = ma * mb <= kKept;
+  for (int ea = 0; ea < ma; ++ea)
+    for (int eb = 0; eb < mb; ++eb) {
+      const int q = ea * mb + eb;
+      if (!may_matter(ea, eb, crossed ? 0.0 : std::max(0.0, std::min(reach, best.distance)))) {
+        if (keep) kd[q] = 1e300;
+        continue;
+      }
+      skeleton_edge(a, na, ea, a0, a1);
+      skeleton_edge(b, nb, eb, b0, b1);
+      const Closest c = segment(ea, eb, a0, a1, b0, b1);
+      if (keep) {
+        kd[q] = c.distance;
+        kax[q] = c.pa.x, kay[q] = c.pa.y, kbx[q] = c.pb.x, kby[q] = c.pb.y;
+      }
+      if (c.crossed) {
+        // among crossings, the shallowest (distance closest to zero from below)
+        if (!crossed || c.distance > best.distance) best = c;
+        crossed = true;
+      } else if (!crossed && c.distance < best.distance) {
+        best = c;
+      }
+    }
+  if (crossed || (na < 3 && nb < 3) || best.distance >= reach) return best;
+  // Ties: average the closest points of every edge pair as close as the best one.
+  const double tol = tie_tolerance(best.distance);
+  Vec2 pa{0, 0}, pb{0, 0};
+  int count = 0;
+  for (int ea = 0; ea < ma; ++ea)
+    for (int eb = 0; eb < mb; ++eb) {
+      if (keep) {
+        const int q = ea * mb + eb;
+        if (kd[q] > best.distance + tol) continue;  // a skipped pair too (1e300): its points were never set
+        pa = pa + Vec2{kax[q], kay[q]};
+        pb = pb + Vec2{kbx[q], kby[q]};
+      } else {
+        if (!may_matter(ea, eb, best.distance)) continue;
+        skeleton_edge(a, na, ea, a0, a1);
+        skeleton_edge(b, nb, eb, b0, b1);
+        const Closest c = segment(ea, eb, a0, a1, b0, b1);
+        if (c.distance > best.distance + tol) continue;
+        pa = pa + c.pa;
+        pb = pb + c.pb;
+      }
+      ++count;
+    }
+  best.pa = (1.0 / count) * pa;
+  best.pb = (1.0 / count) * pb;
+  return best;
+}
+
 }  // namespace exitflow

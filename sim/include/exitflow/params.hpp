@@ -37,8 +37,9 @@ struct ContactParams {
   // 1.34-1.38x on 10^5 disks (exitflow-bench --only wide_silo_1e5 --threads 2, docs/performance.md,
   // round two, part four, 56e35e5).
   int threads = 1;
-  // -, vector instructions for the contacts of disk and stadium scenes with the spring_dashpot law, and
-  // for the closest points of stadium pairs in the forces at a distance (Google Highway, the best
+  // -, vector instructions for the contacts of disk and stadium scenes with the spring_dashpot law, for
+  // the segment tests of polygons' edge pairs (any law), and for the closest points of stadium pairs
+  // and of stadia against walls in the forces at a distance (Google Highway, the best
   // instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance only: the results
   // are bit-identical to the scalar loops (false), tests/test_simd.cpp.
   bool simd = true;
