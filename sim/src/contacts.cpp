@@ -200,6 +200,18 @@ void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride
   }
 }
 
+// One pair's force and torques added to i and subtracted from j (nothing for a wall, j < 0).
+inline void scatter(Bodies& b, int i, int j, const PairForce& f) {
+  b.fx[i] += f.Fx;
+  b.fy[i] += f.Fy;
+  b.tq[i] += f.tq_i;
+  if (j >= 0) {
+    b.fx[j] -= f.Fx;
+    b.fy[j] -= f.Fy;
+    b.tq[j] -= f.tq_j;
+  }
+}
+
 // Entry k, whose partner lies in a later thread's rows, was evaluated by cross_pass: row i's share.
 inline void add_stored(Bodies& b, int i, int k, const double* stored, const unsigned char* touched) {
   if (!touched[k]) return;
@@ -357,14 +369,7 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
                                          nullptr, viol, f))
           continue;
       }
-      b.fx[i] += f.Fx;
-      b.fy[i] += f.Fy;
-      b.tq[i] += f.tq_i;
-      if (j >= 0) {
-        b.fx[j] -= f.Fx;
-        b.fy[j] -= f.Fy;
-        b.tq[j] -= f.tq_j;
-      }
+      scatter(b, i, j, f);
     }
     c0 += ne;
   }
@@ -405,14 +410,7 @@ void rows_pass(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>&
     }
     PairForce f;
     if (!narrow_phase<Law, Friction, Mode, Record>(s, law, b, k, walls, list, dt_xi, rec, viol, sc, f)) continue;
-    b.fx[i] += f.Fx;
-    b.fy[i] += f.Fy;
-    b.tq[i] += f.tq_i;
-    if (j >= 0) {
-      b.fx[j] -= f.Fx;
-      b.fy[j] -= f.Fy;
-      b.tq[j] -= f.tq_j;
-    }
+    scatter(b, i, j, f);
   }
 }
 
