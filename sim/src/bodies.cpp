@@ -1,6 +1,7 @@
 #include "exitflow/bodies.hpp"
 
 #include <cmath>
+#include <vector>
 
 namespace exitflow {
 
@@ -18,10 +19,26 @@ Shape polygon_from_diameter(double d, int sides, double rounding, bool equal_are
   return {scale * unit.r, scale * unit.h, sides};
 }
 
+namespace {
+// The angle of vertex k of a regular n-gon from its first, 2 pi k / n, for n <= 64 (what scene.cpp
+// allows): computed once, by the expression skeleton_vertices used per vertex (the same bits, without a
+// division per vertex and step).
+const double* vertex_angles(int n) {
+  static const std::vector<double> table = [] {
+    std::vector<double> t(65 * 64, 0.0);
+    for (int m = 3; m <= 64; ++m)
+      for (int k = 0; k < m; ++k) t[64 * m + k] = 2 * M_PI * k / m;
+    return t;
+  }();
+  return &table[64 * n];
+}
+}  // namespace
+
 int skeleton_vertices(Shape s, double x, double y, double th, Vec2* out) {
   if (s.sides >= 3) {
+    const double* angle = s.sides <= 64 ? vertex_angles(s.sides) : nullptr;
     for (int k = 0; k < s.sides; ++k) {
-      const double a = th + 2 * M_PI * k / s.sides;
+      const double a = th + (angle ? angle[k] : 2 * M_PI * k / s.sides);
       out[k] = {x + s.h * std::cos(a), y + s.h * std::sin(a)};
     }
     return s.sides;

@@ -310,7 +310,8 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
   static_assert(cap <= simd::kLanes);
   alignas(64) double out[simd::kSegmentOutputs * cap];
   int lane_i[cap], lane_j[cap], base[kEntries];
-  std::uint64_t lanes[kEntries];  // bit ea * mb + eb: the edge pair has a lane
+  std::uint64_t lanes[kEntries];       // bit ea * mb + eb: the edge pair has a lane ...
+  unsigned char lane_of[kEntries][64];  // ... lane base + lane_of[ea * mb + eb]
   const int stride = s.stride;
   for (int c0 = 0; c0 < kept;) {
     int ne = 0, nl = 0;
@@ -328,6 +329,7 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         for (int eb = 0; eb < mb; ++eb)
           if (edge_pair_may_matter(ca, cb, ea, eb, bound)) {
             lanes[ne] |= std::uint64_t{1} << (ea * mb + eb);
+            lane_of[ne][ea * mb + eb] = static_cast<unsigned char>(nl - base[ne]);
             lane_i[nl] = stride * i + ea;
             lane_j[nl++] = stride * j + eb;
           }
@@ -347,10 +349,11 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         const int na = b.vertex_count(i), nb = b.vertex_count(j), mb = skeleton_edges(nb);
         const std::uint64_t has = lanes[e];
         const double* o0 = out + base[e];
+        const unsigned char* of = lane_of[e];
         auto segment = [&](int ea, int eb, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
-          const std::uint64_t bit = std::uint64_t{1} << (ea * mb + eb);
-          if (has & bit) {
-            const double* o = o0 + __builtin_popcountll(has & (bit - 1));
+          const int q = ea * mb + eb;
+          if (has >> q & 1) {
+            const double* o = o0 + of[q];
             if (o[7 * cap] == 0 && o[6 * cap] < 1e300) {
               Closest c;
               c.pa = {o[0], o[cap]};
