@@ -557,19 +557,18 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
       cut_[t] = static_cast<int>(std::lower_bound(work.begin(), work.end(), target) - work.begin());
       cut_[t] = std::clamp(cut_[t], cut_[t - 1], n);
     }
-    cross_.assign(T, {});
+    cross_.clear();
     tstart_.assign(n + 1, 0);
     for (int t = 0; t < T; ++t)
       for (int k = list.start[cut_[t]]; k < list.start[cut_[t + 1]]; ++k)
         if (list.j[k] >= cut_[t + 1]) {
-          cross_[t].push_back(k);
+          cross_.push_back(k);
           ++tstart_[list.j[k] + 1];
         }
     for (int p = 0; p < n; ++p) tstart_[p + 1] += tstart_[p];
     tentry_.resize(tstart_[n]);
     std::vector<int> fill(tstart_.begin(), tstart_.end() - 1);
-    for (int t = 0; t < T; ++t)
-      for (int k : cross_[t]) tentry_[fill[list.j[k]]++] = k;
+    for (int k : cross_) tentry_[fill[list.j[k]]++] = k;
     tversion_ = list.version;
   }
   pair_f_.resize(4 * static_cast<size_t>(entries));
@@ -581,9 +580,12 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
 #pragma omp parallel num_threads(T)
   {
     const int t = omp_get_thread_num();
-    // Phase 1: the cross entries, results stored per entry.
-    passes_.cross(setup_, b, walls, list, dt_xi, cross_[t].data(), static_cast<int>(cross_[t].size()), viol[2 * t],
-                  scratch_, pair_f_.data(), touched_.data());
+    // Phase 1: the cross entries, results stored per entry, shared evenly by the threads (they lie in
+    // every row block but the last, so by blocks the last thread had none: with two threads, thread 1
+    // waited while thread 0 ran them all).
+    const int nc = static_cast<int>(cross_.size()), c0 = nc * t / T, c1 = nc * (t + 1) / T;
+    passes_.cross(setup_, b, walls, list, dt_xi, cross_.data() + c0, c1 - c0, viol[2 * t], scratch_, pair_f_.data(),
+                  touched_.data());
 #pragma omp barrier
     // Phase 2, own rows only: f_p starts with the cross entries of earlier threads' rows where p is the
     // partner (in row order), then the serial loop over the own rows continues it.

@@ -101,11 +101,11 @@ class Contacts {
   int mode_;
   int threads_;
   Passes passes_;
-  // Threaded path (list version `tversion_`): the rows of each thread (cut_), each thread's cross
-  // entries (partner in a later thread's rows), their stored results (Fx, Fy, torque on i, torque on
-  // j) and touched flags, and their index by partner (tstart_, tentry_).
+  // Threaded path (list version `tversion_`): the rows of each thread (cut_), the cross entries
+  // (partner in a later thread's rows), their stored results (Fx, Fy, torque on i, torque on j) and
+  // touched flags, and their index by partner (tstart_, tentry_).
   std::vector<int> cut_;
-  std::vector<std::vector<int>> cross_;
+  std::vector<int> cross_;
   std::vector<double> pair_f_;
   std::vector<unsigned char> touched_;
   std::vector<int> tstart_, tentry_;
