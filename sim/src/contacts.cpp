@@ -171,12 +171,24 @@ void zero_forces(Bodies& b) {
 // Scratch of the step: kSegments, the half axis h (cos th, sin th) of each body; kPolygons, the
 // world-frame skeleton vertices of each body, `stride` slots per body (skeleton_vertices). The
 // constant 1 / h^2 of kSegments is set once, by the constructor.
-void compute_shapes(const Bodies& b, Contacts::Scratch& sc, int mode, int stride) {
+void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::Scratch& sc, int mode, int stride) {
   const int n = b.size();
   if (mode == kPolygons) {
     sc.vertices.resize(static_cast<size_t>(stride) * n);
     sc.circles.resize(3 * static_cast<size_t>(stride) * n);
-    sc.edge_ends.resize(4 * static_cast<size_t>(stride) * n);
+    sc.edge_ends.resize(4 * (static_cast<size_t>(stride) * n + walls.size()));
+    // The walls: their ends (as narrow_phase passes them to closest_skeletons), their circles, and
+    // their edges after the bodies' in edge_ends (wall w at stride n + w).
+    sc.wall_ends.resize(2 * walls.size());
+    sc.wall_circles.resize(3 * walls.size());
+    for (size_t w = 0; w < walls.size(); ++w) {
+      sc.wall_ends[2 * w] = walls[w].a;
+      sc.wall_ends[2 * w + 1] = walls[w].b;
+      double* c = &sc.wall_circles[3 * w];
+      edge_circles(&sc.wall_ends[2 * w], 2, c, c + 1, c + 2);
+      double* o = &sc.edge_ends[4 * (static_cast<size_t>(stride) * n + w)];
+      o[0] = walls[w].a.x, o[1] = walls[w].a.y, o[2] = walls[w].b.x, o[3] = walls[w].b.y;
+    }
     for (int i = 0; i < n; ++i) {
       const Vec2* v = &sc.vertices[stride * i];
       skeleton_vertices(b.shape(i), b.x[i], b.y[i], b.th[i], &sc.vertices[stride * i]);
@@ -293,13 +305,31 @@ inline EdgeCircles circles_of(const Contacts::Scratch& sc, int stride, int i) {
   return {c, c + stride, c + 2 * stride};
 }
 
+// The partner j of a polygon's entry, body (j >= 0) or wall -1 - j: its skeleton's vertices, their
+// count, its edges' circles, its first edge in Scratch::edge_ends, and its radius.
+struct Partner {
+  const Vec2* vertices;
+  int n;
+  EdgeCircles circles;
+  int edge0;
+  double r;
+};
+inline Partner partner(const Bodies& b, const std::vector<Wall>& walls, const Contacts::Scratch& sc, int stride,
+                       int j) {
+  if (j >= 0) return {&sc.vertices[stride * j], b.vertex_count(j), circles_of(sc, stride, j), stride * j, b.r[j]};
+  const int w = -1 - j;
+  const double* c = &sc.wall_circles[3 * w];
+  return {&sc.wall_ends[2 * w], 2, {c, c + 1, c + 2}, stride * b.size() + w, walls[w].r};
+}
+
 // Rows [r0, r1) of polygons: pass 1, then by blocks of kept entries the segment tests of their edge
 // pairs by the vector kernel (simd::segment_pairs over the edges' ends of Scratch::edge_ends), then
 // per entry in list order closest_skeletons_by() over those results and the law, scattered at once.
-// Lanes: every edge pair of two bodies whose circles come within reach (the loosest bound the
-// skipping of closest_skeletons uses), so every pair it tests has a lane; a pair without one, or a
-// lane the kernel leaves out (crossing, parallel, a point), is tested by the scalar code. Walls, and
-// pairs of a point or segment with a point or segment, take narrow_phase. The same bits as the scalar
+// Lanes: every edge pair of the two skeletons (a body's, or a wall's: one edge) whose circles come
+// within reach (the loosest bound the skipping of closest_skeletons uses), so every pair it tests has
+// a lane; a pair without one, or a lane the kernel leaves out (crossing, parallel, a point), is
+// tested by the scalar code. Disabled walls, and pairs of a point or segment with a point or segment,
+// take narrow_phase. The same bits as the scalar
 // loop: each segment test's result is closest_segment_segment's, and the rest is its code.
 template <class Law, bool Friction>
 void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
@@ -319,19 +349,20 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
       const int k = cand[c0 + ne], i = list.i[k], j = list.j[k];
       lanes[ne] = 0;
       base[ne] = nl;
-      if (j < 0 || j >= r1) continue;
-      const int ma = skeleton_edges(b.vertex_count(i)), mb = skeleton_edges(b.vertex_count(j));
+      if (j >= r1 || (j < 0 && !walls[-1 - j].enabled)) continue;
+      const Partner o = partner(b, walls, sc, stride, j);
+      const int ma = skeleton_edges(b.vertex_count(i)), mb = skeleton_edges(o.n);
       if (ma * mb == 1 || ma * mb > 64) continue;
       if (nl + ma * mb > cap) break;
-      const EdgeCircles ca = circles_of(sc, stride, i), cb = circles_of(sc, stride, j);
-      const double bound = std::max(0.0, b.r[i] + b.r[j]);
+      const EdgeCircles ca = circles_of(sc, stride, i);
+      const double bound = std::max(0.0, b.r[i] + o.r);
       for (int ea = 0; ea < ma; ++ea)
         for (int eb = 0; eb < mb; ++eb)
-          if (edge_pair_may_matter(ca, cb, ea, eb, bound)) {
+          if (edge_pair_may_matter(ca, o.circles, ea, eb, bound)) {
             lanes[ne] |= std::uint64_t{1} << (ea * mb + eb);
             lane_of[ne][ea * mb + eb] = static_cast<unsigned char>(nl - base[ne]);
             lane_i[nl] = stride * i + ea;
-            lane_j[nl++] = stride * j + eb;
+            lane_j[nl++] = o.edge0 + eb;
           }
     }
     if (nl) simd::segment_pairs(sc.edge_ends.data(), lane_i, lane_j, simd::lanes(), nl, out, cap);
@@ -346,7 +377,8 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         if (!narrow_phase<Law, Friction, kPolygons, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
           continue;
       } else {
-        const int na = b.vertex_count(i), nb = b.vertex_count(j), mb = skeleton_edges(nb);
+        const Partner p = partner(b, walls, sc, stride, j);
+        const int na = b.vertex_count(i), mb = skeleton_edges(p.n);
         const std::uint64_t has = lanes[e];
         const double* o0 = out + base[e];
         const unsigned char* of = lane_of[e];
@@ -365,11 +397,11 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
           }
           return closest_segment_segment(a0, a1, b0, b1);
         };
-        const EdgeCircles ca = circles_of(sc, stride, i), cb = circles_of(sc, stride, j);
-        const Closest cl = closest_skeletons_by(&sc.vertices[stride * i], na, &sc.vertices[stride * j], nb,
-                                                b.r[i] + b.r[j], &ca, &cb, segment);
-        if (!touch<Law, Friction, false>(s, law, b, k, false, cl, b.r[j], std::min(b.r[i], b.r[j]), list, dt_xi,
-                                         nullptr, viol, f))
+        const EdgeCircles ca = circles_of(sc, stride, i);
+        const Closest cl = closest_skeletons_by(&sc.vertices[stride * i], na, p.vertices, p.n, b.r[i] + p.r, &ca,
+                                                &p.circles, segment);
+        if (!touch<Law, Friction, false>(s, law, b, k, j < 0, cl, p.r, j < 0 ? b.r[i] : std::min(b.r[i], b.r[j]),
+                                         list, dt_xi, nullptr, viol, f))
           continue;
       }
       scatter(b, i, j, f);
@@ -422,7 +454,7 @@ template <class Law, bool Friction, int Mode, bool Record>
 void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
             std::vector<ContactRecord>* rec, OverlapViolation& viol, Contacts::Scratch& sc) {
   zero_forces(b);
-  compute_shapes(b, sc, Mode, s.stride);
+  compute_shapes(b, walls, sc, Mode, s.stride);
   sc.cand.resize(list.start[b.size()]);
   rows_pass<Law, Friction, Mode, Record>(s, b, walls, list, dt_xi, 0, b.size(), rec, viol, sc, sc.cand.data(), nullptr,
                                          nullptr);
@@ -537,7 +569,7 @@ void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list
 void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi) {
   const int n = b.size(), T = threads_;
   const int entries = list.start[n];
-  compute_shapes(b, scratch_, mode_, setup_.stride);
+  compute_shapes(b, walls, scratch_, mode_, setup_.stride);
   if (tversion_ != list.version || static_cast<int>(tstart_.size()) != n + 1) {
     // Thread t owns rows [cut_[t], cut_[t+1]), cut for equal estimated work: 1 per entry (pass 1) plus
     // 4 per entry that passes the broad test now (pass 2, the narrow phase and the law). Any cut gives

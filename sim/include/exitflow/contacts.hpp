@@ -77,7 +77,9 @@ class Contacts {
     std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk), set once by the constructor
     std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
     std::vector<double> circles;    // kPolygons: per body, its edges' circles: `stride` middles x, y, half lengths
-    std::vector<double> edge_ends;  // kPolygons: per body, `stride` edges (x0, y0, x1, y1): the vector kernel's input
+    std::vector<double> edge_ends;  // kPolygons: per body, `stride` edges (x0, y0, x1, y1), then one per wall: the vector kernel's input
+    std::vector<Vec2> wall_ends;      // kPolygons: each wall's two ends
+    std::vector<double> wall_circles;  // kPolygons: each wall's circle (middle x, y, half length)
   };
 
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,
