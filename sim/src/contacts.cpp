@@ -329,8 +329,8 @@ inline Partner partner(const Bodies& b, const std::vector<Wall>& walls, const Co
 // within reach (the loosest bound the skipping of closest_skeletons uses), so every pair it tests has
 // a lane; a pair without one, or a lane the kernel leaves out (crossing, parallel, a point), is
 // tested by the scalar code. Disabled walls, and pairs of a point or segment with a point or segment,
-// take narrow_phase. The same bits as the scalar
-// loop: each segment test's result is closest_segment_segment's, and the rest is its code.
+// take narrow_phase. The same bits as the scalar loop: each segment test's result is
+// closest_segment_segment's, and the rest is its code.
 template <class Law, bool Friction>
 void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
                         PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
