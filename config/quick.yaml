@@ -1,4 +1,4 @@
-# quick: the default profile. Regenerates every figure, table and the paper in <= 15 min on a
+# quick: the default profile. Regenerates every figure, table and the paper in about 13-15 min on a
 # 2-core machine (measured times: docs/pipeline.md). Few seeds and short measurement windows: the
 # error bars are honest and therefore wide. Paper-quality statistics: config/full.yaml.
 #
