@@ -384,17 +384,8 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         const unsigned char* of = lane_of[e];
         auto segment = [&](int ea, int eb, Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1) {
           const int q = ea * mb + eb;
-          if (has >> q & 1) {
-            const double* o = o0 + of[q];
-            if (o[7 * cap] == 0 && o[6 * cap] < 1e300) {
-              Closest c;
-              c.pa = {o[0], o[cap]};
-              c.pb = {o[2 * cap], o[3 * cap]};
-              c.normal = {o[4 * cap], o[5 * cap]};
-              c.distance = o[6 * cap];
-              return c;
-            }
-          }
+          Closest c;
+          if (has >> q & 1 && simd::lane_closest(o0 + of[q], cap, c)) return c;
           return closest_segment_segment(a0, a1, b0, b1);
         };
         const EdgeCircles ca = circles_of(sc, stride, i);

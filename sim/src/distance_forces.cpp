@@ -175,7 +175,7 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
   // Stadia (and disks): by blocks of entries, the closest points of the stadium pairs and of the
   // stadia against walls from the vector kernels (contacts_simd.hpp), then every pair's forces in list
   // order, as the scalar loop adds them. The walls' ends follow the bodies' vertices, wall w as body
-  // n + w; the kernels' pairs (bodies pi, pj) are in seg_i_, seg_j_, each lane c its own entry.
+  // n + w; the kernels' pairs (bodies seg_i, seg_j) are in lane order, each lane its own entry.
   constexpr int kBlock = 256, kScreened = 4 * kBlock;
   static_assert(kBlock <= simd::kLanes);
   vertices_.resize(2 * (static_cast<size_t>(n) + walls.size()));
@@ -208,16 +208,8 @@ void DistanceForces::compute(Bodies& b, const std::vector<Wall>& walls, const Pa
         apply_pair(b, list, k, screened_cl_[q], walls);
         continue;
       }
-      const double* o = out + s++;
       Closest c;
-      if (o[7 * kBlock] != 0 || !(o[6 * kBlock] < 1e300)) {  // left to the scalar code (or not finite)
-        c = segment_test(walls, list, k);
-      } else {
-        c.pa = {o[0], o[kBlock]};
-        c.pb = {o[2 * kBlock], o[3 * kBlock]};
-        c.normal = {o[4 * kBlock], o[5 * kBlock]};
-        c.distance = o[6 * kBlock];
-      }
+      if (!simd::lane_closest(out + s++, kBlock, c)) c = segment_test(walls, list, k);
       apply_pair(b, list, k, c, walls);
     }
     k0 = k1;

@@ -17,6 +17,8 @@
 #include <string>
 #include <vector>
 
+#include "exitflow/geometry.hpp"
+
 namespace exitflow::simd {
 
 // What the kernels read: the bodies (SoA), their half axes for stadia, the list's entries.
@@ -51,6 +53,16 @@ void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi,
 // point), its other values void.
 constexpr int kSegmentOutputs = 8;
 void segment_pairs(const double* vertices, const int* li, const int* lj, const int* cand, int n, double* out, int cap);
+// Lane o = out + c of segment_pairs' output: false where it is left to the scalar
+// closest_segment_segment (or not finite), else true with its closest points written into `cl`.
+inline bool lane_closest(const double* o, int cap, Closest& cl) {
+  if (o[7 * cap] != 0 || !(o[6 * cap] < 1e300)) return false;
+  cl.pa = {o[0], o[cap]};
+  cl.pb = {o[2 * cap], o[3 * cap]};
+  cl.normal = {o[4 * cap], o[5 * cap]};
+  cl.distance = o[6 * cap];
+  return true;
+}
 // 0, 1, ..., kLanes - 1: the `cand` of pairs whose li, lj are already in lane order.
 constexpr int kLanes = 1024;
 const int* lanes();

@@ -90,8 +90,9 @@ class DistanceForces {
   bool simd_ = true;            // contact.simd: stadium pairs' closest points by the vector kernels
   // A block's entries within reach, in list order, written in place by screen(): the closest points
   // of an entry of kind 1 (disks, and walls against disks; the pairs of kinds 2 and 3, a stadium
-  // against a stadium or a wall, get theirs from the kernels or the scalar code). Copying a whole Closest per entry into a vector of structs, as
-  // before, cost a failed store-to-load forwarding per entry: about 10 % of a social room's step.
+  // against a stadium or a wall, get theirs from the kernels or the scalar code). Copying a whole
+  // Closest per entry into a vector of structs, as before, cost a failed store-to-load forwarding per
+  // entry: about 10 % of a social room's step.
   std::vector<Closest> screened_cl_;
 
   int screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k, Closest& cl) const;
