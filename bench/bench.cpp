@@ -1,6 +1,7 @@
 // exitflow-bench: the performance suite of issue 6. Prints a table and appends one CSV row per case.
 //
 //   build/exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N] [--repeat R]
+//                        [--set KEY=VALUE ...]
 //   (normally through `bash bench/run.sh`, which writes bench/results/<host>.csv)
 //
 // Each case builds a World from a scene file plus overrides, steps it through a warm-up (so that the
@@ -11,6 +12,8 @@
 // and the resident memory added by the case per particle (VmRSS after warm-up minus before the World).
 // --repeat R runs each case R times and reports the run with the least CPU time (the development
 // machines are shared virtual machines: the same binary varies by 10-30 % from run to run).
+// --set KEY=VALUE (repeatable) adds a scene override to every case, e.g. --set contact.sort_every=1 (the
+// renumbering by cell); the CSV's case name then carries it in brackets: wide_silo_1e6[contact.sort_every=1].
 //
 // Suite (issue 6, item 1):
 //   (a) silo_disks         Table 1 granular silo, 600 disks
@@ -27,6 +30,9 @@
 //   (e) wide_silo_N        N = 1e3 .. 1e6 disks in a silo 25 rows high and N/25 columns wide (g = 10 m/s^2
 //       so the rows settle into contact within the 0.3 s warm-up; then 300 timed steps for every N, so
 //       every N is timed in the same state and time per particle-step must stay flat: O(N)).
+//   (h) wide_silo_1e5_shuffled, _1e6_shuffled: the same with the bodies stored in a random order, as a
+//       long discharge with re-injection leaves them; run with --set contact.sort_every=K to renumber them
+//       by cell (docs/performance.md, round two, part six).
 #include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
@@ -40,6 +46,8 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <numeric>
+#include <random>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -71,6 +79,7 @@ struct Case {
   long steps;          // timed steps
   bool record = false; // use step_recording on every step
   std::vector<std::string> frames = {};  // measure.frame_formats written by the run loop's writers
+  bool shuffled = false;  // store the bodies in a random order (World::reorder) before the warm-up
 };
 
 double cpu_seconds() {
@@ -110,14 +119,22 @@ long frames_in(const std::string& dir) {
   return k;
 }
 
-Result run_case(const Case& c, int threads) {
+Result run_case(const Case& c, int threads, const std::vector<std::string>& extra) {
   std::vector<std::string> sets = c.sets;
+  sets.insert(sets.end(), extra.begin(), extra.end());
   sets.push_back("measure.clog_time=1e6");
   if (threads > 0) sets.push_back(fmt::format("contact.threads={}", threads));
   const exitflow::Params p = exitflow::load_scene(std::string(EXITFLOW_SOURCE_DIR) + "/" + c.scene, sets);
   const long rss0 = rss_bytes();
   auto wp = std::make_unique<exitflow::World>(p);  // on the heap: timings do not depend on the stack layout
   exitflow::World& w = *wp;
+  if (c.shuffled) {
+    std::vector<int> order(w.bodies().size());
+    std::iota(order.begin(), order.end(), 0);
+    std::mt19937_64 rng(42);
+    std::shuffle(order.begin(), order.end(), rng);
+    w.reorder(order);
+  }
   std::vector<exitflow::ContactRecord> rec;
   // Frame writers, as the run loop (run.cpp) serves them: a step records contacts when one asks.
   std::string dir;
@@ -205,6 +222,15 @@ std::vector<Case> suite(bool quick) {
                  0.3,
                  quick ? 100L : 300L});  // the same steps for every N: the same state, comparable costs
   }
+  // (h) wide_silo_1e5/1e6 with the bodies stored in a random order: the order a long discharge leaves,
+  // whose re-injected bodies land at random places. The case for contact.sort_every (--set).
+  const size_t first = v.size() - (quick ? 1 : 2);  // wide_silo_1e5
+  for (int e = 5; e <= (quick ? 5 : 6); ++e) {
+    Case c = v[first + (e - 5)];
+    c.name += "_shuffled";
+    c.shuffled = true;
+    v.push_back(c);
+  }
   return v;
 }
 
@@ -214,6 +240,7 @@ int main(int argc, char** argv) {
   bool quick = false;
   std::string only, csv, commit = exitflow::version();  // the build's git describe (run.hpp)
   int threads = 0, repeat = 1;
+  std::vector<std::string> extra;  // --set
   for (int a = 1; a < argc; ++a) {
     const std::string s = argv[a];
     auto next = [&]() -> std::string {
@@ -226,9 +253,10 @@ int main(int argc, char** argv) {
     else if (s == "--commit") commit = next();
     else if (s == "--threads") threads = std::stoi(next());
     else if (s == "--repeat") repeat = std::max(1, std::stoi(next()));
+    else if (s == "--set") extra.push_back(next());
     else {
       std::cerr << "usage: exitflow-bench [--quick] [--only SUBSTRING] [--csv FILE] [--commit ID] [--threads N]"
-                   " [--repeat R]\n";
+                   " [--repeat R] [--set KEY=VALUE ...]\n";
       return 2;
     }
   }
@@ -253,6 +281,7 @@ int main(int argc, char** argv) {
   std::strftime(date, sizeof date, "%Y-%m-%dT%H:%M:%S", std::localtime(&now));
   fmt::print("exitflow-bench  commit {}  compiler {}  host {}  threads {}  vector kernels {}\n", commit,
              EXITFLOW_COMPILER, host, threads > 0 ? threads : 1, exitflow::simd::target());
+  if (!extra.empty()) fmt::print("overrides of every case: {}\n", fmt::join(extra, " "));
   fmt::print("{:<22} {:>8} {:>7} {:>10} {:>10} {:>8}  {:>5} {:>5} {:>5} {:>5} {:>5} {:>5}  {:>6} {:>7}\n", "case",
              "N", "steps", "M ps/s", "M ps/s", "ns/ps", "neigh", "cont", "dist", "drive", "integ", "meas", "cont/N",
              "B/part");
@@ -263,9 +292,9 @@ int main(int argc, char** argv) {
   const bool exact = std::any_of(cases.begin(), cases.end(), [&](const Case& c) { return c.name == only; });
   for (const Case& c : cases) {
     if (!only.empty() && (exact ? c.name != only : c.name.find(only) == std::string::npos)) continue;
-    Result r = run_case(c, threads);
+    Result r = run_case(c, threads, extra);
     for (int k = 1; k < repeat; ++k) {
-      const Result again = run_case(c, threads);
+      const Result again = run_case(c, threads, extra);
       if (again.cpu < r.cpu) r = again;
     }
     const double ps = static_cast<double>(r.n) * r.steps;
@@ -283,7 +312,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     if (out) {
       std::fprintf(out, "%s,%s,%s,%s,%d,%s,%d,%ld,%.4f,%.4f,%.0f,%.0f,%.2f,%.4f,%.4f,%.4f,%.4f,%.4f,%.3f,%.0f,%.4f\n",
-                   date, host, commit.c_str(), EXITFLOW_COMPILER, threads > 0 ? threads : 1, c.name.c_str(),
+                   date, host, commit.c_str(), EXITFLOW_COMPILER, threads > 0 ? threads : 1,
+                   (extra.empty() ? c.name : fmt::format("{}[{}]", c.name, fmt::join(extra, ";"))).c_str(),
                    r.n, r.steps, r.wall, r.cpu, ps / r.wall, ps / r.cpu, 1e9 * r.cpu / ps, f[0], f[1], f[2], f[3],
                    f[4], r.contacts_per_particle, r.bytes_per_particle, f_dist);
       std::fflush(out);

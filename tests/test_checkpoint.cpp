@@ -58,6 +58,17 @@ const std::vector<Case>& cases() {
        {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=0.72", "bunker.settle_time=0.3",
         "contact.mu=0.5", "measure.transient=0.3", "measure.window=6", "measure.blocks=2", "measure.clog_break=1.0",
         "measure.clog_time=6"}},
+      // renumbered by cell (contact.sort_every): the ids in every file, the parked queue, the springs, and
+      // Gear's private state move with the bodies, and the checkpoint keeps the order
+      {"disk_silo_sorted", "scenes/granular_silo.yaml",
+       {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
+        "measure.transient=0.4", "measure.window=0.8", "measure.blocks=2", "measure.frame_interval=0.25",
+        "measure.frame_formats=[vtk, csv]", "measure.force_times=[0.5, 1.4]", "measure.trajectory_rate=10",
+        "contact.sort_every=1"}},
+      {"polygons_gear_sorted", "scenes/granular_silo_squares.yaml",
+       {"particles.count=60", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
+        "measure.transient=0.3", "measure.window=0.6", "measure.blocks=2", "integration.scheme=gear5",
+        "contact.sort_every=3"}},
   };
   return c;
 }

@@ -113,6 +113,22 @@ void Bodies::add(Shape s, double density, double px, double py, double angle, bo
   sides.push_back(s.sides);
   active.push_back(1);
   exited.push_back(0);
+  id.push_back(static_cast<int>(id.size()));
+}
+
+std::vector<int> Bodies::by_id() const {
+  std::vector<int> index(id.size());
+  for (int i = 0; i < static_cast<int>(id.size()); ++i) index[id[i]] = i;
+  return index;
+}
+
+void permute(Bodies& b, const std::vector<int>& order) {
+  for (auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I})
+    permute(*v, order);
+  permute(b.sides, order);
+  permute(b.active, order);
+  permute(b.exited, order);
+  permute(b.id, order);
 }
 
 Vec2 Bodies::axis(int i) const { return {std::cos(th[i]), std::sin(th[i])}; }

@@ -15,7 +15,7 @@ namespace exitflow {
 
 namespace {
 constexpr char kMagic[] = "exitflow checkpoint\n";
-constexpr std::uint32_t kFormat = 1;  // bump when the layout of any part changes
+constexpr std::uint32_t kFormat = 2;  // bump when the layout of any part changes
 volatile std::sig_atomic_t g_stop = 0;
 }  // namespace
 

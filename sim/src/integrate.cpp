@@ -107,6 +107,11 @@ class Gear5 final : public Integrator {
     for (auto& dof : d_)
       for (int k = 1; k <= 5; ++k) dof[k][i] = 0.0;  // placed at rest, derivatives unknown
   }
+  void permute(const std::vector<int>& order) override {
+    for (auto& dof : d_)
+      for (auto& v : dof)
+        if (v.size() == order.size()) exitflow::permute(v, order);
+  }
   void before_forces(Bodies& b, double dt) override {
     const int n = b.size();
     if (first_) start(b, dt, n);

@@ -72,7 +72,7 @@ bool count_exit(Bodies& b, int i, double t, double remove_depth, bool reinject, 
                 std::vector<int>& parked) {
   if (b.y[i] >= 0) return false;
   if (!b.exited[i]) {
-    exits.push_back({t, i, b.x[i]});
+    exits.push_back({t, b.id[i], b.x[i]});
     b.exited[i] = 1;
   }
   if (b.y[i] >= -remove_depth) return false;

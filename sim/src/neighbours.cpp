@@ -11,26 +11,23 @@
 namespace exitflow {
 
 bool Neighbours::update(const Bodies& b, const std::vector<Wall>& walls, bool force) {
-  const int n = b.size();
-  bool need = force || static_cast<int>(x0_.size()) != n;
-  if (!need) {
-    const double limit2 = 0.25 * skin_ * skin_;
-    need = any_index(threads, n, [&](int i) {
-      const double dx = b.x[i] - x0_[i], dy = b.y[i] - y0_[i];
-      return dx * dx + dy * dy > limit2;
-    });
-  }
+  const bool need = needs_rebuild(b, force);
   if (need) build(b, walls);
   return need;
 }
 
-void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
-  ++rebuilds_;
+bool Neighbours::needs_rebuild(const Bodies& b, bool force) const {
   const int n = b.size();
-  x0_ = b.x;
-  y0_ = b.y;
+  if (force || static_cast<int>(x0_.size()) != n) return true;
+  const double limit2 = 0.25 * skin_ * skin_;
+  return any_index(threads, n, [&](int i) {
+    const double dx = b.x[i] - x0_[i], dy = b.y[i] - y0_[i];
+    return dx * dx + dy * dy > limit2;
+  });
+}
 
-  // Grid over the active particles.
+void Neighbours::grid(const Bodies& b) {
+  const int n = b.size();
   double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, rmax = 0;
   for (int i = 0; i < n; ++i) {
     if (!b.active[i]) continue;
@@ -40,32 +37,83 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
     ymax = std::max(ymax, b.y[i]);
     rmax = std::max(rmax, b.h[i] + b.r[i]);
   }
-  const double cell = 2 * rmax + range_ + skin_;
-  const int nx = xmax >= xmin ? static_cast<int>((xmax - xmin) / cell) + 1 : 1;
-  const int ny = ymax >= ymin ? static_cast<int>((ymax - ymin) / cell) + 1 : 1;
-  auto cell_of = [&](int i, int& cx, int& cy) {
-    cx = std::min(nx - 1, static_cast<int>((b.x[i] - xmin) / cell));
-    cy = std::min(ny - 1, static_cast<int>((b.y[i] - ymin) / cell));
-  };
-  cell_start_.assign(static_cast<size_t>(nx) * ny + 1, 0);
+  g_.xmin = xmin;
+  g_.ymin = ymin;
+  g_.cell = 2 * rmax + range_ + skin_;
+  g_.nx = xmax >= xmin ? static_cast<int>((xmax - xmin) / g_.cell) + 1 : 1;
+  g_.ny = ymax >= ymin ? static_cast<int>((ymax - ymin) / g_.cell) + 1 : 1;
+  const int nx = g_.nx;
+  cell_start_.assign(static_cast<size_t>(g_.nx) * g_.ny + 1, 0);
   for (int i = 0; i < n; ++i) {
     if (!b.active[i]) continue;
     int cx, cy;
-    cell_of(i, cx, cy);
+    g_.cell_of(b, i, cx, cy);
     ++cell_start_[cy * nx + cx + 1];
   }
   for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_items_.assign(cell_start_.back(), 0);
-  {
-    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-    for (int i = 0; i < n; ++i) {
-      if (!b.active[i]) continue;
-      int cx, cy;
-      cell_of(i, cx, cy);
-      cell_items_[fill[cy * nx + cx]++] = i;  // ascending i within a cell: deterministic
-    }
+  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+  for (int i = 0; i < n; ++i) {
+    if (!b.active[i]) continue;
+    int cx, cy;
+    g_.cell_of(b, i, cx, cy);
+    cell_items_[fill[cy * nx + cx]++] = i;  // ascending i within a cell: deterministic
   }
+}
 
+std::vector<int> Neighbours::cell_order(const Bodies& b) {
+  grid(b);
+  // The grid's own order, cell by cell with x fastest, and the parked bodies last in index order.
+  // Measured against the grid's shorter side fastest (the wide silo's 25 rows: partners about 25 bodies
+  // apart instead of a row of cells), x fastest took 27-30 against 32-38 ns per particle-step at 10^5 and
+  // 43 against 51 at 10^6 (docs/performance.md, round two, part six).
+  std::vector<int> order(cell_items_);
+  order.reserve(b.size());
+  for (int i = 0; i < b.size(); ++i)
+    if (!b.active[i]) order.push_back(i);
+  return order;
+}
+
+void Neighbours::renumber(const std::vector<int>& new_index) {
+  if (!keep_history_ || list_.rows() != static_cast<int>(new_index.size())) return;  // build() carries nothing
+  // Each entry (i, j, xi) becomes (i', j') = (new_index[i], new_index[j]) with i' < j'. Swapping i and j
+  // flips the normal and the tangent t = (-n_y, n_x) together, so xi (the relative displacement of i
+  // along t, contacts.cpp) keeps its value and sign. Rows are then sorted by j again, as build()'s merge
+  // expects of the old list; only start, i, j and xi are kept, until that build.
+  const int n = list_.rows();
+  const size_t m = list_.j.size();
+  std::vector<int> row(m), col(m), start(n + 1, 0);
+  for (size_t k = 0; k < m; ++k) {
+    int a = new_index[list_.i[k]], c = list_.j[k] < 0 ? list_.j[k] : new_index[list_.j[k]];
+    if (c >= 0 && c < a) std::swap(a, c);
+    row[k] = a;
+    col[k] = c;
+    ++start[a + 1];
+  }
+  for (int r = 0; r < n; ++r) start[r + 1] += start[r];
+  std::vector<std::pair<int, double>> entries(m);
+  std::vector<int> fill(start.begin(), start.end() - 1);
+  for (size_t k = 0; k < m; ++k) entries[fill[row[k]]++] = {col[k], list_.xi[k]};
+  for (int r = 0; r < n; ++r) std::sort(entries.begin() + start[r], entries.begin() + start[r + 1]);
+  list_.start = start;
+  list_.i.resize(m);
+  for (int r = 0; r < n; ++r)
+    for (int k = start[r]; k < start[r + 1]; ++k) list_.i[k] = r;
+  for (size_t k = 0; k < m; ++k) {
+    list_.j[k] = entries[k].first;
+    list_.xi[k] = entries[k].second;
+  }
+  list_.m_ij.clear();
+}
+
+void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
+  ++rebuilds_;
+  const int n = b.size();
+  x0_ = b.x;
+  y0_ = b.y;
+
+  grid(b);
+  const int nx = g_.nx, ny = g_.ny;
   std::swap(old_, list_);
   // The rows, built by blocks of consecutive i (one per thread) and joined in the order of i: the list
   // is the same whatever the thread count. Each row depends only on the grid and the positions.
@@ -81,7 +129,7 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
         row.push_back(-1 - static_cast<int>(w));
     }
     int cx, cy;
-    cell_of(i, cx, cy);
+    g_.cell_of(b, i, cx, cy);
     for (int gy = std::max(0, cy - 1); gy <= std::min(ny - 1, cy + 1); ++gy)
       for (int gx = std::max(0, cx - 1); gx <= std::min(nx - 1, cx + 1); ++gx) {
         const int c = gy * nx + gx;

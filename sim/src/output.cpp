@@ -30,11 +30,13 @@ namespace {
 
 std::string in(const std::string& dir, const std::string& name) { return (std::filesystem::path(dir) / name).string(); }
 
-std::string contacts_csv(const std::vector<ContactRecord>& contacts, double t) {
+// Every output names bodies by id and writes its per-body rows in id order (bodies.hpp: the storage
+// order may differ, contact.sort_every). Contact rows are in the list's order.
+std::string contacts_csv(const Bodies& b, const std::vector<ContactRecord>& contacts, double t) {
   std::string s = "t,i,j,cx,cy,nx,ny,fn,ft,f\n";
   for (const auto& c : contacts)
-    s += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", t, c.i, c.j, c.cx, c.cy, c.nx, c.ny, c.fn, c.ft,
-                     std::hypot(c.fn, c.ft));
+    s += fmt::format("{},{},{},{},{},{},{},{},{},{}\n", t, b.id[c.i], c.j < 0 ? c.j : b.id[c.j], c.cx, c.cy, c.nx,
+                     c.ny, c.fn, c.ft, std::hypot(c.fn, c.ft));
   return s;
 }
 
@@ -63,16 +65,16 @@ ContactSums contact_sums(const Bodies& b, const std::vector<ContactRecord>& cont
 std::string particle_forces_csv(const Bodies& b, const std::vector<ContactRecord>& contacts, double t) {
   const ContactSums f = contact_sums(b, contacts);
   std::string s = "t,id,f_sum,f_net\n";
-  for (int i = 0; i < b.size(); ++i)
-    if (b.active[i]) s += fmt::format("{},{},{},{}\n", t, i, f.sum[i], std::hypot(f.fx[i], f.fy[i]));
+  for (int i : b.by_id())
+    if (b.active[i]) s += fmt::format("{},{},{},{}\n", t, b.id[i], f.sum[i], std::hypot(f.fx[i], f.fy[i]));
   return s;
 }
 
 std::string snapshot_csv(const Bodies& b, double t) {
   std::string s = "t,id,x,y,theta,r,half_length,sides\n";
-  for (int i = 0; i < b.size(); ++i)
+  for (int i : b.by_id())
     if (b.active[i])
-      s += fmt::format("{},{},{},{},{},{},{},{}\n", t, i, b.x[i], b.y[i], b.th[i], b.r[i], b.h[i], b.sides[i]);
+      s += fmt::format("{},{},{},{},{},{},{},{}\n", t, b.id[i], b.x[i], b.y[i], b.th[i], b.r[i], b.h[i], b.sides[i]);
   return s;
 }
 
@@ -91,7 +93,7 @@ class ForcesWriter final : public Writer {
   bool wants_contacts(double t) const override { return when_.due(t); }
   void after_step(const Engine& e, const std::vector<ContactRecord>* rec) override {
     for (const double t = e.time(); rec && when_.due(t); ++when_.next) {
-      write_atomic(in(dir_, fmt::format("forces_{}.csv", when_.next)), contacts_csv(*rec, t));
+      write_atomic(in(dir_, fmt::format("forces_{}.csv", when_.next)), contacts_csv(e.bodies(), *rec, t));
       write_atomic(in(dir_, fmt::format("particle_forces_{}.csv", when_.next)), particle_forces_csv(e.bodies(), *rec, t));
     }
   }
@@ -112,7 +114,7 @@ class SnapshotWriter final : public Writer {
   void after_step(const Engine& e, const std::vector<ContactRecord>* rec) override {
     for (const double t = e.time(); when_.due(t) && (rec || !contacts_); ++when_.next) {
       write_atomic(in(dir_, fmt::format("snapshot_{}.csv", when_.next)), snapshot_csv(e.bodies(), t));
-      if (contacts_) write_atomic(in(dir_, fmt::format("snapshot_{}_contacts.csv", when_.next)), contacts_csv(*rec, t));
+      if (contacts_) write_atomic(in(dir_, fmt::format("snapshot_{}_contacts.csv", when_.next)), contacts_csv(e.bodies(), *rec, t));
     }
   }
   void save(CheckpointOut& out) const override { out.put(when_.next); }
@@ -227,12 +229,12 @@ class CsvFrames final : public Writer {
     const double t = e.time();
     const ContactSums f = contact_sums(b, *rec);
     std::string s = "t,id,x,y,theta,r,half_length,sides,vx,vy,omega,fx,fy\n";
-    for (int i = 0; i < b.size(); ++i)
+    for (int i : b.by_id())
       if (b.active[i])
-        s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, i, b.x[i], b.y[i], b.th[i], b.r[i], b.h[i],
+        s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", t, b.id[i], b.x[i], b.y[i], b.th[i], b.r[i], b.h[i],
                          b.sides[i], b.vx[i], b.vy[i], b.w[i], f.fx[i], f.fy[i]);
     write_atomic(in(dir_, "frames/" + frame_name(when_.next, "frame", "csv")), s);
-    write_atomic(in(dir_, "frames/" + fmt::format("frame_{:06d}_contacts.csv", when_.next)), contacts_csv(*rec, t));
+    write_atomic(in(dir_, "frames/" + fmt::format("frame_{:06d}_contacts.csv", when_.next)), contacts_csv(b, *rec, t));
     ++when_.next;
   }
   void save(CheckpointOut& out) const override { out.put(when_.next); }
@@ -332,14 +334,14 @@ class VtkFrames final : public Writer {
     PolyData d;
     std::vector<int> id;
     std::vector<double> vel, omega, force, fsum;
-    for (int i = 0; i < b.size(); ++i) {
+    for (int i : b.by_id()) {
       if (!b.active[i]) continue;
       for (Vec2 p : outline(b, i, 8)) {
         d.connectivity.push_back(static_cast<int>(d.points.size() / 3));
         d.add_point(p);
       }
       d.offsets.push_back(static_cast<int>(d.connectivity.size()));
-      id.push_back(i);
+      id.push_back(b.id[i]);
       vel.insert(vel.end(), {b.vx[i], b.vy[i], 0.0});
       omega.push_back(b.w[i]);
       force.insert(force.end(), {f.fx[i], f.fy[i], 0.0});
@@ -402,8 +404,8 @@ class Trajectories final : public Writer {
   void after_step(const Engine& e, const std::vector<ContactRecord>*) override {
     if (!when_.due(e.time())) return;
     const Bodies& b = e.bodies();
-    for (int i = 0; i < b.size(); ++i)
-      if (b.active[i]) rows_ += fmt::format("{} {} {:.6f} {:.6f}\n", i + 1, when_.next, b.x[i], b.y[i]);
+    for (int i : b.by_id())
+      if (b.active[i]) rows_ += fmt::format("{} {} {:.6f} {:.6f}\n", b.id[i] + 1, when_.next, b.x[i], b.y[i]);
     ++when_.next;
   }
   void save(CheckpointOut& out) const override {

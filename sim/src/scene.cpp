@@ -86,6 +86,7 @@ std::vector<Field> fields(Params& p) {
       {"contact.kappa", "kg/(m s) (law: helbing)", &c.kappa, nonneg, {}, "sliding friction kappa delta v_t"},
       {"contact.threads", "", &c.threads, closed(1, 256), {}, "OpenMP threads of the step's loops (results bit-identical for any value)"},
       {"contact.simd", "", &c.simd, {}, {}, "vector instructions for disk and stadium contacts, polygons' segment tests and stadia's forces at a distance (results bit-identical to false)"},
+      {"contact.sort_every", "rebuilds (0: off)", &c.sort_every, closed(0, 1e9), {}, "renumber the bodies by cell at every this many list builds (performance; ids in outputs unchanged; not bit-identical to 0)"},
       {"forces", "", &p.forces, {}, distance_force_names(), "forces at a distance that act (a list of names; [] = none)"},
       {"social.A", "N", &p.social.A, nonneg, {}, "social repulsion strength A"},
       {"social.B", "m", &p.social.B, pos, {}, "social repulsion range B"},

@@ -83,7 +83,7 @@ World::World(const Params& p)
                                  p.integration.scheme, ts_.dt_limit, ts_.omega_max, ts_.t_c));
   // Forces of the initial state, so the first step starts from a(0) (springs are not advanced).
   Bodies& b = scene_.bodies;
-  neighbours_.update(b, scene_.walls, true);
+  neighbour_search(true);
   contacts_.compute(b, scene_.walls, neighbours_.list(), 0.0, nullptr);
   if (!distance_.empty()) distance_.compute(b, scene_.walls, neighbours_.list(), drive_, model_);
   model_.drive(drive_, b);
@@ -119,7 +119,7 @@ void World::advance(std::vector<ContactRecord>* record) {
   integrator_->before_forces(b, dt_);
   const bool changed = bookkeeping();
   const auto t1 = Clock::now();
-  neighbours_.update(b, scene_.walls, changed);  // 1. neighbour search
+  neighbour_search(changed);  // 1. neighbour search
   const auto t2 = Clock::now();
   contacts_.compute(b, scene_.walls, neighbours_.list(), dt_, record);  // 2. contacts
   const auto t3 = Clock::now();
@@ -142,14 +142,49 @@ void World::advance(std::vector<ContactRecord>* record) {
   times_.measure += seconds(t6, t7);
 }
 
+void World::neighbour_search(bool force) {
+  Bodies& b = scene_.bodies;
+  if (!neighbours_.needs_rebuild(b, force)) return;
+  const int every = p_.contact.sort_every;
+  if (every > 0 && neighbours_.rebuilds() % every == 0) renumber(neighbours_.cell_order(b));
+  neighbours_.build(b, scene_.walls);
+}
+
+// Everything that holds a body index moves with the bodies: their arrays, the integrator's state, the
+// queue of parked bodies and the list's springs. Exit events hold ids; the per-step stages (contacts,
+// forces at a distance) rebuild what they derive from the list when its version changes, at the build.
+void World::renumber(const std::vector<int>& order) {
+  const int n = static_cast<int>(order.size());
+  std::vector<int> new_index(n);
+  for (int k = 0; k < n; ++k) new_index[order[k]] = k;
+  permute(scene_.bodies, order);
+  integrator_->permute(order);
+  for (int& i : parked_) i = new_index[i];
+  neighbours_.renumber(new_index);
+}
+
+void World::reorder(const std::vector<int>& order) {
+  if (static_cast<int>(order.size()) != scene_.bodies.size())
+    throw std::invalid_argument(fmt::format("reorder: {} indices for {} bodies", order.size(), scene_.bodies.size()));
+  std::vector<bool> seen(order.size(), false);
+  for (int i : order) {
+    if (i < 0 || i >= static_cast<int>(order.size()) || seen[i])
+      throw std::invalid_argument("reorder: the order is not a permutation of the bodies' indices");
+    seen[i] = true;
+  }
+  renumber(order);
+  neighbours_.build(scene_.bodies, scene_.walls);
+}
+
 void World::check(long step) {
   const OverlapViolation& v = contacts_.violation();
   if (v.found)
     throw InstabilityError(fmt::format("overlap of particle {} with {} {} reached {:.3g} of the smaller radius "
                                        "(limit measure.max_overlap = {}) at step {}, t = {:.6g} s",
-                                       v.i, v.j < 0 ? "wall" : "particle", v.j < 0 ? -1 - v.j : v.j, v.ratio,
-                                       p_.measure.max_overlap, step, t_),
-                           v.i, step, t_);
+                                       scene_.bodies.id[v.i], v.j < 0 ? "wall" : "particle",
+                                       v.j < 0 ? -1 - v.j : scene_.bodies.id[v.j], v.ratio, p_.measure.max_overlap,
+                                       step, t_),
+                           scene_.bodies.id[v.i], step, t_);
   Bodies& b = scene_.bodies;
   const int n = b.size();
   // Finite state: one branch-free pass (x - x is 0 for every finite x, NaN otherwise); only when it
@@ -163,8 +198,9 @@ void World::check(long step) {
     for (int i = 0; i < n; ++i)
       if (b.active[i] && !std::isfinite(state_sum(i)))
         throw InstabilityError(
-            fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s", i, step, t_),
-            i, step, t_);
+            fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s", b.id[i], step,
+                        t_),
+            b.id[i], step, t_);
   if (!scene_.has_exit) return;
   const double remove_depth = p_.bunker.remove_depth;
   for (int i = 0; i < n; ++i)
@@ -202,6 +238,7 @@ void World::save(CheckpointOut& out) const {
   out.put(b.sides);
   out.put(b.active);
   out.put(b.exited);
+  out.put(b.id);
   std::vector<std::uint8_t> enabled;
   for (const Wall& w : scene_.walls) enabled.push_back(w.enabled);
   out.put(enabled);
@@ -228,7 +265,9 @@ void World::load(CheckpointIn& in) {
   in.get(b.sides);
   in.get(b.active);
   in.get(b.exited);
+  in.get(b.id);
   in.expect(b.sides.size(), n, "bodies");
+  in.expect(b.id.size(), n, "bodies");
   in.expect(b.active.size(), n, "bodies");
   in.expect(b.exited.size(), n, "bodies");
   std::vector<std::uint8_t> enabled;

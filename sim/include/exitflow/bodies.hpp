@@ -3,6 +3,11 @@
 // Hot data, touched every step, lives in flat arrays indexed by particle index i (Box2D's
 // b2BodyState habit): positions, velocities, forces, inverse masses, shape. Everything else
 // (ids for output, flags) sits beside them. Indices, never pointers.
+//
+// Index and id. A body's index i is where it is stored; its id is its number in the scene (the order of
+// `add`, the lattice's filling order) and is what every output, exit event and error message names. The
+// two are the same unless the scene renumbers the bodies by cell (contact.sort_every, neighbours.hpp):
+// then `permute` moves every array, id included, and the outputs write their rows in id order.
 #pragma once
 
 #include <cstdint>
@@ -46,6 +51,7 @@ struct Bodies {
   std::vector<std::uint8_t> exited;  // 1 = crossed the exit line, counted once
   // Cold.
   std::vector<double> I;  // kg m^2, moment of inertia (kept for energies)
+  std::vector<int> id;    // the body's number in the scene (see above); id[i] = i until a renumbering
 
   int size() const { return static_cast<int>(x.size()); }
   void add(Shape s, double density, double px, double py, double angle, bool fixed_rotation);
@@ -53,7 +59,20 @@ struct Bodies {
   Shape shape(int i) const { return {r[i], h[i], sides[i]}; }
   // Skeleton vertices of body i (what skeleton_vertices writes): 1 (disk), 2 (stadium) or `sides`.
   int vertex_count(int i) const { return sides[i] >= 3 ? sides[i] : (h[i] > 0 ? 2 : 1); }
+  // The indices in id order: what outputs run over, so that their rows do not depend on the storage.
+  std::vector<int> by_id() const;
 };
+
+// Renumbering: the body stored at order[k] moves to index k, in every array (id included). `order` is a
+// permutation of 0..size-1.
+void permute(Bodies& b, const std::vector<int>& order);
+// The same move for one per-body array of a stage's own state (the integrator's, ...).
+template <class T>
+void permute(std::vector<T>& v, const std::vector<int>& order) {
+  std::vector<T> out(v.size());
+  for (size_t k = 0; k < order.size(); ++k) out[k] = v[order[k]];
+  v.swap(out);
+}
 
 struct Wall {
   Vec2 a, b;          // m, end points of the skeleton segment

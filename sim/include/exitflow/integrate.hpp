@@ -33,6 +33,7 @@
 
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "exitflow/bodies.hpp"
 #include "exitflow/checkpoint.hpp"
@@ -47,6 +48,8 @@ class Integrator {
   virtual void after_forces(Bodies& b, double dt) = 0;
   // Re-initialise the scheme's private state of body i after it was placed by hand (re-injection).
   virtual void reset_body(const Bodies& b, int i) { (void)b; (void)i; }
+  // The bodies were renumbered (Bodies' permute with the same `order`): move the private state along.
+  virtual void permute(const std::vector<int>& order) { (void)order; }
   // Checkpoints: the scheme's private state beyond the bodies (none for Verlet and Euler).
   virtual void save(CheckpointOut& out) const { (void)out; }
   virtual void load(CheckpointIn& in) { (void)in; }

@@ -11,7 +11,7 @@ namespace exitflow {
 
 struct ExitEvent {
   double t;  // s
-  int id;    // particle
+  int id;    // particle (its id, Bodies)
   double x;  // m, where it crossed y = 0
 };
 

@@ -8,10 +8,16 @@
 // build (rotation cannot bring a stadium closer than its bounding circle), or when particles were
 // added, parked or re-injected. Polydispersity 1:3 or aspect ratio 5 only change the constant.
 //
+// Renumbering by cell (contact.sort_every, World): `cell_order` gives the bodies in the order of the
+// grid's cells (x fastest), so that partners are near in memory whatever order a long discharge has
+// left them in; the World moves every per-body array to that order (Bodies' permute), the list's
+// springs with `renumber`, then builds.
+//
 // Contact history lives IN the list: one tangential spring xi per entry (a flat array, no hash map),
 // carried over to the new list at every rebuild by merging the old and new sorted rows of i.
 #pragma once
 
+#include <algorithm>
 #include <vector>
 
 #include "exitflow/bodies.hpp"
@@ -38,6 +44,13 @@ class Neighbours {
 
   // Rebuild if needed (or if `force`); returns true when the list was rebuilt.
   bool update(const Bodies& b, const std::vector<Wall>& walls, bool force);
+  // The same in two steps, for a caller that renumbers the bodies in between.
+  bool needs_rebuild(const Bodies& b, bool force) const;
+  void build(const Bodies& b, const std::vector<Wall>& walls);
+  // The active bodies' indices in cell order, then the parked ones (a permutation of 0..n-1).
+  std::vector<int> cell_order(const Bodies& b);
+  // The bodies were moved: body i is now new_index[i]. Renumbers the list's springs for the next build.
+  void renumber(const std::vector<int>& new_index);
   const PairList& list() const { return list_; }
   PairList& list() { return list_; }
   long rebuilds() const { return rebuilds_; }
@@ -50,12 +63,21 @@ class Neighbours {
   void load(CheckpointIn& in);
 
  private:
-  void build(const Bodies& b, const std::vector<Wall>& walls);
+  struct Grid {
+    double xmin = 0, ymin = 0, cell = 1;  // m
+    int nx = 1, ny = 1;
+    void cell_of(const Bodies& b, int i, int& cx, int& cy) const {
+      cx = std::min(nx - 1, static_cast<int>((b.x[i] - xmin) / cell));
+      cy = std::min(ny - 1, static_cast<int>((b.y[i] - ymin) / cell));
+    }
+  };
+  void grid(const Bodies& b);  // the counting-sort grid over the active bodies
   double skin_, range_;
   bool keep_history_;
   long rebuilds_ = 0;
   PairList list_, old_;
   std::vector<double> x0_, y0_;        // positions at the last build
+  Grid g_;
   std::vector<int> cell_start_, cell_items_;  // counting-sort grid
   std::vector<std::vector<int>> block_j_;      // partners of each thread's block of rows (threads > 1)
 };

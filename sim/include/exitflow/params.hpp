@@ -43,6 +43,12 @@ struct ContactParams {
   // instruction set of the CPU chosen at run time: contacts_simd.hpp). Performance only: the results
   // are bit-identical to the scalar loops (false), tests/test_simd.cpp.
   bool simd = true;
+  // -, renumber the bodies by cell at every sort_every-th build of the neighbour list, the first build
+  // included (0: never, the default). Performance only, for large scenes whose filling order leaves
+  // partners far apart in memory (neighbours.hpp). Every output names the scene's ids (bodies.hpp), but
+  // each force then receives its terms in another order, so a run is not bit-identical to one with
+  // sort_every = 0: the same physics up to round-off (tests/test_sort.cpp).
+  int sort_every = 0;
 };
 
 // Driving force, Eq. (3): F0 = m (v0 e - v) / tau, i.e. g = v0/tau and drag gamma = g/v0.

@@ -3,6 +3,7 @@
 //   integrate.before_forces   predictor / half kick + drift           (integrate.cpp)
 //   bunker bookkeeping        open the lid, park and re-inject        (bunker.cpp)
 //   1. neighbours             Verlet list from a cell grid            (neighbours.cpp)
+//                             (and, with contact.sort_every, the bodies renumbered by cell first)
 //   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts.cpp, laws/)
 //   3. forces at a distance   social repulsion, ... (only if named)   (distance_forces.cpp)
 //   4. driving                Eq. (3), pedestrian torque, random force (driving.cpp)
@@ -84,9 +85,15 @@ class World final : public Engine {
   Energy energy() override;
   // The contacts of the current state (does not disturb the run).
   std::vector<ContactRecord> contacts_now();
+  // Stores the bodies in another order (the body at order[k] moves to index k, as contact.sort_every does
+  // by cell) and rebuilds the list. Ids, and so every output, stay; the run goes on as before up to
+  // round-off. The benchmark's *_shuffled cases use it for the storage order of a long discharge.
+  void reorder(const std::vector<int>& order);
 
  private:
   void advance(std::vector<ContactRecord>* record);
+  void neighbour_search(bool force);              // stage 1, with the renumbering of contact.sort_every
+  void renumber(const std::vector<int>& order);   // the body at order[k] moves to index k
   bool bookkeeping();
   void check(long step);
 
