@@ -75,6 +75,24 @@ TEST(Geometry, SegmentDistanceMatchesBruteForceOnRandomPairs) {
   EXPECT_GT(checked, 1000);
 }
 
+// The screening distance (neighbours.cpp's wall test) against closest_point_segment: within
+// kScreenMargin of it on random points and segments (long walls, points, points on the segment), so a
+// screened test with that margin keeps every pair the exact test keeps.
+TEST(Geometry, ScreeningDistanceIsWithinItsMarginOfTheExactOne) {
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-20, 20);
+  double worst = 0;
+  for (int k = 0; k < 200000; ++k) {
+    const Vec2 a{u(rng), u(rng)}, b = k % 7 == 0 ? a : Vec2{u(rng), u(rng)};
+    Vec2 p{u(rng), u(rng)};
+    if (k % 5 == 0) p = a + 0.3 * (b - a);  // on the segment: distance 0
+    const double exact = closest_point_segment(p, a, b).distance, screened = std::sqrt(distance2(screen_of(a, b), p));
+    EXPECT_NEAR(screened, exact, 1e-13 * (1 + norm(b - a) + norm(p - a))) << k;
+    if (exact > 0.1) worst = std::max(worst, std::abs(screened - exact) / exact);
+  }
+  EXPECT_LT(worst, 1e-3 * kScreenMargin);  // the margin is a thousand times the largest relative error
+}
+
 TEST(Geometry, CrossingSkeletonsAreDetectedWithAnUncrossingNormal) {
   // An X: A horizontal, B vertical but mostly above A. Cheapest uncrossing: move A down by 0.1
   // (B's lower end pokes 0.1 below A's line) -> normal from B to A is -y, depth 0.1.

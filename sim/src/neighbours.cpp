@@ -114,6 +114,11 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
 
   grid(b);
   const int nx = g_.nx, ny = g_.ny;
+  // The walls' test as a screening distance (no division or square root per body and wall), with
+  // kScreenMargin: it keeps every wall the exact distance keeps, and at most adds one that lies within
+  // 1e-9 of the reach, which cannot come to touch before the next build.
+  wall_screens_.resize(walls.size());
+  for (size_t w = 0; w < walls.size(); ++w) wall_screens_[w] = screen_of(walls[w].a, walls[w].b);
   std::swap(old_, list_);
   // The rows, built by blocks of consecutive i (one per thread) and joined in the order of i: the list
   // is the same whatever the thread count. Each row depends only on the grid and the positions.
@@ -124,9 +129,8 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
     const Vec2 pi{b.x[i], b.y[i]};
     for (size_t w = 0; w < walls.size(); ++w) {
       if (!walls[w].enabled) continue;
-      const double reach = ri + walls[w].r + range_ + skin_;
-      if (closest_point_segment(pi, walls[w].a, walls[w].b).distance < reach)
-        row.push_back(-1 - static_cast<int>(w));
+      const double reach = (ri + walls[w].r + range_ + skin_) * (1 + kScreenMargin);
+      if (distance2(wall_screens_[w], pi) < reach * reach) row.push_back(-1 - static_cast<int>(w));
     }
     int cx, cy;
     g_.cell_of(b, i, cx, cy);

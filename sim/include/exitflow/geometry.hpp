@@ -61,6 +61,28 @@ inline Closest closest_point_segment(Vec2 p, Vec2 b0, Vec2 b1) {
   return c;
 }
 
+// A segment [a, a + d] prepared for screening tests: 1/|d|^2 once (0 for a point), so that the squared
+// distance of a point costs no division and no square root. The projection multiplies by inv_dd where
+// closest_point_segment divides by |d|^2, so the two distances may differ in their last bits: a
+// screening test that must keep every pair the exact test keeps adds a margin (kScreenMargin).
+struct SegmentScreen {
+  Vec2 a, d;
+  double inv_dd = 0;
+};
+inline SegmentScreen screen_of(Vec2 a, Vec2 b) {
+  const Vec2 d = b - a;
+  const double dd = dot(d, d);
+  return {a, d, dd > 0 ? 1.0 / dd : 0.0};
+}
+inline double distance2(const SegmentScreen& s, Vec2 p) {
+  const double t = std::min(1.0, std::max(0.0, dot(p - s.a, s.d) * s.inv_dd));
+  const Vec2 e = p - (s.a + t * s.d);
+  return dot(e, e);
+}
+// Relative margin on a screening reach: far above the rounding of distance2 (about 1e-15 of the
+// segment's length), far below anything physical.
+constexpr double kScreenMargin = 1e-9;
+
 // Segment [a0, a1] against segment [b0, b1] (either may be degenerate: a point).
 Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
 

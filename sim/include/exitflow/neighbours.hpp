@@ -78,6 +78,7 @@ class Neighbours {
   PairList list_, old_;
   std::vector<double> x0_, y0_;        // positions at the last build
   Grid g_;
+  std::vector<SegmentScreen> wall_screens_;  // build(): the walls' screening form (geometry.hpp)
   std::vector<int> cell_start_, cell_items_;  // counting-sort grid
   std::vector<std::vector<int>> block_j_;      // partners of each thread's block of rows (threads > 1)
 };
