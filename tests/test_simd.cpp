@@ -69,13 +69,19 @@ struct Forces {
 };
 
 // Two evaluations of the contacts (the second with the springs the first left), as a step does.
-Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp) {
+// Walls: a floor; one slanted and one upright through the pile (bodies on both sides, some centres
+// nearly on them); a short one whose ends are touched; a point; and a disabled one (disk-wall entries are
+// lanes of the vector kernel, contacts.cpp, except a disabled wall's and where mu_wall != mu).
+Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1) {
   ContactParams p;
   p.mu = mu;
+  p.mu_wall = mu_wall;
   p.clamp_normal = clamp;
   p.simd = simd;
   p.threads = threads;
-  const std::vector<Wall> walls = {{{-1, 0.05}, {7, 0.05}, 0.05, true}};
+  const std::vector<Wall> walls = {{{-1, 0.05}, {7, 0.05}, 0.05, true},  {{0, 3.5}, {6, 2.5}, 0.02, true},
+                                   {{5.5, -1}, {5.5, 5}, 0.01, true},    {{2.0, 1.0}, {2.3, 1.2}, 0.0, true},
+                                   {{4, 2}, {4, 2}, 0.03, true},         {{0, 2}, {6, 2}, 0.05, false}};
   Contacts c(p, 1e9, b);
   Neighbours nb(0.05, true);
   nb.threads = threads;
@@ -109,13 +115,15 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
     bool stadia, mixed;
     double mu;
     bool clamp;
+    double mu_wall = -1;
   };
   const Case cases[] = {{"disks", false, false, 0.3, false},       {"disks, no friction", false, false, 0.0, false},
-                        {"disks, clamped", false, false, 0.5, true}, {"stadia", true, false, 0.3, false},
+                        {"disks, clamped", false, false, 0.5, true}, {"disks, mu_wall", false, false, 0.3, false, 0.1},
+                        {"stadia", true, false, 0.3, false},
                         {"stadia and disks", true, true, 0.3, false}, {"stadia, no friction", true, false, 0.0, true}};
   for (const Case& k : cases) {
     const Bodies b = pile(k.stadia, k.mixed, 11);
-    const Forces scalar = contact_forces(b, false, 1, k.mu, k.clamp);
+    const Forces scalar = contact_forces(b, false, 1, k.mu, k.clamp, k.mu_wall);
     // The pile touches: the comparison is not one of zeros.
     int touching = 0;
     for (double f : scalar.fx) touching += f != 0;
@@ -123,8 +131,8 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
     for (std::int64_t t : simd::targets()) {
       simd::force_target(t);
       const std::string what = std::string(k.name) + " on " + simd::target_name(t);
-      expect_same(contact_forces(b, true, 1, k.mu, k.clamp), scalar, what);
-      expect_same(contact_forces(b, true, 2, k.mu, k.clamp), scalar, what + ", 2 threads");
+      expect_same(contact_forces(b, true, 1, k.mu, k.clamp, k.mu_wall), scalar, what);
+      expect_same(contact_forces(b, true, 2, k.mu, k.clamp, k.mu_wall), scalar, what + ", 2 threads");
     }
     simd::force_target(0);
   }
