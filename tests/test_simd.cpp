@@ -70,8 +70,9 @@ struct Forces {
 
 // Two evaluations of the contacts (the second with the springs the first left), as a step does.
 // Walls: a floor; one slanted and one upright through the pile (bodies on both sides, some centres
-// nearly on them); a short one whose ends are touched; a point; and a disabled one (disk-wall entries are
-// lanes of the vector kernel, contacts.cpp, except a disabled wall's and where mu_wall != mu).
+// nearly on them); a short one whose ends are touched; a point; and a disabled one. The vector path
+// leaves the wall entries to the scalar narrow phase in its scatter, in list order, and these check that
+// the mix keeps the bits (docs/performance.md, round two, part six, tried disk-wall lanes).
 Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1) {
   ContactParams p;
   p.mu = mu;

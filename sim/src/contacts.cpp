@@ -202,13 +202,6 @@ void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::S
         o[0] = p0.x, o[1] = p0.y, o[2] = p1.x, o[3] = p1.y;
       }
     }
-  } else if (mode == kDisks) {
-    sc.wall_lanes.resize(6 * walls.size());
-    for (size_t w = 0; w < walls.size(); ++w) {
-      const Vec2 a = walls[w].a, d = walls[w].b - walls[w].a;
-      double* o = &sc.wall_lanes[6 * w];
-      o[0] = a.x, o[1] = a.y, o[2] = d.x, o[3] = d.y, o[4] = dot(d, d), o[5] = walls[w].r;
-    }
   } else if (mode == kSegments) {
     sc.axis.resize(n);
     for (int i = 0; i < n; ++i) {
@@ -252,18 +245,14 @@ constexpr int kBlock = 256;
 template <bool Friction, int Mode>
 inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
-                           int k, const double* out, int cap, const double* stored, const unsigned char* touched,
-                           bool wall_lanes) {
+                           int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
   const int i = list.i[k], j = list.j[k];
   if (j >= r1) {
     add_stored(b, i, k, stored, touched);
     return;
   }
   double Fx, Fy, tq_i, tq_j;
-  // A wall's lane from the kernel: disks, mu_wall = mu (wall_lanes) and the wall enabled (a disabled one
-  // takes narrow_phase, which leaves its spring as it is).
-  const bool kernel_wall = j < 0 && wall_lanes && walls[-1 - j].enabled;
-  if ((j < 0 && !kernel_wall) || (Mode == kSegments && out[6 * cap] != 0)) {
+  if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
     PairForce f;
     if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
       return;
@@ -274,7 +263,7 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
       if constexpr (Friction) list.xi[k] = 0;
       return;
     }
-    check_overlap(viol, delta, j < 0 ? b.r[i] : std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
+    check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
     if constexpr (Friction) list.xi[k] = out[5 * cap];
     Fx = out[cap], Fy = out[2 * cap], tq_i = out[3 * cap], tq_j = out[4 * cap];
   }
@@ -289,20 +278,17 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
 }
 
 // Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then, by blocks of kBlock
-// kept entries, pass 2's arithmetic into `block` and the scatter in list order, with the lanes the
-// kernels leave out run by the scalar narrow_phase (walls among stadia, disabled walls, walls whose
-// mu_wall differs from mu; disk-wall lanes are the kernel's, measured: closest_point_segment was 9-11 %
-// of the 600-disk silo's step). Each pair's numbers are the scalar narrow_phase's, bit for bit.
+// kept entries, pass 2's arithmetic into `block` and the scatter in list order, with the walls and the
+// lanes the kernels leave out run by the scalar narrow_phase. Each pair's numbers are the scalar
+// narrow_phase's, bit for bit.
 template <bool Friction, int Mode>
 void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                       PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
                       const Contacts::Scratch& sc, int* cand, const double* stored, const unsigned char* touched) {
   const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
-  // Disk-wall entries as lanes too, where the wall's law is the pairs' (mu_wall = mu).
-  const bool wall_lanes = Mode == kDisks && s.mu_wall == s.mu && !walls.empty();
   const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
                            b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
-                           list.i.data(), list.j.data(), list.m_ij.data(), wall_lanes ? sc.wall_lanes.data() : nullptr};
+                           list.i.data(), list.j.data(), list.m_ij.data()};
   const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
   alignas(64) double block[simd::kOutputs * kBlock];
   constexpr int cap = kBlock;
@@ -310,8 +296,7 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
     const int nb = std::min(kBlock, kept - c0);
     simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand + c0, nb, block, cap);
     for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
-                                                                 cand[c0 + c], block + c, cap, stored, touched,
-                                                                 wall_lanes);
+                                                                 cand[c0 + c], block + c, cap, stored, touched);
   }
 }
 

@@ -123,7 +123,7 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   const auto i32 = hn::GatherIndex(d32, a.li, k32);
   const auto j32 = hn::GatherIndex(d32, a.lj, k32);
   const auto i = hn::PromoteTo(di, i32);
-  const auto j = hn::PromoteTo(di, hn::IfThenElse(hn::Lt(j32, hn::Zero(d32)), i32, j32));  // walls: body i (below)
+  const auto j = hn::PromoteTo(di, hn::IfThenElse(hn::Lt(j32, hn::Zero(d32)), i32, j32));  // walls: ignored
   const auto xa = hn::GatherIndex(d, a.x, i), ya = hn::GatherIndex(d, a.y, i);
   const auto xb = hn::GatherIndex(d, a.x, j), yb = hn::GatherIndex(d, a.y, j);
   const auto ra = hn::GatherIndex(d, a.r, i), rb = hn::GatherIndex(d, a.r, j);
@@ -135,55 +135,19 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   } else {
     sk = Disks(d, xa, ya, xb, yb);
   }
-  // Disk-wall lanes (a.walls): closest_point_segment(x_i, a, b) of geometry.hpp, in its operations, and
-  // the wall at rest (its velocity terms are +0, which leaves the relative velocity's bits as they are).
-  auto vxb = hn::GatherIndex(d, a.vx, j), vyb = hn::GatherIndex(d, a.vy, j), wb = hn::GatherIndex(d, a.w, j);
-  auto rb_ = rb;
-  if constexpr (!Segs) {
-    const auto jraw = hn::PromoteTo(di, j32);
-    const auto wall64 = hn::Lt(jraw, hn::Zero(di));
-    if (a.walls && !hn::AllFalse(di, wall64)) {
-      const auto wl = hn::RebindMask(d, wall64);
-      const auto w = hn::IfThenElse(wall64, hn::Sub(hn::Set(di, -1), jraw), hn::Zero(di));  // wall -1 - j, else 0
-      const auto w6 = hn::Add(hn::ShiftLeft<2>(w), hn::ShiftLeft<1>(w));
-      const auto one_i = hn::Set(di, 1);
-      const auto ax = hn::GatherIndex(d, a.walls, w6), ay = hn::GatherIndex(d, a.walls, hn::Add(w6, one_i));
-      const auto ddx = hn::GatherIndex(d, a.walls, hn::Add(w6, hn::Set(di, 2)));
-      const auto ddy = hn::GatherIndex(d, a.walls, hn::Add(w6, hn::Set(di, 3)));
-      const auto dd = hn::GatherIndex(d, a.walls, hn::Add(w6, hn::Set(di, 4)));
-      const auto rw = hn::GatherIndex(d, a.walls, hn::Add(w6, hn::Set(di, 5)));
-      const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
-      const auto dotp = hn::Add(hn::Mul(hn::Sub(xa, ax), ddx), hn::Mul(hn::Sub(ya, ay), ddy));
-      const auto t = hn::IfThenElse(hn::Gt(dd, zero), Min1(d, Max0(d, hn::Div(dotp, dd))), zero);
-      const auto pbx = hn::Add(ax, hn::Mul(t, ddx)), pby = hn::Add(ay, hn::Mul(t, ddy));
-      const auto ex = hn::Sub(xa, pbx), ey = hn::Sub(ya, pby);
-      const auto dist = hn::Sqrt(hn::Add(hn::Mul(ex, ex), hn::Mul(ey, ey)));
-      const auto inv = hn::Div(one, dist);
-      const auto apart = hn::Gt(dist, hn::Set(d, 1e-300));
-      sk.pbx = hn::IfThenElse(wl, pbx, sk.pbx);
-      sk.pby = hn::IfThenElse(wl, pby, sk.pby);
-      sk.nx = hn::IfThenElse(wl, hn::IfThenElse(apart, hn::Mul(inv, ex), zero), sk.nx);
-      sk.ny = hn::IfThenElse(wl, hn::IfThenElse(apart, hn::Mul(inv, ey), one), sk.ny);
-      sk.dist = hn::IfThenElse(wl, dist, sk.dist);
-      rb_ = hn::IfThenElse(wl, rw, rb);
-      vxb = hn::IfThenElseZero(hn::Not(wl), vxb);
-      vyb = hn::IfThenElseZero(hn::Not(wl), vyb);
-      wb = hn::IfThenElseZero(hn::Not(wl), wb);
-    }
-  }
   const auto nx = sk.nx, ny = sk.ny;
-  const auto delta = hn::Sub(hn::Add(ra, rb_), sk.dist);
+  const auto delta = hn::Sub(hn::Add(ra, rb), sk.dist);
   // Contact point, middle of the overlap: c = pb + (r_j - delta/2) n.
-  const auto s = hn::Sub(rb_, hn::Mul(hn::Set(d, 0.5), delta));
+  const auto s = hn::Sub(rb, hn::Mul(hn::Set(d, 0.5), delta));
   const auto cx = hn::Add(sk.pbx, hn::Mul(s, nx)), cy = hn::Add(sk.pby, hn::Mul(s, ny));
   // Velocity of the contact point of i relative to j's.
   const auto cax = hn::Sub(cx, xa), cay = hn::Sub(cy, ya);
-  const auto wa = hn::GatherIndex(d, a.w, i);
+  const auto wa = hn::GatherIndex(d, a.w, i), wb = hn::GatherIndex(d, a.w, j);
   auto vrx = hn::Sub(hn::GatherIndex(d, a.vx, i), hn::Mul(wa, cay));
   auto vry = hn::Add(hn::GatherIndex(d, a.vy, i), hn::Mul(wa, cax));
   const auto cbx = hn::Sub(cx, xb), cby = hn::Sub(cy, yb);
-  vrx = hn::Sub(vrx, hn::Sub(vxb, hn::Mul(wb, cby)));
-  vry = hn::Sub(vry, hn::Add(vyb, hn::Mul(wb, cbx)));
+  vrx = hn::Sub(vrx, hn::Sub(hn::GatherIndex(d, a.vx, j), hn::Mul(wb, cby)));
+  vry = hn::Sub(vry, hn::Add(hn::GatherIndex(d, a.vy, j), hn::Mul(wb, cbx)));
   const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
   const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
   // The law.

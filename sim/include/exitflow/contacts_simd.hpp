@@ -8,8 +8,7 @@
 // (products grouped the same way, the same comparisons, sqrt and division correctly rounded in both),
 // the build forbids fused multiply-adds (-ffp-contract=off), and contacts.cpp still scatters the
 // forces one pair at a time in list order. What the vectors do not cover is marked and left to the
-// scalar code: walls among stadia, disabled walls, walls whose friction differs (mu_wall != mu), and for
-// stadia a disk among them, crossing or (nearly) parallel segments.
+// scalar code: walls, and for stadia a disk among them, crossing or (nearly) parallel segments.
 // Test: tests/test_simd.cpp runs scenes with contact.simd on (on every instruction set the CPU has)
 // and off and compares the trajectory hashes.
 #pragma once
@@ -28,10 +27,6 @@ struct PairArrays {
   const double* axis;  // stadia: the half axis (x, y) of each body, interleaved; null: disks only
   const int *li, *lj;  // list entries (i, j); j < 0 is a wall
   const double* m_ij;  // reduced mass per entry
-  // Disks only: per wall, its end a, d = b - a, |d|^2 and its radius (6 doubles), so that a disk-wall entry
-  // is a lane too (closest_point_segment, then the law with the wall at rest); null: the walls' lanes are
-  // left to the scalar code (stadia, or a scene whose mu_wall differs from mu).
-  const double* walls = nullptr;
 };
 
 // The spring_dashpot law (laws/spring_dashpot.hpp) with the constants of the pairs between bodies.
