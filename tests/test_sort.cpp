@@ -78,8 +78,9 @@ int moved_bodies(const Bodies& b) {
 
 // The disk silo with friction (springs carried over every renumbering, while the pile rests on the lid),
 // the stadium room (the pedestrian torque) and the rounded squares with Gear's private state. 3000
-// steps: several list builds (more than 3, asserted), before round-off has grown (measured: at most 2e-12 m or m/s). Dropping the
-// springs at a renumbering (0.2-1.3) or leaving Gear's state where it was (4.4) fails by far.
+// steps: several list builds (more than 3, asserted), before round-off has grown (measured: at most
+// 2e-12 m or m/s). Dropping the springs at a renumbering (0.2-1.3) or leaving Gear's state where it
+// was (4.4) fails by far.
 TEST(Sort, RenumberedRunsFollowTheSameTrajectoriesById) {
   struct Case {
     const char* scene;
