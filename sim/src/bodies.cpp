@@ -123,12 +123,7 @@ std::vector<int> Bodies::by_id() const {
 }
 
 void permute(Bodies& b, const std::vector<int>& order) {
-  for (auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I})
-    permute(*v, order);
-  permute(b.sides, order);
-  permute(b.active, order);
-  permute(b.exited, order);
-  permute(b.id, order);
+  for_each_array(b, [&order](auto& v) { permute(v, order); });
 }
 
 Vec2 Bodies::axis(int i) const { return {std::cos(th[i]), std::sin(th[i])}; }

@@ -232,13 +232,7 @@ void World::save(CheckpointOut& out) const {
   out.put(t_);
   out.put(steps_);
   out.put(rng_);
-  const Bodies& b = scene_.bodies;
-  for (const auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I})
-    out.put(*v);
-  out.put(b.sides);
-  out.put(b.active);
-  out.put(b.exited);
-  out.put(b.id);
+  for_each_array(scene_.bodies, [&out](const auto& v) { out.put(v); });
   std::vector<std::uint8_t> enabled;
   for (const Wall& w : scene_.walls) enabled.push_back(w.enabled);
   out.put(enabled);
@@ -256,20 +250,11 @@ void World::load(CheckpointIn& in) {
   in.get(t_);
   in.get(steps_);
   in.get(rng_);
-  Bodies& b = scene_.bodies;
-  const size_t n = b.x.size();
-  for (auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I}) {
-    in.get(*v);
-    in.expect(v->size(), n, "bodies");
-  }
-  in.get(b.sides);
-  in.get(b.active);
-  in.get(b.exited);
-  in.get(b.id);
-  in.expect(b.sides.size(), n, "bodies");
-  in.expect(b.id.size(), n, "bodies");
-  in.expect(b.active.size(), n, "bodies");
-  in.expect(b.exited.size(), n, "bodies");
+  const size_t n = scene_.bodies.x.size();
+  for_each_array(scene_.bodies, [&in, n](auto& v) {
+    in.get(v);
+    in.expect(v.size(), n, "bodies");
+  });
   std::vector<std::uint8_t> enabled;
   in.get(enabled);
   in.expect(enabled.size(), scene_.walls.size(), "walls");

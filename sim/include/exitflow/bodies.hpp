@@ -63,6 +63,19 @@ struct Bodies {
   std::vector<int> by_id() const;
 };
 
+// f(array) for every per-body array of b (Bodies or const Bodies), in the checkpoint's order: the
+// doubles x .. I, then sides, active, exited and id. What renumbers, saves or loads the bodies runs over
+// this one list, so a new array is added here once.
+template <class B, class F>
+void for_each_array(B& b, F&& f) {
+  for (auto* v : {&b.x, &b.y, &b.th, &b.vx, &b.vy, &b.w, &b.fx, &b.fy, &b.tq, &b.m, &b.inv_m, &b.inv_I, &b.r, &b.h, &b.I})
+    f(*v);
+  f(b.sides);
+  f(b.active);
+  f(b.exited);
+  f(b.id);
+}
+
 // Renumbering: the body stored at order[k] moves to index k, in every array (id included). `order` is a
 // permutation of 0..size-1.
 void permute(Bodies& b, const std::vector<int>& order);
