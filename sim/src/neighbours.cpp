@@ -79,7 +79,7 @@ void Neighbours::renumber(const std::vector<int>& new_index) {
   // Each entry (i, j, xi) becomes (i', j') = (new_index[i], new_index[j]) with i' < j'. Swapping i and j
   // flips the normal and the tangent t = (-n_y, n_x) together, so xi (the relative displacement of i
   // along t, contacts.cpp) keeps its value and sign. Rows are then sorted by j again, as build()'s merge
-  // expects of the old list; only start, i, j and xi are kept, until that build.
+  // expects of the old list; it reads only start, j and xi, so i and m_ij are left empty until that build.
   const int n = list_.rows();
   const size_t m = list_.j.size();
   std::vector<int> row(m), col(m), start(n + 1, 0);
@@ -96,13 +96,11 @@ void Neighbours::renumber(const std::vector<int>& new_index) {
   for (size_t k = 0; k < m; ++k) entries[fill[row[k]]++] = {col[k], list_.xi[k]};
   for (int r = 0; r < n; ++r) std::sort(entries.begin() + start[r], entries.begin() + start[r + 1]);
   list_.start = start;
-  list_.i.resize(m);
-  for (int r = 0; r < n; ++r)
-    for (int k = start[r]; k < start[r + 1]; ++k) list_.i[k] = r;
   for (size_t k = 0; k < m; ++k) {
     list_.j[k] = entries[k].first;
     list_.xi[k] = entries[k].second;
   }
+  list_.i.clear();
   list_.m_ij.clear();
 }
 
