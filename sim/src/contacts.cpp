@@ -557,14 +557,50 @@ void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list
   }
 }
 
+// The shares of the next cut from the time each thread spent in its own rows since the last one: a
+// thread's rows cost busy_[t] / width, and the new widths are proportional to the inverse, so equal
+// time if that cost per unit of estimated work stays. Half of the change is taken at a time (a step
+// that happened to be slow moves the cut only half way), and no thread gets less than 1 / (8 T).
+void Contacts::rebalance() {
+  const int T = threads_;
+  if (static_cast<int>(share_.size()) != T + 1) {
+    share_.resize(T + 1);
+    for (int t = 0; t <= T; ++t) share_[t] = static_cast<double>(t) / T;
+    busy_.assign(T, 0.0);
+    return;
+  }
+  std::vector<double> rate(T);
+  double sum = 0;
+  for (int t = 0; t < T; ++t) {
+    const double width = share_[t + 1] - share_[t];
+    if (busy_[t] <= 0) return;  // no step since the last cut
+    rate[t] = width / busy_[t];
+    sum += rate[t];
+  }
+  const double floor = 1.0 / (8 * T);
+  double total = 0;
+  for (int t = 0; t < T; ++t) {
+    rate[t] = std::max(floor, 0.5 * (share_[t + 1] - share_[t]) + 0.5 * rate[t] / sum);
+    total += rate[t];
+  }
+  for (int t = 0; t < T; ++t) share_[t + 1] = share_[t] + rate[t] / total;
+  share_[T] = 1.0;
+  busy_.assign(T, 0.0);
+}
+
 void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi) {
   const int n = b.size(), T = threads_;
   const int entries = list.start[n];
   compute_shapes(b, walls, scratch_, mode_, setup_.stride);
   if (tversion_ != list.version || static_cast<int>(tstart_.size()) != n + 1) {
-    // Thread t owns rows [cut_[t], cut_[t+1]), cut for equal estimated work: 1 per entry (pass 1) plus
-    // 4 per entry that passes the broad test now (pass 2, the narrow phase and the law). Any cut gives
-    // the same result; this one keeps a pile that is dense in some rows and loose in others balanced.
+    // Thread t owns rows [cut_[t], cut_[t+1]). Any cut gives the same result, bit for bit; the cut
+    // only decides how long each thread takes. The rows are weighed by an estimate of their work, 1 per
+    // entry (pass 1) plus 4 per entry that passes the broad test now (pass 2, the narrow phase and the
+    // law), so that a pile dense in some rows and loose in others starts balanced. Thread t gets the
+    // fraction share_[t+1] - share_[t] of that work, and the shares follow the measured time: entries
+    // of equal estimate differ in cost (a wall entry takes the scalar path and costs several kept disk
+    // pairs; the wide silo's bottom row lies on the floor), and equal estimates left thread 0 1.5x
+    // slower than thread 1 at 10^5 disks (docs/performance.md, round two, part seven).
     // Its cross entries are those whose partner lies in a later thread's rows; tstart_/tentry_ index
     // them by partner p, in increasing row order (the order in which the serial loop adds them to f_p).
     std::vector<long> work(n + 1, 0);
@@ -573,10 +609,11 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
       for (int k = list.start[i]; k < list.start[i + 1]; ++k) w += 1 + 4 * may_touch_any(mode_, b, list, scratch_, k);
       work[i + 1] = work[i] + w;
     }
+    rebalance();
     cut_.assign(T + 1, n);
     cut_[0] = 0;
     for (int t = 1; t < T; ++t) {
-      const long target = work[n] * t / T;
+      const long target = std::lround(static_cast<double>(work[n]) * share_[t]);
       cut_[t] = static_cast<int>(std::lower_bound(work.begin(), work.end(), target) - work.begin());
       cut_[t] = std::clamp(cut_[t], cut_[t - 1], n);
     }
@@ -613,6 +650,7 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
     // Phase 2, own rows only: f_p starts with the cross entries of earlier threads' rows where p is the
     // partner (in row order), then the serial loop over the own rows continues it.
     const int r0 = cut_[t], r1 = cut_[t + 1];
+    const double started = omp_get_wtime();
     for (int p = r0; p < r1; ++p) {
       double fx = 0.0, fy = 0.0, tq = 0.0;
       for (int e = tstart_[p]; e < tstart_[p + 1]; ++e) {
@@ -628,6 +666,7 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
     }
     passes_.rows(setup_, b, walls, list, dt_xi, r0, r1, viol[2 * t + 1], scratch_,
                  scratch_.cand.data() + list.start[r0], pair_f_.data(), touched_.data());
+    busy_[t] += omp_get_wtime() - started;
   }
   // The largest violation.
   for (const OverlapViolation& v : viol)

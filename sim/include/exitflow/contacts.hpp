@@ -97,6 +97,7 @@ class Contacts {
 
  private:
   void compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi);
+  void rebalance();
   std::unique_ptr<ContactLaw> law_;
   Setup setup_;
   bool friction_;
@@ -107,6 +108,9 @@ class Contacts {
   // (partner in a later thread's rows), their stored results (Fx, Fy, torque on i, torque on j) and
   // touched flags, and their index by partner (tstart_, tentry_).
   std::vector<int> cut_;
+  // Each thread's share of the rows' estimated work (share_[t], share_[t+1]), and its seconds in its own
+  // rows since the cut was last made (busy_), from which rebalance() sets the next shares.
+  std::vector<double> share_, busy_;
   std::vector<int> cross_;
   std::vector<double> pair_f_;
   std::vector<unsigned char> touched_;
