@@ -292,3 +292,40 @@ TEST(Run, ThreadsGiveBitIdenticalTrajectories) {
     EXPECT_GT(compared, 0);
   }
 }
+
+// The exit scan runs by blocks, one per thread (World::check); the exits of one step are still counted
+// in index order, as by one loop, and so are the bodies queued for re-injection, whose order decides
+// where each one lands. Bodies of both threads' halves are put below the exit line in the same step,
+// some of them below the removal depth; two threads must give one thread's exit events in the same
+// order (ascending index: ids are indices here) and, after the re-injections, the same state.
+TEST(Run, ExitsOfOneStepAreCountedInIndexOrderOnAnyThreads) {
+  Params p1 = parse_scene(kSmallSilo, "silo.yaml");
+  Params p2 = p1;
+  p2.contact.threads = 2;
+  World w1(p1), w2(p2);
+  const int n = w1.bodies().size();
+  const std::vector<int> below = {1, 4, n / 2 - 1, n / 2 + 2, n - 3, n - 1};
+  for (World* w : {&w1, &w2}) {
+    Bodies& b = w->bodies();
+    for (size_t k = 0; k < below.size(); ++k) {
+      b.x[below[k]] = -1.0 + 0.4 * static_cast<double>(k);
+      b.y[below[k]] = k % 2 ? -0.5 : -5.0;  // below the exit line, or below remove_depth (1 m)
+    }
+    w->step();
+  }
+  ASSERT_EQ(w1.exits().size(), below.size());
+  ASSERT_EQ(w2.exits().size(), below.size());
+  for (size_t k = 0; k < below.size(); ++k) {
+    EXPECT_EQ(w1.exits()[k].id, below[k]);
+    EXPECT_EQ(w2.exits()[k].id, below[k]);
+    EXPECT_EQ(w2.exits()[k].x, w1.exits()[k].x);
+  }
+  for (int s = 0; s < 50; ++s) {
+    w1.step();
+    w2.step();
+  }
+  for (int i = 0; i < n; ++i) {
+    ASSERT_EQ(w1.bodies().x[i], w2.bodies().x[i]) << "body " << i;
+    ASSERT_EQ(w1.bodies().y[i], w2.bodies().y[i]) << "body " << i;
+  }
+}

@@ -186,26 +186,40 @@ void World::check(long step) {
                                        step, t_),
                            scene_.bodies.id[v.i], step, t_);
   Bodies& b = scene_.bodies;
-  const int n = b.size();
-  // Finite state: one branch-free pass (x - x is 0 for every finite x, NaN otherwise); only when it
-  // fails, a second pass names the first active particle at fault (parked ones do not move).
+  const int n = b.size(), T = contacts_.threads();
+  // One pass by blocks, one per thread: whether every state is finite (x - x is 0 for every finite x,
+  // NaN otherwise), and the active bodies below the exit line, each block's in index order. Only when
+  // the state is not finite, a second pass names the first active particle at fault (parked ones do
+  // not move); the exits are then counted in index order, as by one serial loop. (A serial scan, even
+  // a read of y alone, sent each thread's half of the arrays to the other core at every step:
+  // docs/performance.md, round two, part six.)
   auto state_sum = [&b](int i) { return b.x[i] + b.y[i] + b.th[i] + b.vx[i] + b.vy[i] + b.w[i]; };
-  const bool finite = !any_index(contacts_.threads(), n, [&](int i) {
-    const double s = state_sum(i);
-    return !(s - s == 0.0);
+  scan_.resize(T);
+  const bool exits = scene_.has_exit;
+  for_each_part(T, n, [&](int t, int i0, int i1) {
+    bool bad = false;
+    for (int i = i0; i < i1; ++i) {  // no branch (the common answer is "none"): vectorised
+      const double s = state_sum(i);
+      bad = bad | !(s - s == 0.0);
+    }
+    scan_[t].bad = bad;
+    std::vector<int>& below = scan_[t].below;
+    below.clear();
+    if (exits)
+      for (int i = i0; i < i1; ++i)
+        if (b.y[i] < 0 && b.active[i]) below.push_back(i);
   });
-  if (!finite)
+  if (std::any_of(scan_.begin(), scan_.end(), [](const Scan& s) { return s.bad; }))
     for (int i = 0; i < n; ++i)
       if (b.active[i] && !std::isfinite(state_sum(i)))
         throw InstabilityError(
             fmt::format("particle {} has a non-finite position or velocity at step {}, t = {:.6g} s", b.id[i], step,
                         t_),
             b.id[i], step, t_);
-  if (!scene_.has_exit) return;
   const double remove_depth = p_.bunker.remove_depth;
-  for (int i = 0; i < n; ++i)
-    if (b.y[i] < 0 && b.active[i] && count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_))
-      parked_now_ = true;
+  for (const Scan& s : scan_)
+    for (int i : s.below)
+      if (count_exit(b, i, t_, remove_depth, p_.bunker.reinject, exits_, parked_)) parked_now_ = true;
 }
 
 void World::break_clog(double start) {

@@ -19,19 +19,26 @@ inline void for_each_index(int threads, int n, F&& f) {
   for (int i = 0; i < n; ++i) f(i);
 }
 
+// f(t, i0, i1) for block t of `threads` consecutive blocks covering [0, n), block t on thread t (one
+// block with one thread): for loops that keep a result per block.
+template <class F>
+inline void for_each_part(int threads, int n, F&& f) {
+  if (threads <= 1) {
+    f(0, 0, n);
+    return;
+  }
+#pragma omp parallel for num_threads(threads) schedule(static)
+  for (int t = 0; t < threads; ++t) f(t, static_cast<int>(static_cast<long>(n) * t / threads),
+                                      static_cast<int>(static_cast<long>(n) * (t + 1) / threads));
+}
+
 // f(i0, i1) over `threads` consecutive blocks covering [0, n) (one block with one thread). For loops
 // written as kernels over raw arrays (integrate.cpp, driving.cpp): passed by value as restrict
 // pointers, the arrays and constants cannot alias each other, so the compiler neither reloads a
 // constant after each store nor gives up vectorising for fear that x and vx overlap.
 template <class F>
 inline void for_each_block(int threads, int n, F&& f) {
-  if (threads <= 1) {
-    f(0, n);
-    return;
-  }
-#pragma omp parallel for num_threads(threads) schedule(static)
-  for (int t = 0; t < threads; ++t) f(static_cast<int>(static_cast<long>(n) * t / threads),
-                                      static_cast<int>(static_cast<long>(n) * (t + 1) / threads));
+  for_each_part(threads, n, [&f](int, int i0, int i1) { f(i0, i1); });
 }
 
 // Whether pred(i) holds for some i in [0, n) (every i may be evaluated).

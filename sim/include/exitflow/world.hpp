@@ -112,6 +112,13 @@ class World final : public Engine {
   std::vector<int> parked_;
   bool parked_now_ = false;  // a body was parked in the last step: rebuild the list
   std::vector<Clog> clogs_;  // broken by break_clog
+  // check()'s pass, per thread's block of bodies: the active ones below the exit line, and whether a
+  // state was not finite (a cache line each: the threads write them at once).
+  struct alignas(64) Scan {
+    std::vector<int> below;
+    bool bad = false;
+  };
+  std::vector<Scan> scan_;
   StageTimes times_;
   // Last, out of the way of the members every step reads (measured: 2.5 kB of generator state between
   // them cost the disk silo 10-15 %): the stages a scene may not use.
