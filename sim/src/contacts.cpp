@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
+#include <cstring>
 #include <omp.h>
 #include <type_traits>
 
@@ -49,11 +50,12 @@ inline void check_overlap(OverlapViolation& v, double delta, double rmin, double
   if (ratio > max_ratio && ratio > v.ratio) v = {true, i, j, ratio};
 }
 
-// Pass 1, broad phase, over list entries [k0, k1) as one flat, branch-free loop: writes to `cand` (in
+// Pass 1, broad phase, over list entries [k0, k1) as one flat loop: writes to `cand` (in
 // list order) the entries that may touch, and every wall entry (tested exactly in pass 2), and resets
 // the spring of every other entry. Returns how many were kept. Whether a pair touches is random from
-// entry to entry; deciding it here without a branch, then running pass 2 only over the kept entries,
-// saves the mispredicted branch per entry that a single loop pays.
+// entry to entry; deciding it here without a branch (see keep_or_reset below for the springs), then
+// running pass 2 only over the kept entries, saves the mispredicted branch per entry that a single loop
+// pays.
 // The test: disks and polygons, the bounding circles overlap; kSegments, the tighter
 // dist(skeleton of i, centre of j) < r_i + r_j + h_j (every point of j's skeleton is within h_j of its
 // centre, so no touching pair is dropped), which spares most of the segment-segment tests of
@@ -81,6 +83,20 @@ inline bool may_touch_any(int mode, const Bodies& b, const PairList& list, const
                         : mode == kSegments ? may_touch<kSegments>(b, list, sc, k) : may_touch<kPolygons>(b, list, sc, k);
 }
 
+// Disks: the spring of a dropped entry is reset through a mask on its bits (xi, or +0.0), stored
+// whether kept or not. Written as `keep ? xi : 0.0`, GCC makes it a conditional store: a branch on
+// whether two disks touch, which flips at 0.42 of the entries in the 600-disk silo. How well that branch
+// was predicted depended on where the code happened to lie in the binary: builds of the same code ran
+// the silo at about 36.5 or about 42 M particle-steps/s, and with the mask at 40-42 in every build tried
+// (docs/performance.md, round two, part seven). Stadia and polygons keep the branch: there the mask was
+// 1-5 % slower in every build tried, and no build was seen to lose on the branch.
+inline void keep_or_reset(double& xi, bool keep) {
+  std::uint64_t bits;
+  std::memcpy(&bits, &xi, sizeof bits);
+  bits &= std::uint64_t{0} - static_cast<std::uint64_t>(keep);  // all ones if kept, else zero
+  std::memcpy(&xi, &bits, sizeof bits);
+}
+
 template <bool Friction, int Mode>
 int broad_phase(const Bodies& b, PairList& list, const Contacts::Scratch& sc, int k0, int k1, int* cand) {
   int kept = 0;
@@ -88,7 +104,8 @@ int broad_phase(const Bodies& b, PairList& list, const Contacts::Scratch& sc, in
     const bool keep = may_touch<Mode>(b, list, sc, k);
     cand[kept] = k;
     kept += keep;
-    if constexpr (Friction) list.xi[k] = keep ? list.xi[k] : 0.0;
+    if constexpr (Friction && Mode == kDisks) keep_or_reset(list.xi[k], keep);
+    else if constexpr (Friction) list.xi[k] = keep ? list.xi[k] : 0.0;
   }
   return kept;
 }
