@@ -258,18 +258,53 @@ constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<L
 // entries of 10^5 disks was 11 MB per step, and two threads were slower than one).
 constexpr int kBlock = 256;
 
-// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp).
+// A disk's closest point on a wall: what narrow_phase's closest_point_segment gives (pa is the centre).
+struct WallHit {
+  Vec2 pb, normal;
+  double distance;
+};
+
+// The disk-wall entries among kept entries cand[0, n): their closest points, into hit[c] (other slots
+// are left as they are). A loop of its own, so that the divisions and square roots of successive
+// wall entries overlap; inside the scatter each one waited for the last.
+inline void wall_hits(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, const int* cand, int n,
+                      WallHit* hit) {
+  for (int c = 0; c < n; ++c) {
+    const int k = cand[c], j = list.j[k];
+    if (j >= 0) continue;
+    const Wall& w = walls[-1 - j];
+    const int i = list.i[k];
+    const Closest cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
+    hit[c] = {cl.pb, cl.normal, cl.distance};
+  }
+}
+
+// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp); a
+// disk-wall entry's closest point is `hit`.
 template <bool Friction, int Mode>
 inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
-                           int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
+                           int k, const double* out, int cap, const double* stored, const unsigned char* touched,
+                           const WallHit& hit) {
   const int i = list.i[k], j = list.j[k];
   if (j >= r1) {
     add_stored(b, i, k, stored, touched);
     return;
   }
   double Fx, Fy, tq_i, tq_j;
-  if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
+  if (Mode == kDisks && j < 0) {  // the closest point found by wall_hits
+    const Wall& w = walls[-1 - j];
+    if (!w.enabled) return;
+    Closest cl;
+    cl.pa = {b.x[i], b.y[i]};
+    cl.pb = hit.pb;
+    cl.normal = hit.normal;
+    cl.distance = hit.distance;
+    PairForce f;
+    if (!touch<SpringDashpot, Friction, false>(s, law, b, k, true, cl, w.r, b.r[i], list, dt_xi, nullptr, viol, f))
+      return;
+    Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
+  } else if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
     PairForce f;
     if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
       return;
@@ -309,11 +344,13 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
   const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
   alignas(64) double block[simd::kOutputs * kBlock];
   constexpr int cap = kBlock;
+  WallHit hit[kBlock];  // kDisks: the wall entries' closest points
   for (int c0 = 0; c0 < kept; c0 += kBlock) {
     const int nb = std::min(kBlock, kept - c0);
     simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand + c0, nb, block, cap);
+    if constexpr (Mode == kDisks) wall_hits(b, walls, list, cand + c0, nb, hit);
     for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
-                                                                 cand[c0 + c], block + c, cap, stored, touched);
+                                                                 cand[c0 + c], block + c, cap, stored, touched, hit[c]);
   }
 }
 
