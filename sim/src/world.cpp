@@ -187,8 +187,8 @@ void World::check(long step) {
                            scene_.bodies.id[v.i], step, t_);
   Bodies& b = scene_.bodies;
   const int n = b.size(), T = contacts_.threads();
-  // One pass by blocks, one per thread: whether every state is finite (x - x is 0 for every finite x,
-  // NaN otherwise), and the active bodies below the exit line, each block's in index order. Only when
+  // By blocks, one per thread, two loops each: whether every state is finite (x - x is 0 for every
+  // finite x, NaN otherwise), and the active bodies below the exit line, in index order. Only when
   // the state is not finite, a second pass names the first active particle at fault (parked ones do
   // not move); the exits are then counted in index order, as by one serial loop. (A serial scan, even
   // a read of y alone, sent each thread's half of the arrays to the other core at every step:
