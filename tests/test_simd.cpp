@@ -110,6 +110,52 @@ TEST(Simd, TheBuildHasVectorTargets) {
   EXPECT_NE(simd::target(), "none");
 }
 
+// Pass 1 resets the spring of every pair that no longer touches (contacts.cpp: broad_phase, for disks
+// through a mask on the bits, keep_or_reset). Pairs of disks, stadia and rounded squares whose springs
+// hold xi of either sign, moved apart but kept in the list (within the skin), must come out with xi
+// exactly +0.0, on the vector and scalar loops and on one thread and two; touching pairs keep a spring.
+// The pinned trajectories do not see this reset (a pair's spring is near 0 by the time it parts): with
+// the reset left out they held, and only this test and the bit comparison below failed.
+TEST(Contacts, PartedPairsHaveTheirSpringsResetToPlusZero) {
+  const Shape shapes[] = {{0.18, 0.0, 0}, shape_from_diameter(0.36, 2.0, true), polygon_from_diameter(0.36, 4, 0.25, true)};
+  for (const Shape& sh : shapes) {
+    Bodies b;
+    const double reach = 2 * bounding_radius(sh);
+    for (int pair = 0; pair < 4; ++pair) {  // pairs 0, 2 touch; 1, 3 are apart by 1 % of reach
+      const double y = 2.0 * reach * pair, gap = pair % 2 ? 1.01 * reach : 0.9 * reach;
+      b.add(sh, 1000, 0, y, 0, false);
+      b.add(sh, 1000, gap, y, 0, false);
+    }
+    for (bool simd : {true, false})
+      for (int threads : {1, 2}) {
+        ContactParams p;
+        p.mu = 0.3;
+        p.simd = simd;
+        p.threads = threads;
+        Contacts c(p, 1e9, b);
+        ASSERT_TRUE(c.friction());
+        Neighbours nb(0.2 * reach, true);
+        nb.update(b, {}, true);
+        PairList& list = nb.list();
+        ASSERT_EQ(list.j.size(), 4u) << "all four pairs in the list";
+        for (size_t k = 0; k < list.xi.size(); ++k) list.xi[k] = k % 2 ? -1e-5 : 1e-5;
+        Bodies state = b;
+        c.compute(state, {}, list, 1e-4, nullptr);
+        for (size_t k = 0; k < list.xi.size(); ++k) {
+          const int pair = list.i[k] / 2;
+          const std::string what = std::string(sh.sides ? "squares" : sh.h > 0 ? "stadia" : "disks") +
+                                   (simd ? ", vector" : ", scalar") + ", " + std::to_string(threads) + " threads";
+          if (pair % 2) {
+            EXPECT_EQ(list.xi[k], 0.0) << what;
+            EXPECT_FALSE(std::signbit(list.xi[k])) << what << ": -0.0";
+          } else {
+            EXPECT_NE(list.xi[k], 0.0) << what << ": a touching pair keeps its spring";
+          }
+        }
+      }
+  }
+}
+
 TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
   struct Case {
     const char* name;
