@@ -264,15 +264,16 @@ struct WallHit {
   double distance;
 };
 
-// The disk-wall entries among kept entries cand[0, n): their closest points, into hit[c] (other slots
-// are left as they are). A loop of its own, so that the divisions and square roots of successive
-// wall entries overlap; inside the scatter each one waited for the last.
+// The disk-wall entries among kept entries cand[0, n), of enabled walls: their closest points, into
+// hit[c] (other slots are left as they are). A loop of its own, so that the divisions and square roots
+// of successive wall entries overlap; inside the scatter each one waited for the last.
 inline void wall_hits(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, const int* cand, int n,
                       WallHit* hit) {
   for (int c = 0; c < n; ++c) {
     const int k = cand[c], j = list.j[k];
     if (j >= 0) continue;
     const Wall& w = walls[-1 - j];
+    if (!w.enabled) continue;  // scatter_vector skips it, as narrow_phase does
     const int i = list.i[k];
     const Closest cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
     hit[c] = {cl.pb, cl.normal, cl.distance};
@@ -295,8 +296,7 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
   if (Mode == kDisks && j < 0) {  // the closest point found by wall_hits
     const Wall& w = walls[-1 - j];
     if (!w.enabled) return;
-    Closest cl;
-    cl.pa = {b.x[i], b.y[i]};
+    Closest cl;  // touch() reads pb, normal and distance
     cl.pb = hit.pb;
     cl.normal = hit.normal;
     cl.distance = hit.distance;
@@ -580,6 +580,9 @@ Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
     : law_(make_contact_law(p)), setup_{law_.get(), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2, p.simd} {
   friction_ = p.k_t > 0 && (setup_.mu > 0 || setup_.mu_wall > 0);
   threads_ = std::max(1, p.threads);
+  share_.resize(threads_ + 1);  // equal shares until the threads' times are measured (rebalance)
+  for (int t = 0; t <= threads_; ++t) share_[t] = static_cast<double>(t) / threads_;
+  busy_.assign(threads_, 0.0);
   // The narrow phase the scene needs: centre distances for disks only, segment tests for disks and
   // stadia, vertex lists once a polygon is present.
   mode_ = kDisks;
@@ -617,12 +620,6 @@ void Contacts::compute(Bodies& b, const std::vector<Wall>& walls, PairList& list
 // that happened to be slow moves the cut only half way), and no thread gets less than 1 / (8 T).
 void Contacts::rebalance() {
   const int T = threads_;
-  if (static_cast<int>(share_.size()) != T + 1) {
-    share_.resize(T + 1);
-    for (int t = 0; t <= T; ++t) share_[t] = static_cast<double>(t) / T;
-    busy_.assign(T, 0.0);
-    return;
-  }
   std::vector<double> rate(T);
   double sum = 0;
   for (int t = 0; t < T; ++t) {
