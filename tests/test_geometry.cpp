@@ -392,7 +392,9 @@ TEST(Neighbours, ContactHistorySurvivesRebuilds) {
 }
 
 // The list built by blocks of rows on two threads (neighbours.cpp, N >= 2048) is the one-thread list,
-// entry by entry, contact history included; a wall, parked bodies and a cluster-free gap are in it.
+// entry by entry, contact history included; a wall, parked bodies and a cluster-free gap are in it. The
+// grid, built by parts of the bodies on the threads, gives the one-thread cell order (which the sort by
+// cell renumbers the bodies by, and which the rows' sorting would hide).
 TEST(Neighbours, TwoThreadsBuildTheSameListWithItsHistory) {
   std::mt19937_64 rng(7);
   std::uniform_real_distribution<double> u(0.0, 1.0);
@@ -421,4 +423,10 @@ TEST(Neighbours, TwoThreadsBuildTheSameListWithItsHistory) {
   EXPECT_EQ(a.xi, c.xi);
   EXPECT_TRUE(std::any_of(a.xi.begin(), a.xi.end(), [](double v) { return v != 0; }));
   EXPECT_TRUE(std::any_of(a.j.begin(), a.j.end(), [](int j) { return j < 0; }));
+  const std::vector<int> order = one.cell_order(b);
+  EXPECT_EQ(two.cell_order(b), order);
+  std::vector<int> sorted = order;
+  std::sort(sorted.begin(), sorted.end());
+  for (int i = 0; i < b.size(); ++i) ASSERT_EQ(sorted[i], i);  // a permutation ...
+  for (int k = b.size() - (b.size() + 96) / 97; k < b.size(); ++k) EXPECT_FALSE(b.active[order[k]]);  // ... parked last
 }

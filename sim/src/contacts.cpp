@@ -5,10 +5,13 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
+#include <numeric>
+
 #include <omp.h>
 #include <type_traits>
 
 #include "exitflow/contacts_simd.hpp"
+#include "exitflow/parallel.hpp"
 
 #include "exitflow/laws/helbing.hpp"
 #include "exitflow/laws/spring_dashpot.hpp"
@@ -654,12 +657,15 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
     // slower than thread 1 at 10^5 disks (docs/performance.md, round two, part seven).
     // Its cross entries are those whose partner lies in a later thread's rows; tstart_/tentry_ index
     // them by partner p, in increasing row order (the order in which the serial loop adds them to f_p).
-    std::vector<long> work(n + 1, 0);
-    for (int i = 0; i < n; ++i) {
+    // The estimate row by row on the threads (it reads every entry, as pass 1 does), then summed.
+    std::vector<long>& work = work_;
+    work.assign(n + 1, 0);
+    for_each_index(T, n, [&](int i) {
       long w = 0;
       for (int k = list.start[i]; k < list.start[i + 1]; ++k) w += 1 + 4 * may_touch_any(mode_, b, list, scratch_, k);
-      work[i + 1] = work[i] + w;
-    }
+      work[i + 1] = w;
+    });
+    std::partial_sum(work.begin(), work.end(), work.begin());
     rebalance();
     cut_.assign(T + 1, n);
     cut_[0] = 0;
@@ -671,14 +677,19 @@ void Contacts::compute_threaded(Bodies& b, const std::vector<Wall>& walls, PairL
     cross_.clear();
     tstart_.assign(n + 1, 0);
     for (int t = 0; t < T; ++t)
-      for (int k = list.start[cut_[t]]; k < list.start[cut_[t + 1]]; ++k)
-        if (list.j[k] >= cut_[t + 1]) {
-          cross_.push_back(k);
-          ++tstart_[list.j[k] + 1];
-        }
+      for (int i = cut_[t]; i < cut_[t + 1]; ++i) {
+        const int k0 = list.start[i], k1 = list.start[i + 1];
+        if (k0 == k1 || list.j[k1 - 1] < cut_[t + 1]) continue;  // a row is sorted by j: its last is its largest
+        for (int k = k0; k < k1; ++k)
+          if (list.j[k] >= cut_[t + 1]) {
+            cross_.push_back(k);
+            ++tstart_[list.j[k] + 1];
+          }
+      }
     for (int p = 0; p < n; ++p) tstart_[p + 1] += tstart_[p];
     tentry_.resize(tstart_[n]);
-    std::vector<int> fill(tstart_.begin(), tstart_.end() - 1);
+    std::vector<int>& fill = fill_;
+    fill.assign(tstart_.begin(), tstart_.end() - 1);
     for (int k : cross_) tentry_[fill[list.j[k]]++] = k;
     tversion_ = list.version;
   }

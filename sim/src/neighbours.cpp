@@ -26,39 +26,77 @@ bool Neighbours::needs_rebuild(const Bodies& b, bool force) const {
   });
 }
 
+// The grid by parts of consecutive bodies, one per thread: their bounds, each body's cell and the
+// parts' counts per cell, then (serially, per cell) where each part's bodies of the cell begin, then
+// each part fills its slots in index order. A cell holds part 0's bodies before part 1's, each part's
+// in ascending index: ascending i within a cell whatever the thread count, as one serial pass.
 void Neighbours::grid(const Bodies& b) {
-  const int n = b.size();
-  double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, rmax = 0;
-  for (int i = 0; i < n; ++i) {
-    if (!b.active[i]) continue;
-    xmin = std::min(xmin, b.x[i]);
-    xmax = std::max(xmax, b.x[i]);
-    ymin = std::min(ymin, b.y[i]);
-    ymax = std::max(ymax, b.y[i]);
-    rmax = std::max(rmax, b.h[i] + b.r[i]);
+  const int n = b.size(), T = build_threads(n);
+  struct Bounds {
+    double xmin = 1e300, xmax = -1e300, ymin = 1e300, ymax = -1e300, rmax = 0;
+  };
+  std::vector<Bounds> part(T);
+  for_each_part(T, n, [&](int t, int i0, int i1) {
+    Bounds q;
+    for (int i = i0; i < i1; ++i) {
+      if (!b.active[i]) continue;
+      q.xmin = std::min(q.xmin, b.x[i]);
+      q.xmax = std::max(q.xmax, b.x[i]);
+      q.ymin = std::min(q.ymin, b.y[i]);
+      q.ymax = std::max(q.ymax, b.y[i]);
+      q.rmax = std::max(q.rmax, b.h[i] + b.r[i]);
+    }
+    part[t] = q;
+  });
+  Bounds all;  // min and max: the same whatever the parts
+  for (const Bounds& q : part) {
+    all.xmin = std::min(all.xmin, q.xmin);
+    all.xmax = std::max(all.xmax, q.xmax);
+    all.ymin = std::min(all.ymin, q.ymin);
+    all.ymax = std::max(all.ymax, q.ymax);
+    all.rmax = std::max(all.rmax, q.rmax);
   }
-  g_.xmin = xmin;
-  g_.ymin = ymin;
-  g_.cell = 2 * rmax + range_ + skin_;
-  g_.nx = xmax >= xmin ? static_cast<int>((xmax - xmin) / g_.cell) + 1 : 1;
-  g_.ny = ymax >= ymin ? static_cast<int>((ymax - ymin) / g_.cell) + 1 : 1;
+  g_.xmin = all.xmin;
+  g_.ymin = all.ymin;
+  g_.cell = 2 * all.rmax + range_ + skin_;
+  g_.nx = all.xmax >= all.xmin ? static_cast<int>((all.xmax - all.xmin) / g_.cell) + 1 : 1;
+  g_.ny = all.ymax >= all.ymin ? static_cast<int>((all.ymax - all.ymin) / g_.cell) + 1 : 1;
   const int nx = g_.nx;
-  cell_start_.assign(static_cast<size_t>(g_.nx) * g_.ny + 1, 0);
-  for (int i = 0; i < n; ++i) {
-    if (!b.active[i]) continue;
-    int cx, cy;
-    g_.cell_of(b, i, cx, cy);
-    ++cell_start_[cy * nx + cx + 1];
+  const size_t cells = static_cast<size_t>(g_.nx) * g_.ny;
+  cell_index_.resize(n);
+  cell_fill_.resize(T * cells);
+  for_each_part(T, n, [&](int t, int i0, int i1) {
+    int* count = &cell_fill_[t * cells];
+    std::fill(count, count + cells, 0);
+    for (int i = i0; i < i1; ++i) {
+      if (!b.active[i]) {
+        cell_index_[i] = -1;
+        continue;
+      }
+      int cx, cy;
+      g_.cell_of(b, i, cx, cy);
+      cell_index_[i] = cy * nx + cx;
+      ++count[cy * nx + cx];
+    }
+  });
+  cell_start_.resize(cells + 1);
+  int next = 0;
+  for (size_t c = 0; c < cells; ++c) {
+    cell_start_[c] = next;
+    for (int t = 0; t < T; ++t) {
+      int& slot = cell_fill_[t * cells + c];  // part t's count of cell c becomes its first slot there
+      const int count = slot;
+      slot = next;
+      next += count;
+    }
   }
-  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
-  cell_items_.assign(cell_start_.back(), 0);
-  std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (int i = 0; i < n; ++i) {
-    if (!b.active[i]) continue;
-    int cx, cy;
-    g_.cell_of(b, i, cx, cy);
-    cell_items_[fill[cy * nx + cx]++] = i;  // ascending i within a cell: deterministic
-  }
+  cell_start_[cells] = next;
+  cell_items_.resize(next);
+  for_each_part(T, n, [&](int t, int i0, int i1) {
+    int* fill = &cell_fill_[t * cells];
+    for (int i = i0; i < i1; ++i)
+      if (cell_index_[i] >= 0) cell_items_[fill[cell_index_[i]]++] = i;
+  });
 }
 
 std::vector<int> Neighbours::cell_order(const Bodies& b) {
@@ -145,7 +183,7 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
       }
     std::sort(row.begin(), row.end());
   };
-  const int T = std::max(1, std::min(threads, n / 2048 + 1));  // small lists: one thread
+  const int T = build_threads(n);
   list_.start.assign(n + 1, 0);
   if (T == 1) {
     list_.j.clear();

@@ -115,6 +115,8 @@ class Contacts {
   std::vector<double> pair_f_;
   std::vector<unsigned char> touched_;
   std::vector<int> tstart_, tentry_;
+  std::vector<long> work_;  // the rows' estimated work, summed (kept between builds: no allocation per build)
+  std::vector<int> fill_;   // scratch of the index by partner
   std::vector<OverlapViolation> thread_violations_;  // two per thread: cross entries, own rows
   long tversion_ = -1;
   OverlapViolation violation_;

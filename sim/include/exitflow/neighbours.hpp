@@ -56,7 +56,7 @@ class Neighbours {
   long rebuilds() const { return rebuilds_; }
   double skin() const { return skin_; }
   double extra_range() const { return range_; }
-  int threads = 1;  // contact.threads: the displacement check and the build (the grid itself is serial)
+  int threads = 1;  // contact.threads: the displacement check and the build (grid and rows)
   // Checkpoints: the list (pairs, order, contact history, version), the rebuild count and the
   // positions of the last build, so that a resumed run rebuilds at the same steps.
   void save(CheckpointOut& out) const;
@@ -72,6 +72,7 @@ class Neighbours {
     }
   };
   void grid(const Bodies& b);  // the counting-sort grid over the active bodies
+  int build_threads(int n) const { return std::max(1, std::min(threads, n / 2048 + 1)); }  // small lists: one
   double skin_, range_;
   bool keep_history_;
   long rebuilds_ = 0;
@@ -80,6 +81,7 @@ class Neighbours {
   Grid g_;
   std::vector<SegmentScreen> wall_screens_;  // build(): the walls' screening form (geometry.hpp)
   std::vector<int> cell_start_, cell_items_;  // counting-sort grid
+  std::vector<int> cell_index_, cell_fill_;   // grid(): each body's cell (-1 parked), each part's next slot per cell
   std::vector<std::vector<int>> block_j_;      // partners of each thread's block of rows (threads > 1)
 };
 

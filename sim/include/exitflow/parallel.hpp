@@ -49,8 +49,8 @@ inline bool any_index(int threads, int n, P&& pred) {
     for (int i = 0; i < n; ++i) any = any | pred(i);  // no branch: the common answer is "none"
     return any;
   }
-#pragma omp parallel for num_threads(threads) schedule(static) reduction(|| : any)
-  for (int i = 0; i < n; ++i) any = any || pred(i);
+#pragma omp parallel for num_threads(threads) schedule(static) reduction(| : any)
+  for (int i = 0; i < n; ++i) any = any | pred(i);  // no branch, as above
   return any;
 }
 
