@@ -510,12 +510,69 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
 
 // Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
 // result (force on i, torques on i and j) is stored per entry.
+// With the vector kernels: pass 1 over the block's entries, the kernel over the kept ones, then per
+// entry what scatter_vector does, stored instead of scattered (a cross entry's partner is a body).
+// 4 001 cross entries of 200 152 at 10^5 disks on two threads took 8 % of the contacts' time by the
+// scalar loop (below).
+template <bool Friction, int Mode>
+void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const Bodies& b,
+                       const std::vector<Wall>& walls, PairList& list, double dt_xi, const int* ks, int nk,
+                       OverlapViolation& viol, const Contacts::Scratch& sc, double* out, unsigned char* touched) {
+  const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
+                           b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
+                           list.i.data(), list.j.data(), list.m_ij.data()};
+  const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
+  alignas(64) double block[simd::kOutputs * kBlock];
+  constexpr int cap = kBlock;
+  int cand[kBlock];
+  for (int c0 = 0; c0 < nk; c0 += kBlock) {
+    const int c1 = std::min(nk, c0 + kBlock);
+    int kept = 0;
+    for (int c = c0; c < c1; ++c) {
+      const int k = ks[c];
+      if (may_touch<Mode>(b, list, sc, k)) {
+        cand[kept++] = k;
+      } else {
+        touched[k] = 0;
+        if constexpr (Friction) list.xi[k] = 0.0;
+      }
+    }
+    simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand, kept, block, cap);
+    for (int c = 0; c < kept; ++c) {
+      const int k = cand[c], i = list.i[k], j = list.j[k];
+      double* o = out + 4 * k;
+      if (j < 0 || (Mode == kSegments && block[6 * cap + c] != 0)) {
+        PairForce f;
+        touched[k] = narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr,
+                                                                         viol, sc, f);
+        if (touched[k]) o[0] = f.Fx, o[1] = f.Fy, o[2] = f.tq_i, o[3] = f.tq_j;
+        continue;
+      }
+      const double delta = block[c];
+      touched[k] = delta > 0;
+      if (delta <= 0) {
+        if constexpr (Friction) list.xi[k] = 0;
+        continue;
+      }
+      check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
+      if constexpr (Friction) list.xi[k] = block[5 * cap + c];
+      o[0] = block[cap + c], o[1] = block[2 * cap + c], o[2] = block[3 * cap + c], o[3] = block[4 * cap + c];
+    }
+  }
+}
+
 template <class Law, bool Friction, int Mode>
 void cross_pass(const Contacts::Setup& setup, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
                 double dt_xi, const int* ks, int nk, OverlapViolation& viol, const Contacts::Scratch& sc,
                 double* out, unsigned char* touched) {
   const Contacts::Setup s = setup;  // local copies, as in rows_pass
   const Law law = *static_cast<const Law*>(s.law);
+  if constexpr (kVectorKernels<Law, Mode, false>) {
+    if (s.simd) {
+      cross_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, ks, nk, viol, sc, out, touched);
+      return;
+    }
+  }
   for (int c = 0; c < nk; ++c) {
     const int k = ks[c];
     PairForce f;
