@@ -71,8 +71,9 @@ struct Forces {
 // Two evaluations of the contacts (the second with the springs the first left), as a step does.
 // Walls: a floor; one slanted and one upright through the pile (bodies on both sides, some centres
 // nearly on them); a short one whose ends are touched; a point; and a disabled one. The vector path
-// leaves the wall entries to the scalar narrow phase in its scatter, in list order, and these check that
-// the mix keeps the bits (docs/performance.md, round two, part six, tried disk-wall lanes).
+// runs the disks' wall entries by a kernel of their own (simd::wall_forces) and leaves the stadia's to
+// the scalar narrow phase, scattered in list order among the pairs; these check that the mix keeps the
+// bits. The mu_wall case has walls slippery enough that it differs from mu_wall = mu.
 Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1) {
   ContactParams p;
   p.mu = mu;
@@ -165,7 +166,7 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
     double mu_wall = -1;
   };
   const Case cases[] = {{"disks", false, false, 0.3, false},       {"disks, no friction", false, false, 0.0, false},
-                        {"disks, clamped", false, false, 0.5, true}, {"disks, mu_wall", false, false, 0.3, false, 0.1},
+                        {"disks, clamped", false, false, 0.5, true}, {"disks, mu_wall", false, false, 0.3, false, 0.001},
                         {"stadia", true, false, 0.3, false},
                         {"stadia and disks", true, true, 0.3, false}, {"stadia, no friction", true, false, 0.0, true}};
   for (const Case& k : cases) {
@@ -175,6 +176,8 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
     int touching = 0;
     for (double f : scalar.fx) touching += f != 0;
     ASSERT_GT(touching, 200) << k.name;
+    if (k.mu_wall >= 0)  // the walls' friction is felt: some wall contact slides at its own limit
+      EXPECT_FALSE(same_bits(contact_forces(b, false, 1, k.mu, k.clamp).fx, scalar.fx)) << k.name;
     for (std::int64_t t : simd::targets()) {
       simd::force_target(t);
       const std::string what = std::string(k.name) + " on " + simd::target_name(t);

@@ -188,8 +188,9 @@ void zero_forces(Bodies& b) {
   std::fill(b.tq.begin(), b.tq.end(), 0.0);
 }
 
-// Scratch of the step: kSegments, the half axis h (cos th, sin th) of each body; kPolygons, the
-// world-frame skeleton vertices of each body, `stride` slots per body (skeleton_vertices). The
+// Scratch of the step: kDisks, the walls as simd::wall_forces reads them; kSegments, the half axis
+// h (cos th, sin th) of each body; kPolygons, the world-frame skeleton vertices of each body, `stride`
+// slots per body (skeleton_vertices). The
 // constant 1 / h^2 of kSegments is set once, by the constructor.
 void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::Scratch& sc, int mode, int stride) {
   const int n = b.size();
@@ -221,6 +222,13 @@ void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::S
         double* o = &sc.edge_ends[4 * (stride * i + e)];
         o[0] = p0.x, o[1] = p0.y, o[2] = p1.x, o[3] = p1.y;
       }
+    }
+  } else if (mode == kDisks) {
+    sc.wall_data.assign(simd::kWallFields * walls.size(), 0.0);
+    for (size_t w = 0; w < walls.size(); ++w) {
+      const Vec2 d = walls[w].b - walls[w].a;  // as closest_point_segment computes d and |d|^2
+      double* o = &sc.wall_data[simd::kWallFields * w];
+      o[0] = walls[w].a.x, o[1] = walls[w].a.y, o[2] = d.x, o[3] = d.y, o[4] = dot(d, d), o[5] = walls[w].r;
     }
   } else if (mode == kSegments) {
     sc.axis.resize(n);
@@ -261,52 +269,28 @@ constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<L
 // entries of 10^5 disks was 11 MB per step, and two threads were slower than one).
 constexpr int kBlock = 256;
 
-// A disk's closest point on a wall: what narrow_phase's closest_point_segment gives (pa is the centre).
-struct WallHit {
-  Vec2 pb, normal;
-  double distance;
-};
-
-// The disk-wall entries among kept entries cand[0, n), of enabled walls: their closest points, into
-// hit[c] (other slots are left as they are). A loop of its own, so that the divisions and square roots
-// of successive wall entries overlap; inside the scatter each one waited for the last.
-inline void wall_hits(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, const int* cand, int n,
-                      WallHit* hit) {
-  for (int c = 0; c < n; ++c) {
-    const int k = cand[c], j = list.j[k];
-    if (j >= 0) continue;
-    const Wall& w = walls[-1 - j];
-    if (!w.enabled) continue;  // scatter_vector skips it, as narrow_phase does
-    const int i = list.i[k];
-    const Closest cl = closest_point_segment({b.x[i], b.y[i]}, w.a, w.b);
-    hit[c] = {cl.pb, cl.normal, cl.distance};
-  }
-}
-
-// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp); a
-// disk-wall entry's closest point is `hit`.
+// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp), of
+// simd::pair_forces, or for a disk-wall entry of simd::wall_forces.
 template <bool Friction, int Mode>
 inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
-                           int k, const double* out, int cap, const double* stored, const unsigned char* touched,
-                           const WallHit& hit) {
+                           int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
   const int i = list.i[k], j = list.j[k];
   if (j >= r1) {
     add_stored(b, i, k, stored, touched);
     return;
   }
   double Fx, Fy, tq_i, tq_j;
-  if (Mode == kDisks && j < 0) {  // the closest point found by wall_hits
-    const Wall& w = walls[-1 - j];
-    if (!w.enabled) return;
-    Closest cl;  // touch() reads pb, normal and distance
-    cl.pb = hit.pb;
-    cl.normal = hit.normal;
-    cl.distance = hit.distance;
-    PairForce f;
-    if (!touch<SpringDashpot, Friction, false>(s, law, b, k, true, cl, w.r, b.r[i], list, dt_xi, nullptr, viol, f))
+  if (Mode == kDisks && j < 0) {  // simd::wall_forces' values (touch() and law() for a wall)
+    if (!walls[-1 - j].enabled) return;
+    const double delta = out[0];
+    if (delta <= 0) {
+      if constexpr (Friction) list.xi[k] = 0;
       return;
-    Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
+    }
+    check_overlap(viol, delta, b.r[i], s.max_overlap, i, j);
+    if constexpr (Friction) list.xi[k] = out[5 * cap];
+    Fx = out[cap], Fy = out[2 * cap], tq_i = out[3 * cap], tq_j = 0.0;
   } else if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
     PairForce f;
     if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
@@ -345,15 +329,37 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
                            b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
                            list.i.data(), list.j.data(), list.m_ij.data()};
   const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
+  simd::LawConstants Lw = L;  // kDisks: the walls' kernel, with the walls' friction
+  Lw.mu = s.mu_wall;
   alignas(64) double block[simd::kOutputs * kBlock];
+  alignas(64) double wall_block[Mode == kDisks ? simd::kOutputs * kBlock : 1];
+  int wall_cand[Mode == kDisks ? kBlock : 1], wall_slot[Mode == kDisks ? kBlock : 1];
   constexpr int cap = kBlock;
-  WallHit hit[kBlock];  // kDisks: the wall entries' closest points
   for (int c0 = 0; c0 < kept; c0 += kBlock) {
     const int nb = std::min(kBlock, kept - c0);
     simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand + c0, nb, block, cap);
-    if constexpr (Mode == kDisks) wall_hits(b, walls, list, cand + c0, nb, hit);
-    for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
-                                                                 cand[c0 + c], block + c, cap, stored, touched, hit[c]);
+    if constexpr (Mode == kDisks) {
+      // The disk-wall entries of enabled walls by their own kernel (slot -1: disabled, or a pair).
+      int nw = 0;
+      for (int c = 0; c < nb; ++c) {
+        const int k = cand[c0 + c], j = list.j[k];
+        wall_slot[c] = -1;
+        if (j < 0 && walls[-1 - j].enabled) {
+          wall_slot[c] = nw;
+          wall_cand[nw++] = k;
+        }
+      }
+      if (nw) simd::wall_forces(Lw, a, sc.wall_data.data(), Friction ? list.xi.data() : nullptr, wall_cand, nw,
+                                wall_block, cap);
+      for (int c = 0; c < nb; ++c) {
+        const double* o = wall_slot[c] >= 0 ? wall_block + wall_slot[c] : block + c;
+        scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc, cand[c0 + c], o, cap, stored,
+                                       touched);
+      }
+    } else {
+      for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
+                                                                   cand[c0 + c], block + c, cap, stored, touched);
+    }
   }
 }
 

@@ -111,6 +111,36 @@ HWY_INLINE Skeletons<D> Segments(D d, V xa, V ya, V eax, V eay, V xb, V yb, V eb
                      hn::Sub(yb, eby), hn::Add(xb, ebx), hn::Add(yb, eby));
 }
 
+template <class D>
+struct Force {
+  hn::Vec<D> x, y;
+};
+
+// SpringDashpot::force and the force vector of law() in contacts.cpp, in their order, for the entries k
+// (reduced masses m): with friction, the spring after the step into out[5 cap, 5 cap + N).
+template <bool Friction, class D, class VI>
+HWY_INLINE Force<D> LawForce(D d, const LawConstants& L, hn::Vec<D> m, const double* xi_in, VI k, hn::Vec<D> delta,
+                             hn::Vec<D> vn, hn::Vec<D> vt, hn::Vec<D> nx, hn::Vec<D> ny, double* out, int cap) {
+  auto fn = hn::Sub(hn::Mul(hn::Set(d, L.k_n), delta), hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_n)), vn));
+  const auto fcap = Max0(d, fn);
+  if (L.clamp_normal) fn = fcap;
+  hn::Vec<D> ft;
+  if constexpr (Friction) {
+    auto xi = hn::Add(hn::GatherIndex(d, xi_in, k), hn::Mul(vt, hn::Set(d, L.dt_xi)));
+    auto fe = hn::Mul(hn::Set(d, -L.k_t), xi);
+    const auto limit = hn::Mul(hn::Set(d, L.mu), fcap);
+    const auto slip = hn::Gt(hn::Abs(fe), limit);
+    const auto capped = hn::CopySign(limit, fe);
+    xi = hn::IfThenElse(slip, hn::Div(hn::Neg(capped), hn::Set(d, L.k_t)), xi);
+    fe = hn::IfThenElse(slip, capped, fe);
+    ft = hn::Sub(fe, hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_t)), vt));
+    hn::StoreU(xi, d, out + 5 * cap);
+  } else {
+    ft = hn::Mul(hn::Mul(hn::Neg(m), hn::Set(d, L.gamma_t)), vt);
+  }
+  return {hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx))};
+}
+
 // N entries ks[0, N): the rest of narrow_phase and law() in contacts.cpp and SpringDashpot::force, in
 // their order, into the N-lane slots out[q cap, q cap + N), q = 0..6 (contacts_simd.hpp).
 template <bool Friction, bool Segs, class D>
@@ -150,33 +180,57 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   vry = hn::Sub(vry, hn::Add(hn::GatherIndex(d, a.vy, j), hn::Mul(wb, cbx)));
   const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
   const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
-  // The law.
-  const auto m = hn::GatherIndex(d, a.m_ij, k);
-  auto fn = hn::Sub(hn::Mul(hn::Set(d, L.k_n), delta), hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_n)), vn));
-  const auto fcap = Max0(d, fn);
-  if (L.clamp_normal) fn = fcap;
-  hn::Vec<D> ft;
-  if constexpr (Friction) {
-    auto xi = hn::Add(hn::GatherIndex(d, xi_in, k), hn::Mul(vt, hn::Set(d, L.dt_xi)));
-    auto fe = hn::Mul(hn::Set(d, -L.k_t), xi);
-    const auto limit = hn::Mul(hn::Set(d, L.mu), fcap);
-    const auto slip = hn::Gt(hn::Abs(fe), limit);
-    const auto capped = hn::CopySign(limit, fe);
-    xi = hn::IfThenElse(slip, hn::Div(hn::Neg(capped), hn::Set(d, L.k_t)), xi);
-    fe = hn::IfThenElse(slip, capped, fe);
-    ft = hn::Sub(fe, hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_t)), vt));
-    hn::StoreU(xi, d, out + 5 * cap);
-  } else {
-    ft = hn::Mul(hn::Mul(hn::Neg(m), hn::Set(d, L.gamma_t)), vt);
-  }
-  const auto Fx = hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny));
-  const auto Fy = hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx));
+  const Force<D> f = LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vn, vt, nx, ny, out, cap);
   hn::StoreU(delta, d, out);
-  hn::StoreU(Fx, d, out + cap);
-  hn::StoreU(Fy, d, out + 2 * cap);
-  hn::StoreU(hn::Sub(hn::Mul(cax, Fy), hn::Mul(cay, Fx)), d, out + 3 * cap);
-  hn::StoreU(hn::Sub(hn::Mul(cbx, Fy), hn::Mul(cby, Fx)), d, out + 4 * cap);
+  hn::StoreU(f.x, d, out + cap);
+  hn::StoreU(f.y, d, out + 2 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cax, f.y), hn::Mul(cay, f.x)), d, out + 3 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cbx, f.y), hn::Mul(cby, f.x)), d, out + 4 * cap);
   if constexpr (Segs) hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 6 * cap);
+}
+
+// N disk-wall entries ks[0, N) of enabled walls (wd: kWallFields per wall): closest_point_segment of
+// the centre, touch() and law() with the wall at rest, in their order (contacts.cpp), into out[q cap,
+// q cap + N) for q = 0 (delta), 1, 2 (force on i), 3 (torque on i), 5 (the spring, with friction).
+template <bool Friction, class D>
+HWY_INLINE void WallPairs(D d, const LawConstants& L, const PairArrays& a, const double* wd, const double* xi_in,
+                          const int* ks, double* out, int cap) {
+  const hn::RebindToSigned<D> di;
+  const hn::Rebind<int32_t, D> d32;
+  static_assert(kWallFields == 8);
+  const auto k32 = hn::LoadU(d32, ks);
+  const auto k = hn::PromoteTo(di, k32);
+  const auto i = hn::PromoteTo(di, hn::GatherIndex(d32, a.li, k32));
+  const auto w8 = hn::ShiftLeft<3>(hn::PromoteTo(di, hn::Sub(hn::Set(d32, -1), hn::GatherIndex(d32, a.lj, k32))));
+  const auto field = [&](int q) { return hn::GatherIndex(d, wd, hn::Add(w8, hn::Set(di, q))); };
+  const auto b0x = field(0), b0y = field(1), dx = field(2), dy = field(3), dd = field(4), rb = field(5);
+  const auto zero = hn::Zero(d), one = hn::Set(d, 1.0);
+  const auto px = hn::GatherIndex(d, a.x, i), py = hn::GatherIndex(d, a.y, i);
+  // closest_point_segment(p, b0, b1): t = dd > 0 ? min(1, max(0, dot(p - b0, d) / dd)) : 0.
+  const auto along = hn::Div(hn::Add(hn::Mul(hn::Sub(px, b0x), dx), hn::Mul(hn::Sub(py, b0y), dy)), dd);
+  const auto t = hn::IfThenElse(hn::Gt(dd, zero), Min1(d, Max0(d, along)), zero);
+  const auto pbx = hn::Add(b0x, hn::Mul(t, dx)), pby = hn::Add(b0y, hn::Mul(t, dy));
+  const auto ex = hn::Sub(px, pbx), ey = hn::Sub(py, pby);
+  const auto dist = hn::Sqrt(hn::Add(hn::Mul(ex, ex), hn::Mul(ey, ey)));
+  const auto inv_d = hn::Div(one, dist);
+  const auto apart = hn::Gt(dist, hn::Set(d, 1e-300));
+  const auto nx = hn::IfThenElse(apart, hn::Mul(inv_d, ex), zero);
+  const auto ny = hn::IfThenElse(apart, hn::Mul(inv_d, ey), one);
+  // touch(): the overlap and the contact point pb + (r_wall - delta/2) n.
+  const auto delta = hn::Sub(hn::Add(hn::GatherIndex(d, a.r, i), rb), dist);
+  const auto s = hn::Sub(rb, hn::Mul(hn::Set(d, 0.5), delta));
+  const auto cax = hn::Sub(hn::Add(pbx, hn::Mul(s, nx)), px), cay = hn::Sub(hn::Add(pby, hn::Mul(s, ny)), py);
+  // law(), wall: the contact velocity of i alone.
+  const auto wa = hn::GatherIndex(d, a.w, i);
+  const auto vrx = hn::Sub(hn::GatherIndex(d, a.vx, i), hn::Mul(wa, cay));
+  const auto vry = hn::Add(hn::GatherIndex(d, a.vy, i), hn::Mul(wa, cax));
+  const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
+  const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
+  const Force<D> f = LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vn, vt, nx, ny, out, cap);
+  hn::StoreU(delta, d, out);
+  hn::StoreU(f.x, d, out + cap);
+  hn::StoreU(f.y, d, out + 2 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cax, f.y), hn::Mul(cay, f.x)), d, out + 3 * cap);
 }
 
 // kernel(ks, out, cap) over the entries cand[0, n), N at a time; the last n mod N as a full vector padded
@@ -213,6 +267,17 @@ void Forces(const LawConstants& L, const PairArrays& a, const double* xi, const 
     if (L.friction) ForcesT<true, false>(L, a, xi, cand, n, out, cap);
     else ForcesT<false, false>(L, a, xi, cand, n, out, cap);
   }
+}
+
+void Walls(const LawConstants& L, const PairArrays& a, const double* wd, const double* xi, const int* cand, int n,
+           double* out, int cap) {
+  const hn::ScalableTag<double> d;
+  if (L.friction)
+    ByVectors<kOutputs>(d, cand, n, out, cap,
+                        [&](const int* ks, double* o, int c) { WallPairs<true>(d, L, a, wd, xi, ks, o, c); });
+  else
+    ByVectors<kOutputs>(d, cand, n, out, cap,
+                        [&](const int* ks, double* o, int c) { WallPairs<false>(d, L, a, wd, xi, ks, o, c); });
 }
 
 // Entries ks[0, N): closest_segment_segment of the skeletons of bodies li[k] and lj[k], their vertices
@@ -254,10 +319,16 @@ namespace exitflow::simd {
 
 HWY_EXPORT(Forces);
 HWY_EXPORT(Segs);
+HWY_EXPORT(Walls);
 
 void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap) {
   HWY_DYNAMIC_DISPATCH(Forces)(law, a, xi, cand, n, out, cap);
+}
+
+void wall_forces(const LawConstants& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
+                 int n, double* out, int cap) {
+  HWY_DYNAMIC_DISPATCH(Walls)(law, a, walls, xi, cand, n, out, cap);
 }
 
 void segment_pairs(const double* vertices, const int* li, const int* lj, const int* cand, int n, double* out, int cap) {

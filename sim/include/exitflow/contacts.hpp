@@ -80,6 +80,7 @@ class Contacts {
     std::vector<double> edge_ends;  // kPolygons: per body, `stride` edges (x0, y0, x1, y1), then one per wall: the vector kernel's input
     std::vector<Vec2> wall_ends;      // kPolygons: each wall's two ends
     std::vector<double> wall_circles;  // kPolygons: each wall's circle (middle x, y, half length)
+    std::vector<double> wall_data;     // kDisks: each wall as simd::wall_forces reads it (kWallFields values)
   };
 
   using Kernel = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double,

@@ -8,7 +8,7 @@
 // (products grouped the same way, the same comparisons, sqrt and division correctly rounded in both),
 // the build forbids fused multiply-adds (-ffp-contract=off), and contacts.cpp still scatters the
 // forces one pair at a time in list order. What the vectors do not cover is marked and left to the
-// scalar code: walls, and for stadia a disk among them, crossing or (nearly) parallel segments.
+// scalar code: walls of stadia, and for stadia a disk among them, crossing or (nearly) parallel segments.
 // Test: tests/test_simd.cpp runs scenes with contact.simd on (on every instruction set the CPU has)
 // and off and compares the trajectory hashes.
 #pragma once
@@ -44,6 +44,16 @@ struct LawConstants {
 constexpr int kOutputs = 7;
 void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap);
+
+// The disk-wall entries cand[0, n) of enabled walls (list.j = -1 - w): closest_point_segment of the
+// disk's centre, touch() and law() with the wall at rest, as narrow_phase does them, with law.mu the
+// walls' friction. `walls` holds kWallFields values per wall w at walls[kWallFields w]: its end a (x, y),
+// d = b - a (x, y), |d|^2 and its radius (the rest padding). Per entry c, out[q cap + c] holds q = 0:
+// delta (<= 0: not touching); 1, 2: the force on i; 3: the torque on i; 5: with friction, the spring
+// after the step.
+constexpr int kWallFields = 8;
+void wall_forces(const LawConstants& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
+                 int n, double* out, int cap);
 
 // The closest points of two stadia's skeletons for the forces at a distance (distance_forces.cpp):
 // closest_segment_segment(v[2 i], v[2 i + 1], v[2 j], v[2 j + 1]) of the bodies i = li[k], j = lj[k]
