@@ -4,7 +4,7 @@
 set -euo pipefail
 packages=(
   # build and libraries of the simulator
-  git cmake make g++ pkg-config
+  git cmake make ninja-build g++ pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   googletest libgtest-dev libbenchmark-dev libbox2d-dev libhwy-dev
   # workflow, figures, paper

@@ -11,6 +11,7 @@ dependencies:
   - scipy
   - cmake >=3.16
   - make
+  - ninja
   - cxx-compiler
   - eigen >=3.3
   - gtest

@@ -9,7 +9,9 @@
 # its CMake target): the tests and benchmarks are not needed by any job, and leaving them to
 # `tools/test.sh` (same tree) takes 26 s off a fresh build on 2 cores (91 s instead of 117 s,
 # measured at 56e35e5), on the path of every job. tests/ and bench/ are not inputs either, so editing
-# a test or a benchmark does not rerun the simulations. (BUILD, the binaries' paths and sources() are in workflow/rules/common.smk.)
+# a test or a benchmark does not rerun the simulations. A new tree is made with Ninja where it is
+# installed (cmake_generator). (BUILD, the binaries' paths, sources() and cmake_generator() are in
+# workflow/rules/common.smk.)
 
 
 rule build:
@@ -23,6 +25,7 @@ rule build:
         stability=NUMERICS_STABILITY,
     params:
         build=lambda w: BUILD,
+        generator=lambda w: cmake_generator(BUILD),
         type=config["build"]["type"],
         targets=lambda w, output: " ".join(os.path.basename(f) for f in output),
     threads: config["build"]["jobs"]
@@ -34,7 +37,7 @@ rule build:
     conda:
         "../envs/exitflow.yaml"
     shell:
-        "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type}"
+        "(cmake -S . -B {params.build} {params.generator} -DCMAKE_BUILD_TYPE={params.type}"
         " && cmake --build {params.build} -j{threads} --target {params.targets}) > {log} 2>&1"
         # CMake leaves a binary that the edit did not change as it was; older than the edited
         # input, it would make Snakemake rerun this rule every time.

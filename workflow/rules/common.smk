@@ -61,6 +61,15 @@ NUMERICS_COLLISIONS = f"{BUILD}/study/numerics_collisions"  # study/CMakeLists.t
 NUMERICS_STABILITY = f"{BUILD}/study/numerics_stability_map"
 
 
+def cmake_generator(build):
+    """The shell words that pick CMake's generator for the tree `build`: Ninja for a new tree where it
+    is installed, else nothing (CMake's default; a tree that exists keeps the generator it was made
+    with). Ninja compiles a target's sources while the libraries it links are still being built, which
+    the Makefiles do not: a fresh build of the workflow's binaries took 34 s instead of 50 on 2 cores
+    with the same CPU time (docs/performance.md, round two, part eight)."""
+    return f"$([ -f {build}/CMakeCache.txt ] || ! command -v ninja >/dev/null || echo '-G Ninja')"
+
+
 def sources(*dirs):
     """The files the build is made from: the top-level CMakeLists.txt and every file in dirs, except
     those in a tests/ folder (tests are built, but no binary of the workflow is made from them)."""

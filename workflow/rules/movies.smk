@@ -32,6 +32,7 @@ rule build_render:
         EXITFLOW_RENDER,
     params:
         build=lambda w: MOVIE_BUILD,
+        generator=lambda w: cmake_generator(MOVIE_BUILD),
         type=config["build"]["type"],
     threads: config["build"]["jobs"]
     resources:
@@ -42,7 +43,7 @@ rule build_render:
     conda:
         "../envs/exitflow.yaml"
     shell:
-        "(cmake -S . -B {params.build} -DCMAKE_BUILD_TYPE={params.type} -DEXITFLOW_PARTS=render"
+        "(cmake -S . -B {params.build} {params.generator} -DCMAKE_BUILD_TYPE={params.type} -DEXITFLOW_PARTS=render"
         " && cmake --build {params.build} -j{threads} --target exitflow-render) > {log} 2>&1 && touch {output}"
 
 
