@@ -38,3 +38,7 @@ add_test(NAME python_clog_breaker
 add_test(NAME python_profile_times
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_profile_times
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# tools/estimate_profile.py (a profile's simulation time from a sample of its runs) on a synthetic dry run.
+add_test(NAME python_estimate_profile
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_estimate_profile
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
