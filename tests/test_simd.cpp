@@ -176,8 +176,9 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
     int touching = 0;
     for (double f : scalar.fx) touching += f != 0;
     ASSERT_GT(touching, 200) << k.name;
-    if (k.mu_wall >= 0)  // the walls' friction is felt: some wall contact slides at its own limit
+    if (k.mu_wall >= 0) {  // the walls' friction is felt: some wall contact slides at its own limit
       EXPECT_FALSE(same_bits(contact_forces(b, false, 1, k.mu, k.clamp).fx, scalar.fx)) << k.name;
+    }
     for (std::int64_t t : simd::targets()) {
       simd::force_target(t);
       const std::string what = std::string(k.name) + " on " + simd::target_name(t);
