@@ -453,7 +453,7 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         };
         const EdgeCircles ca = circles_of(sc, stride, i);
         const Closest cl = closest_skeletons_by(&sc.vertices[stride * i], na, p.vertices, p.n, b.r[i] + p.r, &ca,
-                                                &p.circles, segment);
+                                                &p.circles, segment, has);  // no lane: failed at the reach
         if (!touch<Law, Friction, false>(s, law, b, k, j < 0, cl, p.r, j < 0 ? b.r[i] : std::min(b.r[i], b.r[j]),
                                          list, dt_xi, nullptr, viol, f))
           continue;

@@ -22,6 +22,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace exitflow {
 
@@ -134,9 +135,12 @@ inline bool edge_pair_may_matter(const EdgeCircles& a, const EdgeCircles& b, int
 
 // closest_skeletons with the edge circles given (null: no pair is skipped) and each edge pair's closest
 // points from segment(ea, eb, a0, a1, b0, b1), which must return closest_segment_segment(a0, a1, b0, b1).
+// `candidates` (bit ea * mb + eb, for up to 64 edge pairs) may leave out the pairs that fail
+// edge_pair_may_matter at bound max(0, reach): they fail it at every bound used here (which is never
+// larger, and the test is monotone in it), so they are skipped without the test, with the same result.
 template <class Segment>
 Closest closest_skeletons_by(const Vec2* a, int na, const Vec2* b, int nb, double reach, const EdgeCircles* ca,
-                             const EdgeCircles* cb, Segment&& segment) {
+                             const EdgeCircles* cb, Segment&& segment, std::uint64_t candidates = ~std::uint64_t{0}) {
   const int ma = skeleton_edges(na), mb = skeleton_edges(nb);
   Vec2 a0, a1, b0, b1;
   if (ma * mb == 1) {  // points and segments (stadia, walls): one edge pair, what the loops below give
@@ -160,7 +164,8 @@ Closest closest_skeletons_by(const Vec2* a, int na, const Vec2* b, int nb, doubl
   for (int ea = 0; ea < ma; ++ea)
     for (int eb = 0; eb < mb; ++eb) {
       const int q = ea * mb + eb;
-      if (!may_matter(ea, eb, crossed ? 0.0 : std::max(0.0, std::min(reach, best.distance)))) {
+      if ((keep && !(candidates >> q & 1)) ||
+          !may_matter(ea, eb, crossed ? 0.0 : std::max(0.0, std::min(reach, best.distance)))) {
         if (keep) kd[q] = 1e300;
         continue;
       }
