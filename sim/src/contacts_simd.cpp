@@ -116,11 +116,16 @@ struct Force {
   hn::Vec<D> x, y;
 };
 
-// SpringDashpot::force and the force vector of law() in contacts.cpp, in their order, for the entries k
-// (reduced masses m): with friction, the spring after the step into out[5 cap, 5 cap + N).
+// The end of law() in contacts.cpp for the entries k (reduced masses m), from the contact velocity
+// (vrx, vry) of i relative to j: its normal and tangential parts, SpringDashpot::force and the force
+// vector, in their order. Stores delta, the force and the torque on i (lever arm (cax, cay)) into
+// out[q cap, q cap + N) for q = 0..3, and with friction the spring after the step for q = 5.
 template <bool Friction, class D, class VI>
 HWY_INLINE Force<D> LawForce(D d, const LawConstants& L, hn::Vec<D> m, const double* xi_in, VI k, hn::Vec<D> delta,
-                             hn::Vec<D> vn, hn::Vec<D> vt, hn::Vec<D> nx, hn::Vec<D> ny, double* out, int cap) {
+                             hn::Vec<D> vrx, hn::Vec<D> vry, hn::Vec<D> nx, hn::Vec<D> ny, hn::Vec<D> cax,
+                             hn::Vec<D> cay, double* out, int cap) {
+  const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
+  const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
   auto fn = hn::Sub(hn::Mul(hn::Set(d, L.k_n), delta), hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_n)), vn));
   const auto fcap = Max0(d, fn);
   if (L.clamp_normal) fn = fcap;
@@ -138,7 +143,12 @@ HWY_INLINE Force<D> LawForce(D d, const LawConstants& L, hn::Vec<D> m, const dou
   } else {
     ft = hn::Mul(hn::Mul(hn::Neg(m), hn::Set(d, L.gamma_t)), vt);
   }
-  return {hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx))};
+  const Force<D> f{hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx))};
+  hn::StoreU(delta, d, out);
+  hn::StoreU(f.x, d, out + cap);
+  hn::StoreU(f.y, d, out + 2 * cap);
+  hn::StoreU(hn::Sub(hn::Mul(cax, f.y), hn::Mul(cay, f.x)), d, out + 3 * cap);
+  return f;
 }
 
 // N entries ks[0, N): the rest of narrow_phase and law() in contacts.cpp and SpringDashpot::force, in
@@ -178,13 +188,8 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   const auto cbx = hn::Sub(cx, xb), cby = hn::Sub(cy, yb);
   vrx = hn::Sub(vrx, hn::Sub(hn::GatherIndex(d, a.vx, j), hn::Mul(wb, cby)));
   vry = hn::Sub(vry, hn::Add(hn::GatherIndex(d, a.vy, j), hn::Mul(wb, cbx)));
-  const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
-  const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
-  const Force<D> f = LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vn, vt, nx, ny, out, cap);
-  hn::StoreU(delta, d, out);
-  hn::StoreU(f.x, d, out + cap);
-  hn::StoreU(f.y, d, out + 2 * cap);
-  hn::StoreU(hn::Sub(hn::Mul(cax, f.y), hn::Mul(cay, f.x)), d, out + 3 * cap);
+  const Force<D> f =
+      LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay, out, cap);
   hn::StoreU(hn::Sub(hn::Mul(cbx, f.y), hn::Mul(cby, f.x)), d, out + 4 * cap);
   if constexpr (Segs) hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 6 * cap);
 }
@@ -224,13 +229,7 @@ HWY_INLINE void WallPairs(D d, const LawConstants& L, const PairArrays& a, const
   const auto wa = hn::GatherIndex(d, a.w, i);
   const auto vrx = hn::Sub(hn::GatherIndex(d, a.vx, i), hn::Mul(wa, cay));
   const auto vry = hn::Add(hn::GatherIndex(d, a.vy, i), hn::Mul(wa, cax));
-  const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
-  const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
-  const Force<D> f = LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vn, vt, nx, ny, out, cap);
-  hn::StoreU(delta, d, out);
-  hn::StoreU(f.x, d, out + cap);
-  hn::StoreU(f.y, d, out + 2 * cap);
-  hn::StoreU(hn::Sub(hn::Mul(cax, f.y), hn::Mul(cay, f.x)), d, out + 3 * cap);
+  LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay, out, cap);
 }
 
 // kernel(ks, out, cap) over the entries cand[0, n), N at a time; the last n mod N as a full vector padded
