@@ -190,8 +190,7 @@ void zero_forces(Bodies& b) {
 
 // Scratch of the step: kDisks, the walls as simd::wall_forces reads them; kSegments, the half axis
 // h (cos th, sin th) of each body; kPolygons, the world-frame skeleton vertices of each body, `stride`
-// slots per body (skeleton_vertices). The
-// constant 1 / h^2 of kSegments is set once, by the constructor.
+// slots per body (skeleton_vertices). The constant 1 / h^2 of kSegments is set once, by the constructor.
 void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::Scratch& sc, int mode, int stride) {
   const int n = b.size();
   if (mode == kPolygons) {
@@ -269,8 +268,39 @@ constexpr bool kVectorKernels = Mode != kPolygons && !Record && std::is_same_v<L
 // entries of 10^5 disks was 11 MB per step, and two threads were slower than one).
 constexpr int kBlock = 256;
 
-// Entry k of rows [r0, r1) after the kernels: `out[q * cap]` is its value q (contacts_simd.hpp), of
-// simd::pair_forces, or for a disk-wall entry of simd::wall_forces.
+// The vector kernels' inputs: the bodies and entries (stadia: their half axes), and the law's constants
+// with friction mu (the pairs', or the walls' for simd::wall_forces).
+template <int Mode>
+inline simd::PairArrays pair_arrays(const Bodies& b, const PairList& list, const Contacts::Scratch& sc) {
+  return {b.x.data(), b.y.data(), b.vx.data(), b.vy.data(), b.w.data(), b.r.data(),
+          Mode == kSegments ? &sc.axis[0].x : nullptr, list.i.data(), list.j.data(), list.m_ij.data()};
+}
+template <bool Friction>
+inline simd::LawConstants law_constants(const SpringDashpot& law, double mu, double dt_xi) {
+  return {law.k_n, law.k_t, law.gamma_n, law.gamma_t, mu, dt_xi, law.clamp_normal, Friction};
+}
+
+// Entry k's lane of the kernels' output (`out[q * cap]` is its value q, contacts_simd.hpp), of
+// simd::pair_forces, or with Wall of simd::wall_forces: what touch() and law() give. False, with the
+// spring reset, when the pair does not touch; else the overlap checked, the spring after the step kept
+// and the force and torques in f (no torque on a wall).
+// Always inlined: left to itself GCC kept it out of line in scatter_vector, which then ran 3.6 % more
+// instructions in the 600-disk silo (callgrind).
+template <bool Friction, bool Wall>
+[[gnu::always_inline]] inline bool lane_force(const Contacts::Setup& s, const Bodies& b, PairList& list, int k, int i,
+                                              int j, const double* out, int cap, OverlapViolation& viol, PairForce& f) {
+  const double delta = out[0];
+  if (delta <= 0) {
+    if constexpr (Friction) list.xi[k] = 0;
+    return false;
+  }
+  check_overlap(viol, delta, Wall ? b.r[i] : std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
+  if constexpr (Friction) list.xi[k] = out[5 * cap];
+  f = {out[cap], out[2 * cap], out[3 * cap], Wall ? 0.0 : out[4 * cap]};
+  return true;
+}
+
+// Entry k of rows [r0, r1) after the kernels, its lane at `out`: scattered at once.
 template <bool Friction, int Mode>
 inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
@@ -280,40 +310,16 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
     add_stored(b, i, k, stored, touched);
     return;
   }
-  double Fx, Fy, tq_i, tq_j;
-  if (Mode == kDisks && j < 0) {  // simd::wall_forces' values (touch() and law() for a wall)
-    if (!walls[-1 - j].enabled) return;
-    const double delta = out[0];
-    if (delta <= 0) {
-      if constexpr (Friction) list.xi[k] = 0;
-      return;
-    }
-    check_overlap(viol, delta, b.r[i], s.max_overlap, i, j);
-    if constexpr (Friction) list.xi[k] = out[5 * cap];
-    Fx = out[cap], Fy = out[2 * cap], tq_i = out[3 * cap], tq_j = 0.0;
+  PairForce f;
+  if (Mode == kDisks && j < 0) {  // simd::wall_forces' lane
+    if (!walls[-1 - j].enabled || !lane_force<Friction, true>(s, b, list, k, i, j, out, cap, viol, f)) return;
   } else if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
-    PairForce f;
     if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
       return;
-    Fx = f.Fx, Fy = f.Fy, tq_i = f.tq_i, tq_j = f.tq_j;
-  } else {
-    const double delta = out[0];
-    if (delta <= 0) {
-      if constexpr (Friction) list.xi[k] = 0;
-      return;
-    }
-    check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
-    if constexpr (Friction) list.xi[k] = out[5 * cap];
-    Fx = out[cap], Fy = out[2 * cap], tq_i = out[3 * cap], tq_j = out[4 * cap];
+  } else if (!lane_force<Friction, false>(s, b, list, k, i, j, out, cap, viol, f)) {
+    return;
   }
-  b.fx[i] += Fx;
-  b.fy[i] += Fy;
-  b.tq[i] += tq_i;
-  if (j >= 0) {
-    b.fx[j] -= Fx;
-    b.fy[j] -= Fy;
-    b.tq[j] -= tq_j;
-  }
+  scatter(b, i, j, f);
 }
 
 // Rows [r0, r1) with the vector kernels: pass 1 (as in the scalar loop), then, by blocks of kBlock
@@ -325,12 +331,9 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
                       PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
                       const Contacts::Scratch& sc, int* cand, const double* stored, const unsigned char* touched) {
   const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
-  const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
-                           b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
-                           list.i.data(), list.j.data(), list.m_ij.data()};
-  const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
-  simd::LawConstants Lw = L;  // kDisks: the walls' kernel, with the walls' friction
-  Lw.mu = s.mu_wall;
+  const simd::PairArrays a = pair_arrays<Mode>(b, list, sc);
+  const simd::LawConstants L = law_constants<Friction>(law, s.mu, dt_xi);
+  const simd::LawConstants Lw = law_constants<Friction>(law, s.mu_wall, dt_xi);  // kDisks: the walls' kernel
   alignas(64) double block[simd::kOutputs * kBlock];
   alignas(64) double wall_block[Mode == kDisks ? simd::kOutputs * kBlock : 1];
   int wall_cand[Mode == kDisks ? kBlock : 1], wall_slot[Mode == kDisks ? kBlock : 1];
@@ -514,20 +517,15 @@ void kernel(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
                                          nullptr);
 }
 
-// Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
-// result (force on i, torques on i and j) is stored per entry.
-// With the vector kernels: pass 1 over the block's entries, the kernel over the kept ones, then per
-// entry what scatter_vector does, stored instead of scattered (a cross entry's partner is a body).
-// 4 001 cross entries of 200 152 at 10^5 disks on two threads took 8 % of the contacts' time by the
-// scalar loop (below).
+// cross_pass (below) with the vector kernels: pass 1 over a block of the entries, the kernel over the
+// kept ones, then per entry what scatter_vector does, stored instead of scattered. 4 001 cross entries
+// of 200 152 at 10^5 disks on two threads took 8 % of the contacts' time by the scalar loop.
 template <bool Friction, int Mode>
 void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const Bodies& b,
                        const std::vector<Wall>& walls, PairList& list, double dt_xi, const int* ks, int nk,
                        OverlapViolation& viol, const Contacts::Scratch& sc, double* out, unsigned char* touched) {
-  const simd::PairArrays a{b.x.data(),  b.y.data(), b.vx.data(), b.vy.data(), b.w.data(),
-                           b.r.data(),  Mode == kSegments ? &sc.axis[0].x : nullptr,
-                           list.i.data(), list.j.data(), list.m_ij.data()};
-  const simd::LawConstants L{law.k_n, law.k_t, law.gamma_n, law.gamma_t, s.mu, dt_xi, law.clamp_normal, Friction};
+  const simd::PairArrays a = pair_arrays<Mode>(b, list, sc);
+  const simd::LawConstants L = law_constants<Friction>(law, s.mu, dt_xi);
   alignas(64) double block[simd::kOutputs * kBlock];
   constexpr int cap = kBlock;
   int cand[kBlock];
@@ -546,27 +544,20 @@ void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const
     simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand, kept, block, cap);
     for (int c = 0; c < kept; ++c) {
       const int k = cand[c], i = list.i[k], j = list.j[k];
+      PairForce f;
+      const bool touch = j < 0 || (Mode == kSegments && block[6 * cap + c] != 0)
+                             ? narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi,
+                                                                                  nullptr, viol, sc, f)
+                             : lane_force<Friction, false>(s, b, list, k, i, j, block + c, cap, viol, f);
+      touched[k] = touch;
       double* o = out + 4 * k;
-      if (j < 0 || (Mode == kSegments && block[6 * cap + c] != 0)) {
-        PairForce f;
-        touched[k] = narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr,
-                                                                         viol, sc, f);
-        if (touched[k]) o[0] = f.Fx, o[1] = f.Fy, o[2] = f.tq_i, o[3] = f.tq_j;
-        continue;
-      }
-      const double delta = block[c];
-      touched[k] = delta > 0;
-      if (delta <= 0) {
-        if constexpr (Friction) list.xi[k] = 0;
-        continue;
-      }
-      check_overlap(viol, delta, std::min(b.r[i], b.r[j]), s.max_overlap, i, j);
-      if constexpr (Friction) list.xi[k] = block[5 * cap + c];
-      o[0] = block[cap + c], o[1] = block[2 * cap + c], o[2] = block[3 * cap + c], o[3] = block[4 * cap + c];
+      if (touch) o[0] = f.Fx, o[1] = f.Fy, o[2] = f.tq_i, o[3] = f.tq_j;
     }
   }
 }
 
+// Threaded path, first phase: the entries `ks` whose partner lies in a later thread's rows; each
+// result (force on i, torques on i and j) is stored per entry.
 template <class Law, bool Friction, int Mode>
 void cross_pass(const Contacts::Setup& setup, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
                 double dt_xi, const int* ks, int nk, OverlapViolation& viol, const Contacts::Scratch& sc,
