@@ -2,6 +2,13 @@ add_executable(unit_tests test_geometry.cpp test_dynamics.cpp test_scene.cpp tes
 target_link_libraries(unit_tests PRIVATE exitflow_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+# The pinned trajectories with glibc's sin, cos and atan2 built without FMA, as an x86-64 without FMA
+# and AVX2 would run them (test_pinned.cpp): GLIBC_TUNABLES hides the two from glibc's choice, and
+# EXITFLOW_EXPECT_LIBM makes the test fail if the choice did not change.
+add_test(NAME pinned_trajectory_without_fma COMMAND unit_tests --gtest_filter=PinnedTrajectory.*
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(pinned_trajectory_without_fma PROPERTIES
+                     ENVIRONMENT "GLIBC_TUNABLES=glibc.cpu.hwcaps=-AVX2,-FMA,-FMA4;EXITFLOW_EXPECT_LIBM=no_fma")
 
 # Installing the engine and using it from another project.
 add_subdirectory(install)
