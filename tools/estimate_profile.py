@@ -106,6 +106,20 @@ def estimate(times, population):
     return population * mean, population * math.sqrt(var / k * fpc)
 
 
+def draw_sample(by_rule, fraction, least, seed):
+    """[(rule, command)] drawn at random, a fraction of each rule's simulations (at least `least`, or
+    all of a smaller rule), in a shuffled order. The same seed draws the same runs: each rule's commands
+    are sorted first, because Snakemake's dry run lists its jobs in another order at every call."""
+    rng = random.Random(seed)
+    sample = []
+    for rule in sorted(by_rule):
+        sims = sorted(by_rule[rule])
+        k = min(len(sims), max(least, math.ceil(fraction * len(sims))))
+        sample += [(rule, s) for s in rng.sample(sims, k)]
+    rng.shuffle(sample)  # long and short rules mixed over the workers
+    return sample
+
+
 def run_one(argv, workdir, index):
     out = os.path.join(workdir, f"job{index}")
     cmd = [a.replace("{out}", out) for a in argv]
@@ -126,7 +140,7 @@ def main(argv=None):
     ap.add_argument("--min", type=int, default=3, help="at least this many per rule (all of a smaller rule)")
     ap.add_argument("--jobs", type=int, default=os.cpu_count() or 1, help="sampled runs at a time")
     ap.add_argument("--cores", type=int, default=os.cpu_count() or 1, help="cores of the machine the wall time is for")
-    ap.add_argument("--seed", type=int, default=1, help="seed of the sample")
+    ap.add_argument("--seed", type=int, default=1, help="seed of the sample: the same seed draws the same runs")
     ap.add_argument("--dry-run-file", help="read this `snakemake -n -p --forceall` output instead of running it")
     a = ap.parse_args(argv)
     if not 0 < a.fraction <= 1:
@@ -157,13 +171,7 @@ def main(argv=None):
         if not os.access(argv0, os.X_OK):
             sys.exit(f"estimate_profile: {argv0} is not built (bash tools/regenerate.sh builds it, or "
                      f"snakemake --cores 2 {argv0} --configfile {config})")
-    rng = random.Random(a.seed)
-    sample = []
-    for rule in sorted(by_rule):
-        sims = by_rule[rule]
-        k = min(len(sims), max(a.min, math.ceil(a.fraction * len(sims))))
-        sample += [(rule, s) for s in rng.sample(sims, k)]
-    rng.shuffle(sample)  # long and short rules mixed over the workers
+    sample = draw_sample(by_rule, a.fraction, a.min, a.seed)
     print(f"estimate_profile: {config}: {len(jobs)} jobs, {sum(map(len, by_rule.values()))} simulations; "
           f"running a sample of {len(sample)}, {a.jobs} at a time", file=sys.stderr)
     times = {}

@@ -79,6 +79,16 @@ class EstimateProfile(unittest.TestCase):
         self.assertEqual(ep.estimate([2.0, 2.0, 2.0], 3), (6.0, 0.0))  # the whole population: no error
         self.assertTrue(math.isnan(ep.estimate([2.0], 5)[1]))
 
+    def test_the_same_seed_draws_the_same_runs_in_any_listing_order(self):
+        # Snakemake's dry run lists the jobs in another order at every call
+        by_rule = {"simulate": [["build/exitflow", "run", f"s{k}.yaml"] for k in range(40)],
+                   "helbing_run": [["build/exitflow", "run", f"h{k}.yaml"] for k in range(7)]}
+        first = ep.draw_sample(by_rule, 0.1, 3, seed=1)
+        listed_again = {rule: list(reversed(sims)) for rule, sims in by_rule.items()}
+        self.assertEqual(ep.draw_sample(listed_again, 0.1, 3, seed=1), first)
+        self.assertEqual(sorted(r for r, _ in first), ["helbing_run"] * 3 + ["simulate"] * 4)
+        self.assertNotEqual(ep.draw_sample(by_rule, 0.1, 3, seed=2), first)
+
     def test_a_whole_estimate_on_a_stand_in_binary(self):
         with tempfile.TemporaryDirectory() as d:
             binary = os.path.join(d, "exitflow")
