@@ -1,256 +1,116 @@
 # full: paper-quality statistics (more seeds, more exit widths, the scenes' own 10 s transient and
 # longer windows: about 4x the data per point of the quick profile, so error bars about half as wide).
-# Sized to rerun on a 2-core machine in under an hour (issue 6); measured time: docs/pipeline.md.
-# Same rules and experiments as config/quick.yaml.
-#
-# Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
-# order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
-# see docs/pipeline.md.
+# Measured time: docs/pipeline.md. Same rules and experiments as the quick profile.
+# An overlay of config/base.yaml: only what differs from it (~ removes a key of the base).
 profile: full
-published: config/published.yaml
-
-fit: {bootstrap: 2000, seed: 1, fixed_beta: 1.5}  # fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
-
-defaults:                      # every run: settle 3 s (exit closed), then transient + window;
-  measure.transient: 10.0      # s   the run ends at settle + transient + window (t_end 0 = auto)
-  measure.window: 40.0         # s
+fit:
+  bootstrap: 2000
+defaults:    # every run: settle 3 s (exit closed, unless bunker.settle_time), then transient + window (s)
+  measure.transient: 10.0
+  measure.window: 40.0
   measure.blocks: 8
-
 experiments:
-  # Widths D/d 3-5 (the clogging regime, as the flowing-state Q of the clog breaker) beside the wider ones
-  # (issue 15, item 3). From the quick runs' errors, `tools/beta_precision.py --flowing-fraction 3=0.75
-  # 3.5=0.9` predicts a 95 % interval of the free Beverloo beta 0.05-0.14 wide for every granular series
-  # with these 10 widths x 8 seeds (0.10-0.25 with the 7 widths 4-12), if chi^2/dof stays near 1; not so
-  # for the pedestrian series (about 1.8: over D/d 3-8 its Q is not of Beverloo's form, k and beta are
-  # degenerate). The 3 added widths cost about 26 run-minutes (the full profile's measured time per run).
   fig2a:
-    title: "Friction (granular, monodisperse d = 0.36 m)"
-    scene: scenes/granular_silo.yaml
-    param: mu
-    label: "μ"
-    key: contact.mu
-    values: [0, 0.25, 0.5]
-    d: 0.36
     D_over_d: [3, 3.5, 4, 4.5, 5, 6, 7, 8, 10, 12]
     seeds: 8
-    set: {particles.diameter: 0.36, measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2a
-
   fig2b:
-    title: "Polydispersity (granular)"
-    scene: scenes/granular_silo.yaml
-    param: size
-    label: "size"
-    variants:
-      mono: {set: {particles.diameter: 0.36}}
-      poly: {set: {particles.diameter_min: 0.2, particles.diameter_max: 0.44}}
-    d: 0.36
     D_over_d: [3, 3.5, 4, 4.5, 5, 6, 7, 8, 10, 12]
     seeds: 8
-    set: {measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2b
-
   fig2c:
-    title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
-    scene: scenes/granular_silo.yaml
-    param: v0
-    label: "v0 (m/s)"
-    key: driving.v0
     values: [1, 2, 4, 6, 12]
-    d: 0.36
     D_over_d: [3, 3.5, 4, 4.5, 5, 6, 7, 8, 10, 12]
     seeds: 8
-    set: {particles.diameter: 0.36, measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2c
-
   pedexp:
-    title: "Pedestrian exponent (pedestrian model)"
-    scene: scenes/pedestrian_room_aspect2.yaml
-    param: aspect
-    label: "aspect ratio"
-    key: particles.aspect_ratio
     values: [1.1, 2.0]
-    d: 0.36
     D_over_d: [3, 3.5, 4, 4.5, 5, 6, 7, 8, 10, 12]
     seeds: 4
-    set: {measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-
   table1:
-    title: "Table 1: exit width 2.73 m"
-    param: model
-    variants:
-      granular-1.1:   {scene: scenes/granular_silo_aspect1.1.yaml}
-      granular-2.0:   {scene: scenes/granular_silo_aspect2.yaml}
-      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
-      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
-    exit_width: [2.73]
     seeds: 8
-    fit: false
     set:
-      measure.force_times: [15.0, 19.0, 23.0, 27.0, 31.0, 35.0, 39.0, 43.0, 47.0, 51.0]  # s, in the window
+      measure.force_times: [15.0, 19.0, 23.0, 27.0, 31.0, 35.0, 39.0, 43.0, 47.0, 51.0]
       measure.snapshot_times: [40.0]
-
-table1: {experiment: table1}
-fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
-fig2d: {seed: 1}
-
-# Helbing, Farkas & Vicsek's escape-panic room (workflow/rules/helbing.smk): the escape time against
-# the desired speed v0 at a fixed tau (driving.v0 = v0, driving.g = v0 / tau); `defaults:` do not apply.
 helbing:
-  scene: scenes/helbing_room.yaml
-  v0: [0.5, 0.8, 1.0, 1.2, 1.5, 2, 2.5, 3, 4, 5]   # m/s
+  v0: [0.5, 0.8, 1.0, 1.2, 1.5, 2, 2.5, 3, 4, 5]
   seeds: 10
-  tau: 0.5                       # s, Helbing's
-  fraction: 0.9                  # T_k = time of the ceil(0.9 N)-th exit: Helbing's first 180 of 200
-  alpha: 0.05
-  set: {measure.window: 900.0}   # s, a cap: a run ends when the last one has left (or on a clog)
-
-# The paper's pedestrian model with Helbing's social repulsion, clogging statistics and claim C8
-# (workflow/rules/social.smk, paper/sections/social.tex; the run paths: workflow/scripts/social_design.py).
-# Every model (aspect x mu x repulsion x desire) runs at every exit width D/d, v0 and seed, twice: steady
-# (re-injection: Q) and evac (a finite crowd: the evacuation time). desire paper: g fixed, drag g/v0;
-# helbing: tau fixed, g = v0/tau. The config's `defaults:` do not apply; `set:` < steady/evacuation `set:`.
 social:
-  scene: scenes/social_room.yaml   # A, B scaled from Helbing's to d = 0.36 m: see the scene file
-  d: 0.36                          # m
   aspects: [1.1, 2]
-  mu: [0.3, 0]
-  repulsion: [none, social]
-  desire: [paper, helbing]
-  g: 1.0                           # m/s^2, the paper's (desire paper)
-  tau: 0.5                         # s, Helbing's (desire helbing)
-  D_over_d: [3]
-  v0: [1, 2, 3, 4, 6, 8]           # m/s
+  v0: [1, 2, 3, 4, 6, 8]
   seeds: 3
-  alpha: 0.05                      # faster-is-slower tests (Bonferroni over the neighbouring pairs)
-  fraction: 0.9                    # T_k = time of the ceil(0.9 N)-th exit
-  # 16 models x 6 v0 x 3 seeds = 288 runs of each kind: 5667 s of job time for the 576 at a85530b on a
-  # loaded machine (docs/performance.md, "Round two, part three"; the social scene is 2-3x faster since)
-  steady: {set: {particles.count: 150, measure.transient: 5.0, measure.window: 20.0, measure.blocks: 5, measure.clog_time: 15.0}}
-  evacuation: {set: {particles.count: 150, measure.transient: 0.0, measure.window: 300.0, measure.clog_time: 30.0}}
-  # the granular silo (fig2a's settings) below fig2a's narrowest width, for the clogging statistics
+  steady:
+    set:
+      particles.count: 150
+      measure.transient: 5.0
+      measure.window: 20.0
+      measure.clog_time: 15.0
+  evacuation:
+    set:
+      particles.count: 150
+      measure.window: 300.0
+      measure.clog_time: 30.0
   silo:
-    scene: scenes/granular_silo.yaml
     mu: [0, 0.25, 0.5]
     D_over_d: [2.5, 3, 3.5]
     seeds: 5
-    set: {particles.diameter: 0.36, measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5, measure.clog_time: 30.0}
+    set:
+      measure.clog_time: 30.0
   clogging:
-    tmin_factor: 5                 # the power-law tail is fitted above 5 x the median lapse of the set
-    burst_factor: 5                # a burst ends at a lapse longer than 5 x the median lapse
-    level: 0.95                    # interval of alpha
-    fig2a: {experiment: fig2a, D_over_d: [4, 5]}   # fig2a's narrowest widths, analysed as they are
-
-# Numerics study (issue 5, workflow/rules/numerics.smk): the full stability map and longer result-level runs.
+    fig2a:
+      D_over_d: [4, 5]
 numerics:
-  collisions: {phases: 100, ref_steps: 50000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
-  stability: {kn: [1.0e+5, 1.0e+6, 1.0e+7, 1.0e+8, 1.0e+9], zeta: [0, 0.05, 0.14, 0.3, 0.5, 1, 2], count: 100, tc: 500, min_time: 3.0, iters: 8}
+  collisions:
+    phases: 100
+    ref_steps: 50000
+  stability:
+    kn: [100000.0, 1000000.0, 10000000.0, 100000000.0, 1000000000.0]
+    zeta: [0, 0.05, 0.14, 0.3, 0.5, 1, 2]
+    tc: 500
+    min_time: 3.0
+    iters: 8
   result:
-    scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
-    steps_per_tc: [10, 15, 25, 50, 70]   # 70 = the engine's default (params.hpp steps_per_tc)
-    default: 70
+    steps_per_tc: [10, 15, 25, 50, 70]
     reference: 200
     seeds: 3
     transient: 10.0
     window: 30.0
     blocks: 6
   extreme:
-    cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
     transient: 5.0
     window: 25.0
-  # Each flow-rate experiment's time step from the measured work-precision (issue 14; workflow/scripts/
-  # timestep_choice.py): the coarsest candidate step whose |bias| + 2 err against the reference stays below
-  # `fraction` x the experiment's predicted statistical error (of beta for fitted sweeps, of Q for Table 1),
-  # at that step and every finer one, not below the stability floor. Not established: the default is kept.
   timestep:
-    mode: auto                   # auto: the experiments named below read data/timestep_choice.json; fixed: all at the default
-    steps_per_tc: [10, 15, 25, 40, 70]   # candidates (Verlet); 70 = the engine's default
-    default: 70                  # kept when no coarser step is established
-    reference: 200               # steps per t_c of the reference, finer than twice the default
-    seeds: 3                     # runs per model, width and step
-    transient: 5.0               # s, after the exit opens
-    window: 15.0                 # s, measured
-    blocks: 5
-    fraction: 0.3333             # tolerance: a third of the experiment's statistical error
-    floor: {safety: 2.0, cases: [dense_overlap30]}   # safety factor on the dense-box stability limit; dense scenes that must stay stable
-    models:                      # the study's scenes; each runs at the narrowest and widest exit (m) of the experiments it stands for
-      disk-granular: {scene: scenes/granular_silo.yaml, set: {particles.diameter: 0.36}}   # fig2a-c's disks (mu 0.3, v0 6 of the scene)
-      granular-1.1: {scene: scenes/granular_silo_aspect1.1.yaml}
-      granular-2.0: {scene: scenes/granular_silo_aspect2.yaml}
-      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
-      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
-    experiments:                 # experiment (or value) -> model; experiments not named run at the default
-      fig2a: disk-granular
-      fig2b: disk-granular
-      fig2c: disk-granular
-      pedexp: {"1.1": pedestrian-1.1, "2": pedestrian-2.0}
-      table1: {granular-1.1: granular-1.1, granular-2.0: granular-2.0, pedestrian-1.1: pedestrian-1.1, pedestrian-2.0: pedestrian-2.0}
-
-# Box2D cross-check (issue 4, workflow/rules/crosscheck.smk): more seeds, more widths, longer windows.
+    steps_per_tc: [10, 15, 25, 40, 70]
+    seeds: 3
+    window: 15.0
+    experiments:
+      pedexp:
+        '1.1': pedestrian-1.1
+        '2': pedestrian-2.0
 crosscheck:
-  cases: scenes/crosscheck
-  scene: scenes/crosscheck/silo.yaml
-  d: 0.36
   D_over_d: [4, 5, 6, 7, 8, 10, 12]
   seeds: 6
-  set: {measure.transient: 10.0, measure.window: 40.0, measure.blocks: 8}
-  box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
-  tolerance: 0.1
-  # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
-  # Box2D's exact Coulomb impulses), at these widths and the same seeds
-  probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [5, 6, 8]}
-
-# Movies (workflow/rules/movies.smk, paper/sections/movies.tex): one run per movie with frames every 1/fps s
-# (real time), drawn by exitflow-render into figures/out/movies/<name>.{mp4,gif,png}.
+  set:
+    measure.transient: 10.0
+    measure.window: 40.0
+    measure.blocks: 8
+  probe:
+    D_over_d: [5, 6, 8]
 movies:
-  table1: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]   # variants of the table1 experiment
-  helbing: {v0: 5.0}           # m/s, with driving.g = v0 / helbing.tau; helbing's `set:` applies
-  seed: 1
-  duration: 20.0               # s of simulated time shown, from 0.5 s before the first exit
-  fps: 25
-  paraview: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0, helbing-v0-5]   # + frames.pvd
-  size: 720                    # px, the longer side of the MP4 and the poster
-  color: speed                 # speed | force
-  poster: 0.6
-  gif: {frames: 40, size: 320, fps: 10}
-
-# The pedestrian model against bottleneck experiments with people (workflow/rules/pedflow.smk,
-# paper/sections/pedflow.tex): Q/D of the model beside the published bands; no runs of its own.
-pedflow:
-  reference: reference/bottleneck_experiments.yaml   # published experiments: sources, widths b (m), flows J (1/s), how each was read
-  experiment: pedexp           # the pedestrian-model experiment (exit widths in m) compared with them
-  level: 0.95                  # two-sided level of the straight-line fit's intervals and of the band comparison
-
-# Level (dimensionless) of the claims' statistical tests (workflow/scripts/claims.py); the other
-# claims keys keep their schema defaults (config/schema.yaml).
-claims: {alpha: 0.05}
-
-# Bunker size (issue 15, item 1; workflow/rules/fidelity.smk): as config/quick.yaml, with 4 seeds of a 35 s
-# window (about 0.7 % per point, so ~1 % on a difference) and the series carried further.
+  duration: 20.0
+  paraview: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0, helbing-v0-5]
+  size: 720
+  gif:
+    frames: 40
+    size: 320
 bunker_size:
-  models:
-    granular-1.1:   {experiment: table1, value: granular-1.1, exit_width: 2.73}    # m, the Table 1 exit
-    pedestrian-1.1: {experiment: table1, value: pedestrian-1.1, exit_width: 2.73}
-    disk-D12:       {experiment: fig2a, value: "0.5", D_over_d: 12}                 # 4.32 m, the widest sweep exit
-  counts: [300, 600, 900, 1200, 1800, 2400]   # -, particles.count of the count series
-  widths: [8, 12, 16, 20, 24]                 # m, bunker.width of the width series (count scaled with it)
+  counts: [300, 600, 900, 1200, 1800, 2400]
+  widths: [8, 12, 16, 20, 24]
   seeds: 4
-  headroom: 1.0                  # m, added to the height that the fill and re-injection band need, where the scene's is too low
-  tolerance: 0.01                # -, Q within this fraction of its fitted limit
-  set: {measure.transient: 5.0, measure.window: 35.0, measure.blocks: 7, measure.force_times: [], measure.snapshot_times: []}  # s, s, -
-
-# Sensitivity of Table 1 (issue 15, item 2): as config/quick.yaml, 4 seeds of a 35 s window, and the fine time step.
+  set:
+    measure.transient: 5.0
+    measure.window: 35.0
+    measure.blocks: 7
 sensitivity:
-  models: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]
   seeds: 4
-  headroom: 1.0                  # m
-  set: {measure.transient: 5.0, measure.window: 35.0, measure.blocks: 7, measure.force_times: [], measure.snapshot_times: []}
-  choices:
-    size_rule:    {set: {particles.size_rule: equal_width}}      # default equal_area
-    target_depth: {set: {pedestrian.target_depth: 2.0}, models: [pedestrian-1.1, pedestrian-2.0]}   # m, default 0.5
-    omega_rot:    {set: {pedestrian.omega_rot: 8.0}, models: [pedestrian-1.1, pedestrian-2.0]}      # 1/s, default 4
-    zeta:         {set: {pedestrian.zeta: 0.5}, models: [pedestrian-1.1, pedestrian-2.0]}           # -, default 1
-    reinject:     {set: {bunker.reinject_height: 14.0}}          # m, default 0 = auto (one pitch above the fill)
-    steps_25:     {set: {integration.steps_per_tc: 25}}          # -, default 70
-    steps_200:    {set: {integration.steps_per_tc: 200}}         # -, default 70
-    count_1200:   {set: {particles.count: 1200}}                 # -, default 600 (the scenes' fill)
+  set:
+    measure.transient: 5.0
+    measure.window: 35.0
+    measure.blocks: 7

@@ -1,256 +1,99 @@
-# quick: the default profile. Regenerates every figure, table and the paper in about 13-15 min on a
-# 2-core machine (measured times: docs/pipeline.md). Few seeds and short measurement windows: the
-# error bars are honest and therefore wide. Paper-quality statistics: config/full.yaml.
-#
-# Every run is one scene file + `--set` overrides (keys of sim/include/exitflow/params.hpp), in the
-# order defaults < experiment `set` < value/variant < exit width. Adding a sweep is config only:
-# see docs/pipeline.md.
+# quick: the default profile (`snakemake -c2`). Regenerates every figure, table and the paper in about
+# 13-15 min on a 2-core machine (measured times: docs/pipeline.md). Few seeds and short measurement
+# windows: the error bars are honest and therefore wide. Paper-quality statistics: config/full.yaml.
+# An overlay of config/base.yaml: only what differs from it (~ removes a key of the base).
 profile: quick
-published: config/published.yaml
-
-fit: {bootstrap: 1000, seed: 1, fixed_beta: 1.5}  # fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
-
-defaults:                      # every run: settle 3 s (exit closed), then transient + window;
-  measure.transient: 5.0       # s   the run ends at settle + transient + window (t_end 0 = auto)
-  measure.window: 25.0         # s
+fit:
+  bootstrap: 1000
+defaults:    # every run: settle 3 s (exit closed, unless bunker.settle_time), then transient + window (s)
+  measure.transient: 5.0
+  measure.window: 25.0
   measure.blocks: 5
-
 experiments:
   fig2a:
-    title: "Friction (granular, monodisperse d = 0.36 m)"
-    scene: scenes/granular_silo.yaml
-    param: mu
-    label: "μ"
-    key: contact.mu
-    values: [0, 0.25, 0.5]
-    d: 0.36
     D_over_d: [3, 4, 5, 6, 7, 8]
     seeds: 3
-    set: {particles.diameter: 0.36, measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2a
-
   fig2b:
-    title: "Polydispersity (granular)"
-    scene: scenes/granular_silo.yaml
-    param: size
-    label: "size"
-    variants:
-      mono: {set: {particles.diameter: 0.36}}
-      poly: {set: {particles.diameter_min: 0.2, particles.diameter_max: 0.44}}
-    d: 0.36
     D_over_d: [3, 4, 5, 6, 7, 8]
     seeds: 3
-    set: {measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2b
-
   fig2c:
-    title: "Desired speed, drag gamma = g/v0 (granular, monodisperse)"
-    scene: scenes/granular_silo.yaml
-    param: v0
-    label: "v0 (m/s)"
-    key: driving.v0
     values: [2, 4, 6]
-    d: 0.36
     D_over_d: [3, 4, 5, 6, 7, 8]
     seeds: 3
-    set: {particles.diameter: 0.36, measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-    figure: fig2c
-
   pedexp:
-    title: "Pedestrian exponent (pedestrian model)"
-    scene: scenes/pedestrian_room_aspect2.yaml
-    param: aspect
-    label: "aspect ratio"
-    key: particles.aspect_ratio
-    values: [2.0]
-    d: 0.36
     D_over_d: [3, 4, 5, 6, 7, 8]
-    seeds: 2
-    set: {measure.clog_break: 2.0}  # clog_break (s): a lapse that long is a clog, broken; Q = flowing state (docs/outputs.md, "Clogs")
-
   table1:
-    title: "Table 1: exit width 2.73 m"
-    param: model
-    variants:
-      granular-1.1:   {scene: scenes/granular_silo_aspect1.1.yaml}
-      granular-2.0:   {scene: scenes/granular_silo_aspect2.yaml}
-      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
-      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
-    exit_width: [2.73]
     seeds: 3
-    fit: false
     set:
-      measure.force_times: [10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5]  # s, in the window
+      measure.force_times: [10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5]
       measure.snapshot_times: [20.0]
-
-table1: {experiment: table1}
-fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
-fig2d: {seed: 1}
-
-# Helbing, Farkas & Vicsek's escape-panic room (workflow/rules/helbing.smk, paper/sections/helbing.tex):
-# 200 pedestrians leave the room of scenes/helbing_room.yaml; the escape time against the desired speed
-# v0 at a fixed relaxation time tau (every run sets driving.v0 = v0 and driving.g = v0 / tau). The
-# config's `defaults:` do not apply here (they would cut the evacuation short); `set:` does.
 helbing:
-  scene: scenes/helbing_room.yaml
-  v0: [0.8, 1.5, 3, 5]           # m/s
+  v0: [0.8, 1.5, 3, 5]
   seeds: 3
-  tau: 0.5                       # s, Helbing's
-  fraction: 0.9                  # T_k = time of the ceil(0.9 N)-th exit: Helbing's first 180 of 200
-  alpha: 0.05                    # one-sided Welch test of the faster-is-slower verdict
-  set: {measure.window: 900.0}   # s, a cap: a run ends when the last one has left (or on a clog)
-
-# The paper's pedestrian model with Helbing's social repulsion, clogging statistics and claim C8
-# (workflow/rules/social.smk, paper/sections/social.tex; the run paths: workflow/scripts/social_design.py).
-# Every model (aspect x mu x repulsion x desire) runs at every exit width D/d, v0 and seed, twice: steady
-# (re-injection: Q) and evac (a finite crowd: the evacuation time). desire paper: g fixed, drag g/v0;
-# helbing: tau fixed, g = v0/tau. The config's `defaults:` do not apply; `set:` < steady/evacuation `set:`.
 social:
-  scene: scenes/social_room.yaml   # A, B scaled from Helbing's to d = 0.36 m: see the scene file
-  d: 0.36                          # m
-  aspects: [2]
-  mu: [0.3, 0]
-  repulsion: [none, social]
-  desire: [paper, helbing]
-  g: 1.0                           # m/s^2, the paper's (desire paper)
-  tau: 0.5                         # s, Helbing's (desire helbing)
-  D_over_d: [3]
-  v0: [1.5, 6]                     # m/s
-  seeds: 1
-  alpha: 0.05                      # faster-is-slower tests (Bonferroni over the neighbouring pairs)
-  fraction: 0.9                    # T_k = time of the ceil(0.9 N)-th exit
-  steady: {set: {particles.count: 60, measure.transient: 3.0, measure.window: 10.0, measure.blocks: 5, measure.clog_time: 10.0}}
-  evacuation: {set: {particles.count: 50, measure.transient: 0.0, measure.window: 120.0, measure.clog_time: 15.0}}
-  # the granular silo (fig2a's settings) below fig2a's narrowest width, for the clogging statistics
+  steady:
+    set:
+      particles.count: 60
+      measure.transient: 3.0
+      measure.window: 10.0
+      measure.clog_time: 10.0
+  evacuation:
+    set:
+      particles.count: 50
+      measure.window: 120.0
+      measure.clog_time: 15.0
   silo:
-    scene: scenes/granular_silo.yaml
-    mu: [0.5]
     D_over_d: [2.5, 3]
-    seeds: 1
-    set: {particles.diameter: 0.36, measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5}
-  clogging:
-    tmin_factor: 5                 # the power-law tail is fitted above 5 x the median lapse of the set
-    burst_factor: 5                # a burst ends at a lapse longer than 5 x the median lapse
-    level: 0.95                    # interval of alpha
-    fig2a: {experiment: fig2a, D_over_d: [4]}   # fig2a's narrowest widths, analysed as they are
-
-# Numerics study (issue 5, workflow/rules/numerics.smk): small enough for the quick profile.
 numerics:
-  collisions: {phases: 20, ref_steps: 20000, steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
-  stability: {kn: [1.0e+5, 1.0e+7, 1.0e+9], zeta: [0, 0.14, 1, 2], count: 100, tc: 300, min_time: 2.0, iters: 6}
+  collisions:
+    phases: 20
+    ref_steps: 20000
+  stability:
+    kn: [100000.0, 10000000.0, 1000000000.0]
+    zeta: [0, 0.14, 1, 2]
+    tc: 300
+    min_time: 2.0
+    iters: 6
   result:
-    scenes: {granular: scenes/granular_silo_aspect1.1.yaml, pedestrian: scenes/pedestrian_room_aspect1.1.yaml}
-    steps_per_tc: [10, 25, 70]   # Verlet; 70 = the engine's default (params.hpp steps_per_tc)
-    default: 70
+    steps_per_tc: [10, 25, 70]
     reference: 140
     seeds: 4
     transient: 5.0
     window: 25.0
     blocks: 5
   extreme:
-    cases: [aspect5, poly1to5, mu0, mu1, v0_30, narrow_exit, wide_exit, dense_overlap60, dense_overlap30]
     transient: 3.0
     window: 10.0
-  # Each flow-rate experiment's time step from the measured work-precision (issue 14; workflow/scripts/
-  # timestep_choice.py): the coarsest candidate step whose |bias| + 2 err against the reference stays below
-  # `fraction` x the experiment's predicted statistical error (of beta for fitted sweeps, of Q for Table 1),
-  # at that step and every finer one, not below the stability floor. Not established: the default is kept.
   timestep:
-    mode: auto                   # auto: the experiments named below read data/timestep_choice.json; fixed: all at the default
-    steps_per_tc: [10, 25, 70]   # candidates (Verlet); 70 = the engine's default (quick: three, the full profile five)
-    default: 70                  # kept when no coarser step is established
-    reference: 200               # steps per t_c of the reference, finer than twice the default
-    seeds: 2                     # runs per model, width and step (quick: the choice is 'not established' at
-                                 # 3 seeds too, and this halves the study's cost: 80 runs instead of 144)
-    transient: 5.0               # s, after the exit opens
-    window: 10.0                 # s, measured
-    blocks: 5
-    fraction: 0.3333             # tolerance: a third of the experiment's statistical error
-    floor: {safety: 2.0, cases: [dense_overlap30]}   # safety factor on the dense-box stability limit; dense scenes that must stay stable
-    models:                      # the study's scenes; each runs at the narrowest and widest exit (m) of the experiments it stands for
-      disk-granular: {scene: scenes/granular_silo.yaml, set: {particles.diameter: 0.36}}   # fig2a-c's disks (mu 0.3, v0 6 of the scene)
-      granular-1.1: {scene: scenes/granular_silo_aspect1.1.yaml}
-      granular-2.0: {scene: scenes/granular_silo_aspect2.yaml}
-      pedestrian-1.1: {scene: scenes/pedestrian_room_aspect1.1.yaml}
-      pedestrian-2.0: {scene: scenes/pedestrian_room_aspect2.yaml}
-    experiments:                 # experiment (or value) -> model; experiments not named run at the default
-      fig2a: disk-granular
-      fig2b: disk-granular
-      fig2c: disk-granular
-      pedexp: pedestrian-2.0
-      table1: {granular-1.1: granular-1.1, granular-2.0: granular-2.0, pedestrian-1.1: pedestrian-1.1, pedestrian-2.0: pedestrian-2.0}
-
-# Box2D cross-check (issue 4, workflow/rules/crosscheck.smk): simple cases and the disk silo in both engines.
+    steps_per_tc: [10, 25, 70]
+    seeds: 2
+    window: 10.0
 crosscheck:
-  cases: scenes/crosscheck              # the simple cases (a)-(e), one scene file each
-  scene: scenes/crosscheck/silo.yaml    # the disk silo, run by exitflow and exitflow-box2d
-  d: 0.36
   D_over_d: [4, 5, 6, 7, 8]
   seeds: 3
-  set: {measure.transient: 5.0, measure.window: 25.0, measure.blocks: 5}
-  box2d: {dt: 0.01, velocity_iterations: 8, position_iterations: 3}
-  tolerance: 0.1                        # relative difference of Q the two engines should meet
-  # the investigation of the difference: our engine with 10x stiffer tangential springs (closer to
-  # Box2D's exact Coulomb impulses), at these widths and the same seeds
-  probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}
-
-# Movies (workflow/rules/movies.smk, paper/sections/movies.tex): one short run per movie, with frames every
-# 1/fps s of simulated time (so the MP4 plays in real time), drawn by exitflow-render (render/) into
-# figures/out/movies/<name>.{mp4,gif,png}. Each Table 1 model (its exit width, the config's defaults) and
-# Helbing's room at a desired speed where the door jams. Measured: together < 1 min on 2 cores (docs/pipeline.md).
+  set:
+    measure.transient: 5.0
+    measure.window: 25.0
+    measure.blocks: 5
 movies:
-  table1: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]   # variants of the table1 experiment
-  helbing: {v0: 5.0}           # m/s, with driving.g = v0 / helbing.tau; helbing's `set:` applies
-  seed: 1
-  duration: 6.0                # s of simulated time shown, from 0.5 s before the first exit
-  fps: 25
-  paraview: [pedestrian-2.0]   # these runs also write ParaView frames, frames.pvd (their cost: docs/performance.md)
-  size: 480                    # px, the longer side of the MP4 and the poster
-  color: speed                 # speed | force (the sum of a particle's contact-force magnitudes)
-  poster: 0.6                  # the poster frame, as a fraction of the movie
-  gif: {frames: 30, size: 240, fps: 10}
-
-# The pedestrian model against bottleneck experiments with people (workflow/rules/pedflow.smk,
-# paper/sections/pedflow.tex): Q/D of the model beside the published bands; no runs of its own.
-pedflow:
-  reference: reference/bottleneck_experiments.yaml   # published experiments: sources, widths b (m), flows J (1/s), how each was read
-  experiment: pedexp           # the pedestrian-model experiment (exit widths in m) compared with them
-  level: 0.95                  # two-sided level of the straight-line fit's intervals and of the band comparison
-
-# Level (dimensionless) of the claims' statistical tests (workflow/scripts/claims.py); the other
-# claims keys keep their schema defaults (config/schema.yaml).
-claims: {alpha: 0.05}
-
-# Bunker size (issue 15, item 1; workflow/rules/fidelity.smk, paper/sections/fidelity.tex): Q against the fill
-# (particles.count at the scene's bunker.width) and against the bunker width (bunker.width, the count scaled
-# with it so that the fill height stays the scene's), for each model: a variant of an experiment at one exit
-# width. Runs: data/runs/fidelity/<model>.N<count>.W<width>/seed~<s>/ (workflow/scripts/fidelity_design.py).
+  duration: 6.0
+  size: 480
+  gif:
+    frames: 30
+    size: 240
 bunker_size:
-  models:
-    granular-1.1:   {experiment: table1, value: granular-1.1, exit_width: 2.73}    # m, the Table 1 exit
-    pedestrian-1.1: {experiment: table1, value: pedestrian-1.1, exit_width: 2.73}
-    disk-D12:       {experiment: fig2a, value: "0.5", D_over_d: 12}                 # 4.32 m, the widest sweep exit
-  counts: [300, 600, 900, 1200, 1800]  # -, particles.count of the count series
-  widths: [8, 12, 16, 20]        # m, bunker.width of the width series
-  seeds: 2                       # seeds 1..2 of every point
-  headroom: 1.0                  # m, added to the height that the fill and re-injection band need, where the scene's is too low
-  tolerance: 0.01                # -, "deep/wide enough": Q within this fraction of its fitted limit
-  set: {measure.transient: 4.0, measure.window: 10.0, measure.blocks: 5, measure.force_times: [], measure.snapshot_times: []}  # s, s, -: short windows, no force files
-
-# Sensitivity of Table 1 to the reproduction's open choices (issue 15, item 2; workflow/rules/fidelity.smk):
-# each choice changes the scene keys of `set` from the default for the Table 1 models it names (default: all
-# of `models`, variants of the table1 experiment); the study's own `set` applies to every run, the baseline
-# included. Runs: data/runs/fidelity/<model>.<choice>/seed~<s>/ (shared with bunker_size where identical).
-sensitivity:
-  models: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]
+  counts: [300, 600, 900, 1200, 1800]
+  widths: [8, 12, 16, 20]
   seeds: 2
-  headroom: 1.0                  # m, as bunker_size.headroom
-  set: {measure.transient: 4.0, measure.window: 10.0, measure.blocks: 5, measure.force_times: [], measure.snapshot_times: []}
+  set:
+    measure.transient: 4.0
+    measure.window: 10.0
+    measure.blocks: 5
+sensitivity:
+  seeds: 2
+  set:
+    measure.transient: 4.0
+    measure.window: 10.0
+    measure.blocks: 5
   choices:
-    size_rule:    {set: {particles.size_rule: equal_width}}      # default equal_area
-    target_depth: {set: {pedestrian.target_depth: 2.0}, models: [pedestrian-1.1, pedestrian-2.0]}   # m, default 0.5
-    omega_rot:    {set: {pedestrian.omega_rot: 8.0}, models: [pedestrian-1.1, pedestrian-2.0]}      # 1/s, default 4
-    zeta:         {set: {pedestrian.zeta: 0.5}, models: [pedestrian-1.1, pedestrian-2.0]}           # -, default 1
-    reinject:     {set: {bunker.reinject_height: 14.0}}          # m, default 0 = auto (one pitch above the fill)
-    steps_25:     {set: {integration.steps_per_tc: 25}}          # -, default 70
-    count_1200:   {set: {particles.count: 1200}}                 # -, default 600 (the scenes' fill)
+    steps_200: ~

@@ -30,10 +30,11 @@ import os
 import sys
 
 import numpy as np
-import yaml
 from scipy import stats
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
+sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow"))
+from pipeline import config as profiles  # noqa: E402  (config/base.yaml under an overlay)
 import sweeps  # noqa: E402
 
 
@@ -94,10 +95,8 @@ def main():
                     help="EXP/SERIES=C,k,beta: parameters to use instead of the measured fit's")
     ap.add_argument("--experiments", nargs="*", default=["fig2a", "fig2b", "fig2c", "pedexp"])
     a = ap.parse_args()
-    with open(a.design) as fh:
-        design = yaml.safe_load(fh)
-    with open(a.measured) as fh:
-        measured = yaml.safe_load(fh)
+    design = profiles.load(a.design)
+    measured = profiles.load(a.measured)
     frac = {float(k): float(v) for k, v in (s.split("=") for s in a.flowing_fraction)}
     override = {k: tuple(float(v) for v in vs.split(",")) for k, vs in (s.split("=") for s in a.fit)}
 

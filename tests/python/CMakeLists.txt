@@ -6,6 +6,10 @@ find_program(EXITFLOW_PYTHON3 NAMES python3)
 add_test(NAME python_clogging
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_clogging
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# The profiles as overlays of config/base.yaml (workflow/pipeline/config.py).
+add_test(NAME python_pipeline_config
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_pipeline_config
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME python_sweeps
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_sweeps
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

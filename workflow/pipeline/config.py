@@ -1,0 +1,42 @@
+"""A profile's config: config/base.yaml under an overlay.
+
+config/ci.yaml, quick.yaml and full.yaml hold only what differs from config/base.yaml. An overlay's
+mapping is merged into the base's key by key (recursively); any other value (a number, a string, a
+list) replaces the base's; `~` (null) removes the base's key. Keys keep the base's order, and keys the
+base lacks follow in the overlay's order, so a merged config lists experiments, variants and choices in
+the order the base gives them.
+"""
+
+import copy
+
+import yaml
+
+BASE = "config/base.yaml"
+
+
+def merge(base, overlay):
+    """The base with the overlay merged in (neither is changed)."""
+    out = copy.deepcopy(base)
+    for k, v in overlay.items():
+        if v is None:
+            out.pop(k, None)
+        elif isinstance(v, dict):
+            out[k] = merge(out[k] if isinstance(out.get(k), dict) else {}, v)
+        else:
+            out[k] = copy.deepcopy(v)
+    return out
+
+
+def load(path, base=BASE):
+    """The config of the overlay file `path` (e.g. config/full.yaml) on the base."""
+    with open(base) as fb, open(path) as fo:
+        return merge(yaml.safe_load(fb) or {}, yaml.safe_load(fo) or {})
+
+
+def apply_base(config, base=BASE):
+    """Snakemake's `config` (the overlay from --configfile, and --config's values) put on the base, in
+    place: the Snakefile calls this once before validating."""
+    with open(base) as fb:
+        merged = merge(yaml.safe_load(fb) or {}, config)
+    config.clear()
+    config.update(merged)
