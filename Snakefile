@@ -35,8 +35,6 @@ validate(config, "config/schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/build.smk"
-include: "workflow/rules/simulate.smk"
-include: "workflow/rules/schedule.smk"
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/crosscheck.smk"
@@ -46,6 +44,7 @@ include: "workflow/rules/social.smk"
 include: "workflow/rules/movies.smk"
 include: "workflow/rules/pedflow.smk"
 include: "workflow/rules/fidelity.smk"
+include: "workflow/rules/simulate.smk"  # after the studies: they fill its run table
 include: "workflow/rules/paper.smk"
 
 

@@ -10,6 +10,10 @@ add_test(NAME python_clogging
 add_test(NAME python_pipeline_config
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_pipeline_config
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# Nothing a rule's script imports from the workflow is hidden from Snakemake (a dry run of the ci profile).
+add_test(NAME python_deps
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_deps
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME python_sweeps
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_sweeps
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -1,4 +1,5 @@
-"""sweeps.same_run: runs of different experiments that simulate the same thing are found, and only those."""
+"""The run table (workflow/pipeline/runs.py) filled by the sweeps (workflow/scripts/sweeps.py): runs of
+different experiments that simulate the same thing are found, and only those; the costly runs are known."""
 import os
 import sys
 import tempfile
@@ -6,6 +7,15 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
 import sweeps  # noqa: E402
+from pipeline.runs import Run, Runs  # noqa: E402  (workflow/, on the path from sweeps)
+
+
+def table(config):
+    t = Runs()
+    for e in config["experiments"]:
+        for d, r in sweeps.runs(config, e):
+            t.add(d, r)
+    return t
 
 
 class SameRun(unittest.TestCase):
@@ -27,26 +37,43 @@ class SameRun(unittest.TestCase):
         }}
 
     def test_the_scene_default_given_again_is_the_same_run(self):
-        c = self.config([2, 6])  # 6 (an int) is the scene's 6.0
-        self.assertEqual(sweeps.same_run(c, "data/runs/speed/v0~6/D~5/seed~2"), "data/runs/mono/size~mono/D~5/seed~2")
-        self.assertIsNone(sweeps.same_run(c, "data/runs/speed/v0~2/D~5/seed~2"))
-        self.assertIsNone(sweeps.same_run(c, "data/runs/mono/size~mono/D~5/seed~2"), "the first is computed")
+        t = table(self.config([2, 6]))  # 6 (an int) is the scene's 6.0
+        self.assertEqual(t.same("data/runs/speed/v0~6/D~5/seed~2"), "data/runs/mono/size~mono/D~5/seed~2")
+        self.assertIsNone(t.same("data/runs/speed/v0~2/D~5/seed~2"))
+        self.assertIsNone(t.same("data/runs/mono/size~mono/D~5/seed~2"), "the first is computed")
 
     def test_another_seed_width_or_key_is_another_run(self):
         c = self.config([6], mono_set={"contact.mu": 0.5})
+        t = table(c)
         for d in sweeps.run_dirs(c, "speed"):
-            self.assertIsNone(sweeps.same_run(c, d), d)
-        c = self.config([6])
-        self.assertNotEqual(sweeps.same_run(c, "data/runs/speed/v0~6/D~4/seed~1"), "data/runs/mono/size~mono/D~4/seed~2")
-        self.assertNotEqual(sweeps.same_run(c, "data/runs/speed/v0~6/D~4/seed~1"), "data/runs/mono/size~mono/D~5/seed~1")
+            self.assertIsNone(t.same(d), d)
+        t = table(self.config([6]))
+        self.assertNotEqual(t.same("data/runs/speed/v0~6/D~4/seed~1"), "data/runs/mono/size~mono/D~4/seed~2")
+        self.assertNotEqual(t.same("data/runs/speed/v0~6/D~4/seed~1"), "data/runs/mono/size~mono/D~5/seed~1")
 
+    def test_another_program_or_step_source_is_another_run(self):
+        t = Runs()
+        t.add("data/runs/a", Run(self.scene, {"contact.mu": 0.5}, 1))
+        t.add("data/runs/b", Run(self.scene, {"contact.mu": 0.5}, 1, program="box2d"))
+        t.add("data/runs/c", Run(self.scene, {"contact.mu": 0.5}, 1, step=("exp", "0.5")))
+        t.add("data/runs/d", Run(self.scene, {"contact.mu": 0.5}, 1, unstable_is_result=True))
+        self.assertIsNone(t.same("data/runs/b"))
+        self.assertEqual(t.same("data/runs/c"), "data/runs/a", "no step source: the engine's step, as a's")
+        self.assertEqual(t.same("data/runs/d"), "data/runs/a", "the same simulation, whatever its exit code means")
+        t.step_source = lambda r: "model" if r.step else None
+        self.assertIsNone(t.same("data/runs/c"), "a step chosen by the study is another simulation")
 
-if __name__ == "__main__":
-    unittest.main()
+    def test_a_directory_holds_one_run(self):
+        t = Runs()
+        t.add("data/runs/a", Run(self.scene, {"contact.mu": 0.5}, 1))
+        t.add("data/runs/a", Run(self.scene, {"contact.mu": 0.5}, 1))  # the same again: fine
+        with self.assertRaisesRegex(ValueError, "data/runs/a: two different runs"):
+            t.add("data/runs/a", Run(self.scene, {"contact.mu": 0.25}, 1))
+
 
 
 class Shaped(unittest.TestCase):
-    """sweeps.shaped: the experiments whose runs simulate stadia or polygons (scheduled first)."""
+    """Run.shaped: the runs that simulate stadia or polygons (scheduled first)."""
 
     def test_stadia_from_the_scene_file_or_an_override(self):
         with tempfile.TemporaryDirectory() as d:
@@ -63,5 +90,10 @@ class Shaped(unittest.TestCase):
                 "poly": {**sweep, "scene": disks, "set": {"particles.sides": 4}},
                 "unit": {**sweep, "scene": stadia, "set": {"particles.aspect_ratio": 1}},
             }}
-            got = {e: sweeps.shaped(c, e) for e in c["experiments"]}
-            self.assertEqual(got, {"disk": False, "stadium": True, "aspect": True, "poly": True, "unit": False})
+            got = {e: [r.shaped() for _, r in sweeps.runs(c, e)] for e in c["experiments"]}
+            self.assertEqual(got, {"disk": [False], "stadium": [True], "aspect": [False, True], "poly": [True],
+                                   "unit": [False]})
+
+
+if __name__ == "__main__":
+    unittest.main()

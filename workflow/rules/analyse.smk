@@ -5,6 +5,7 @@ rule aggregate:
     input:
         summaries=lambda w: sweeps.summaries(config, w.exp),
         script=f"{SCRIPTS}/aggregate.py",
+        lib=lib_of("aggregate"),  # what it imports from the workflow (pipeline.deps)
     output:
         means="data/{exp}.csv",
         runs="data/{exp}_runs.csv",
@@ -46,6 +47,7 @@ rule forces:
         summaries=sweeps.summaries(config, TABLE1),
         published=PUBLISHED,
         script=f"{SCRIPTS}/forces.py",
+        lib=lib_of("forces"),  # what it imports from the workflow (pipeline.deps)
     output:
         stats="data/forces.csv",
         cdf="data/forces_cdf.csv",
@@ -79,7 +81,7 @@ rule claims:
         means=expand("data/{exp}.csv", exp=FITTED),
         published=PUBLISHED,
         script=f"{SCRIPTS}/claims.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("claims"),  # what it imports from the workflow (pipeline.deps)
     output:
         json="data/claims.json",
         tex="paper/generated/claims.tex",

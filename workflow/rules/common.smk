@@ -10,10 +10,18 @@ import yaml
 # workflow/scripts/, found from this file (workflow/rules/common.smk), not from the Snakefile.
 sys.path.insert(0, os.path.normpath(os.path.join(workflow.current_basedir, "..", "scripts")))
 import sweeps  # noqa: E402  (workflow/scripts/sweeps.py)
+from pipeline.runs import RUNS, Run  # noqa: E402  (the run table that simulate.smk reads: workflow/pipeline/runs.py)
+from pipeline import deps  # noqa: E402
 
 # The scripts run with the interpreter that runs Snakemake: it has PyYAML (a Snakemake dependency).
 PYTHON = sys.executable
 SCRIPTS = "workflow/scripts"
+
+
+def lib_of(name):
+    """The workflow's files that workflow/scripts/<name>.py imports (workflow/pipeline/deps.py): an input of
+    every rule that runs it, so that an edit of any of them reruns the rule (tests/python/test_deps.py)."""
+    return deps.imports(f"{SCRIPTS}/{name}.py")
 EXPERIMENTS = sweeps.experiment_names(config)
 FITTED = [e for e in EXPERIMENTS if sweeps.fitted(config, e)]
 TABLE1 = config["table1"]["experiment"]
@@ -29,10 +37,10 @@ wildcard_constraints:
     seed="[0-9]+",
 
 
-def same_summary(w):
-    """simulate's input: the summary of the earlier run that simulates the same (sweeps.same_run), or none."""
-    d = sweeps.same_run(config, f"data/runs/{w.exp}/{w.param}~{w.value}/{w.wkind}~{w.width}/seed~{w.seed}")
-    return [os.path.join(d, "summary.json")] if d else []
+# The sweeps' runs, first in the run table: of two equal runs, the first in the config's order is simulated.
+for _e in EXPERIMENTS:
+    for _d, _r in sweeps.runs(config, _e):
+        RUNS.add(_d, _r)
 
 
 def figure_name(exp):
@@ -59,6 +67,30 @@ EXITFLOW_FIT = f"{BUILD}/analysis/exitflow-fit"  # analysis/CMakeLists.txt
 EXITFLOW_BOX2D = f"{BUILD}/exitflow-box2d"  # crosscheck/CMakeLists.txt
 NUMERICS_COLLISIONS = f"{BUILD}/study/numerics_collisions"  # study/CMakeLists.txt
 NUMERICS_STABILITY = f"{BUILD}/study/numerics_stability_map"
+PROGRAMS = {"exitflow": EXITFLOW, "box2d": EXITFLOW_BOX2D}  # a Run's `program` (workflow/pipeline/runs.py)
+
+
+# The run table's side of rule simulate (workflow/rules/simulate.smk).
+import timestep_plan  # noqa: E402  (workflow/scripts/timestep_plan.py)
+
+RUNS.step_source = lambda r: timestep_plan.step_source_of(config, r.step)
+
+
+def run_of(w):
+    try:
+        return RUNS[f"data/{w.run}"]
+    except KeyError:
+        raise ValueError(f"data/{w.run}: not a run of this config (workflow/pipeline/runs.py, RUNS)") from None
+
+
+def same_summary(w):
+    d = RUNS.same(f"data/{w.run}")
+    return [f"{d}/summary.json"] if d else []
+
+
+def timestep_inputs(w):
+    r = run_of(w)
+    return timestep_plan.choice_inputs(config, *r.step) if r.step else []
 
 
 def cmake_generator(build):
@@ -134,13 +166,13 @@ HB_V0 = [sweeps.fmt(v) for v in HB["v0"]]
 HB_SEEDS = list(range(1, HB["seeds"] + 1)) if isinstance(HB["seeds"], int) else list(HB["seeds"])
 
 
-def helbing_set_args(v0_text):
-    """--set arguments of one run at desired speed v0: the block's `set`, then driving.v0 = v0 and
-    driving.g = v0 / tau (Helbing keeps tau fixed). The config's `defaults:` are not applied."""
-    v0 = next(v for v in HB["v0"] if sweeps.fmt(v) == v0_text)
-    return sweeps.set_args(
-        {**(HB.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(HB["tau"])}
-    )
+def helbing_sets(v0):
+    """The overrides of one run at desired speed v0 (a number or its text): the block's `set`, then
+    driving.v0 = v0 and driving.g = v0 / tau (Helbing keeps tau fixed). The config's `defaults:` are not
+    applied."""
+    if isinstance(v0, str):
+        v0 = next(v for v in HB["v0"] if sweeps.fmt(v) == v0)
+    return {**(HB.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(HB["tau"])}
 
 
 def helbing_published_v0():
@@ -165,8 +197,7 @@ def movie_runs():
         runs[v] = (sweeps.scene_of(config, TABLE1, v), sets)
     if MV.get("helbing"):
         v0 = MV["helbing"]["v0"]
-        sets = {**(HB.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(HB["tau"])}
-        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], sets)
+        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], helbing_sets(v0))
     for name, (scene, sets) in runs.items():
         # the run ends 1 s more than `duration` after the exit opens (settle + transient + window):
         # the movie starts 0.5 s before the first exit, which can take a while (Helbing's crowd

@@ -30,6 +30,17 @@ CC_BOX2D_ARGS = "--dt {dt} --velocity-iterations {velocity_iterations} --positio
     **CC["box2d"]
 )
 
+# The disk silo in both engines at every width and seed (the config's overrides, then the probe's, then the
+# exit width D = (D/d) d); the probe: our engine with the probe's overrides.
+for sweep, engines, widths, extra in [("silo", CC_ENGINES, CC["D_over_d"], {}),
+                                      ("probe", ["exitflow"], CC_PROBE["D_over_d"], CC_PROBE["set"])]:
+    for engine in engines:
+        for x in widths:
+            for s in CC_SEEDS:
+                RUNS.add(f"data/crosscheck/{sweep}/engine~{engine}/D~{sweeps.fmt(x)}/seed~{s}", Run(
+                    CC["scene"], {**(CC.get("set") or {}), **extra, "bunker.exit_width": float(x) * float(CC["d"])},
+                    s, program=engine, args=CC_BOX2D_ARGS if engine == "box2d" else ""))
+
 CROSSCHECK_OUTPUTS = [
     "figures/out/crosscheck.pdf",
     "paper/generated/crosscheck_cases.tex",
@@ -55,43 +66,11 @@ rule crosscheck_cases:
         "{input.tool} cases {params.dir} --out {output} {params.box2d} > {log} 2>&1"
 
 
-rule crosscheck_silo:
-    input:
-        tool=lambda w: getattr(rules.build.output, w.engine),  # the outputs exitflow and box2d
-        scene=CC["scene"],
-    output:
-        "data/crosscheck/{sweep}/engine~{engine}/D~{width}/seed~{seed}/summary.json",
-    wildcard_constraints:
-        engine="exitflow|box2d",
-        sweep="silo|probe",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        # the config's overrides (then the probe's), then the exit width D = (D/d) d
-        sets=lambda w: sweeps.set_args(
-            {
-                **(CC.get("set") or {}),
-                **(CC_PROBE["set"] if w.sweep == "probe" else {}),
-                "bunker.exit_width": float(w.width) * float(CC["d"]),
-            }
-        ),
-        box2d=lambda w: CC_BOX2D_ARGS if w.engine == "box2d" else "",
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/crosscheck/{sweep}/{engine}/D~{width}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "{input.tool} run {input.scene} --out {params.out} {params.sets} --seed {wildcards.seed}"
-        " {params.box2d} --quiet > {log} 2>&1"
-
-
 rule crosscheck_aggregate:
     input:
         summaries=lambda w: CC_RUNS if w.sweep == "silo" else CC_PROBE_RUNS,
         script=f"{SCRIPTS}/crosscheck_aggregate.py",
+        lib=lib_of("crosscheck_aggregate"),  # what it imports from the workflow (pipeline.deps)
     output:
         means="data/crosscheck/{sweep}.csv",
         runs="data/crosscheck/{sweep}_runs.csv",
@@ -133,6 +112,7 @@ rule crosscheck_fitcurves:
     input:
         fit="data/crosscheck/silo_fit.csv",
         script=f"{SCRIPTS}/fit_curves.py",
+        lib=lib_of("fit_curves"),  # what it imports from the workflow (pipeline.deps)
     output:
         "data/crosscheck/silo_fitcurves.csv",
     params:
@@ -182,7 +162,7 @@ rule crosscheck_tex:
         fit="data/crosscheck/silo_fit.json",
         box2d=f"data/crosscheck/silo/engine~box2d/D~{CC_WIDTHS[-1]}/seed~{CC_SEEDS[0]}/summary.json",
         script=f"{SCRIPTS}/crosscheck_tex.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("crosscheck_tex"),  # what it imports from the workflow (pipeline.deps)
     output:
         cases="paper/generated/crosscheck_cases.tex",
         silo="paper/generated/crosscheck_silo.tex",

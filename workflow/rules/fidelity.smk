@@ -14,7 +14,8 @@ import fidelity_design  # noqa: E402  (workflow/scripts/fidelity_design.py, on t
 
 FD_BUNKER = fidelity_design.bunker_summaries(config)
 FD_SENS = fidelity_design.sensitivity_summaries(config)
-FD_RUNS = list(fidelity_design.design(config)["runs"])
+for d, r in fidelity_design.runs(config):
+    RUNS.add(d, r)
 
 FIDELITY_OUTPUTS = [
     "data/bunker_size.csv",
@@ -30,37 +31,11 @@ FIDELITY_OUTPUTS = [
 ]
 
 
-# One run of the fidelity studies. A run that went unstable (exit code 3) is a result: the analyses count it.
-rule fidelity_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=lambda w: fidelity_design.scene_of(config, w.run),
-    output:
-        "data/runs/fidelity/{run}/seed~{seed}/summary.json",
-    wildcard_constraints:
-        run="|".join(re.escape(r) for r in FD_RUNS),
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: fidelity_design.set_args(config, w.run),
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/runs/fidelity/{run}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
 rule bunker_size:
     input:
         summaries=FD_BUNKER,
-        design=f"{SCRIPTS}/fidelity_design.py",
         script=f"{SCRIPTS}/bunker_size.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("bunker_size"),  # what it imports from the workflow (pipeline.deps)
     output:
         csv="data/bunker_size.csv",
         points="data/bunker_size_points.csv",
@@ -97,9 +72,8 @@ rule sensitivity:
     input:
         summaries=FD_SENS,
         published=PUBLISHED,
-        design=f"{SCRIPTS}/fidelity_design.py",
         script=f"{SCRIPTS}/sensitivity.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("sensitivity"),  # what it imports from the workflow (pipeline.deps)
     output:
         csv="data/sensitivity.csv",
         json="data/sensitivity.json",

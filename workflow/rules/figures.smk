@@ -7,6 +7,7 @@ rule fit_curves:
     input:
         fit="data/{exp}_fit.csv",
         script=f"{SCRIPTS}/fit_curves.py",
+        lib=lib_of("fit_curves"),  # what it imports from the workflow (pipeline.deps)
     output:
         "data/{exp}_fitcurves.csv",
     params:
@@ -44,6 +45,7 @@ rule fig1_data:
     input:
         summary=sweeps.summaries(config, TABLE1, value=config["fig1"]["variant"], seed=config["fig1"]["seed"]),
         script=f"{SCRIPTS}/fig1.py",
+        lib=lib_of("fig1"),  # what it imports from the workflow (pipeline.deps)
     output:
         shapes="data/fig1_shapes.dat",
         forces="data/fig1_forces.dat",

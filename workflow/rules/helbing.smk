@@ -12,7 +12,12 @@
 # Config: the `helbing:` section (config/schema.yaml); Helbing's published statement:
 # config/published.yaml, helbing_escape_panic. (HB, HB_V0, HB_SEEDS, helbing_set_args() and
 # helbing_published_v0() are in workflow/rules/common.smk.)
-HB_RUNS = expand("data/runs/helbing/v0~{v0}/seed~{seed}/summary.json", v0=HB_V0, seed=HB_SEEDS)
+# One evacuation per (v0, seed); a run that went unstable (exit code 3) is a result: the aggregate counts it.
+HB_RUNS = []
+for v0 in HB_V0:
+    for s in HB_SEEDS:
+        RUNS.add(f"data/runs/helbing/v0~{v0}/seed~{s}", Run(HB["scene"], helbing_sets(v0), s, unstable_is_result=True))
+        HB_RUNS.append(f"data/runs/helbing/v0~{v0}/seed~{s}/summary.json")
 
 HELBING_OUTPUTS = [
     "data/helbing.csv",
@@ -24,37 +29,11 @@ HELBING_OUTPUTS = [
 ]
 
 
-# One evacuation. A run that went unstable (exit code 3) is a result here too: its summary.json says
-# so and the aggregate counts it.
-rule helbing_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=HB["scene"],
-    output:
-        "data/runs/helbing/v0~{v0}/seed~{seed}/summary.json",
-    wildcard_constraints:
-        v0="|".join(re.escape(v) for v in HB_V0),
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: helbing_set_args(w.v0),
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/runs/helbing/v0~{v0}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
 rule helbing_aggregate:
     input:
         summaries=HB_RUNS,
         script=f"{SCRIPTS}/helbing_aggregate.py",
-        lib=f"{SCRIPTS}/aggregate.py",  # its git_commit(), get(), fnum()
+        lib=lib_of("helbing_aggregate"),  # what it imports from the workflow (pipeline.deps)
     output:
         means="data/helbing.csv",
         runs="data/helbing_runs.csv",
@@ -81,7 +60,7 @@ rule helbing_verdict:
         first=HB_RUNS[0],
         published=PUBLISHED,
         script=f"{SCRIPTS}/helbing_verdict.py",
-        lib=[f"{SCRIPTS}/texutil.py", f"{SCRIPTS}/helbing_aggregate.py", f"{SCRIPTS}/aggregate.py"],
+        lib=lib_of("helbing_verdict"),  # what it imports from the workflow (pipeline.deps)
     output:
         json="data/helbing_verdict.json",
         vars="paper/generated/helbing_vars.tex",

@@ -14,6 +14,8 @@
 # block's scene and set, driving.g = v0 / tau). Config: the `movies:` block (config/schema.yaml);
 # MV, MOVIE_BUILD, EXITFLOW_RENDER and movie_runs() are in workflow/rules/common.smk.
 MOVIES = movie_runs()
+for name, (scene, sets) in MOVIES.items():
+    RUNS.add(f"data/runs/movies/{name}", Run(scene, sets, MV["seed"]))
 MOVIE_OUTPUTS = [
     *expand("figures/out/movies/{movie}.{ext}", movie=list(MOVIES), ext=["mp4", "gif", "png"]),
     "paper/generated/movies_vars.tex",
@@ -45,31 +47,6 @@ rule build_render:
     shell:
         "(cmake -S . -B {params.build} {params.generator} -DCMAKE_BUILD_TYPE={params.type} -DEXITFLOW_PARTS=render"
         " && cmake --build {params.build} -j{threads} --target exitflow-render) > {log} 2>&1 && touch {output}"
-
-
-# Frames of an earlier run are removed first: the renderer reads every frame in frames/.
-rule movie_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=lambda w: MOVIES[w.movie][0],
-    output:
-        "data/runs/movies/{movie}/summary.json",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: sweeps.set_args(MOVIES[w.movie][1]),
-        seed=MV["seed"],
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/movies/{movie}/run.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rm -rf {params.out}/frames {params.out}/frames.pvd"
-        " && {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {params.seed} --quiet > {log} 2>&1"
 
 
 rule movie_render:
@@ -105,7 +82,7 @@ rule movies_tex:
     input:
         stats=expand("figures/out/movies/{movie}.json", movie=list(MOVIES)),
         script=f"{SCRIPTS}/movies_tex.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("movies_tex"),  # what it imports from the workflow (pipeline.deps)
     output:
         vars="paper/generated/movies_vars.tex",
         figure="paper/generated/movies_figure.tex",

@@ -15,6 +15,22 @@ import timestep_plan  # noqa: E402  (workflow/scripts/timestep_plan.py)
 timestep_plan.check_config(config)
 TS = timestep_plan.block(config)
 
+# Result level: the Table 1 aspect-1.1 scenes at several steps per t_c (Verlet), and a fine reference.
+for m in NUM_MODELS:
+    for spt in NUM_SPT:
+        for s in NUM_SEEDS:
+            RUNS.add(f"data/runs/numerics/result/{m}/spt~{spt}/seed~{s}", Run(NUM_RES["scenes"][m], {
+                "integration.steps_per_tc": spt, "measure.transient": NUM_RES["transient"],
+                "measure.window": NUM_RES["window"], "measure.blocks": NUM_RES["blocks"]}, s))
+# Extreme scenes: a run that stops unstable (exit code 3) is a result here, with its summary.json.
+for c in NUM_CASES:
+    RUNS.add(f"data/runs/numerics/extreme/{c}", Run(f"scenes/numerics/{c}.yaml", {
+        "measure.transient": NUM["extreme"]["transient"], "measure.window": NUM["extreme"]["window"]},
+        unstable_is_result=True))
+# The time-step study (issue 14) and its floor (workflow/scripts/timestep_plan.py).
+for d, r in timestep_plan.runs(config):
+    RUNS.add(d, r)
+
 
 rule numerics_collisions:
     input:
@@ -52,46 +68,6 @@ rule numerics_stability:
         " tc={params.s[tc]} min_time={params.s[min_time]} iters={params.s[iters]} > {log} 2>&1"
 
 
-# Result level: the Table 1 aspect-1.1 scenes at several steps per t_c (Verlet), and a fine reference.
-rule numerics_result_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=lambda w: NUM_RES["scenes"][w.model],
-    output:
-        "data/runs/numerics/result/{model}/spt~{spt}/seed~{seed}/summary.json",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        r=NUM_RES,
-    log:
-        "logs/numerics/result/{model}/spt~{spt}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "{input.exitflow} run {input.scene} --out {params.out} --seed {wildcards.seed} --quiet"
-        " --set integration.steps_per_tc={wildcards.spt} --set measure.transient={params.r[transient]}"
-        " --set measure.window={params.r[window]} --set measure.blocks={params.r[blocks]} > {log} 2>&1"
-
-
-# Extreme scenes: a run that stops unstable (exit code 3) is a result here, with its summary.json.
-rule numerics_extreme_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene="scenes/numerics/{case}.yaml",
-    output:
-        "data/runs/numerics/extreme/{case}/summary.json",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        e=NUM["extreme"],
-    log:
-        "logs/numerics/extreme/{case}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} --quiet"
-        " --set measure.transient={params.e[transient]} --set measure.window={params.e[window]}"
-        " > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
 rule numerics_tables:
     input:
         collisions="data/numerics_collisions.csv",
@@ -104,7 +80,7 @@ rule numerics_tables:
         table1=f"data/{TABLE1}.csv",
         published=PUBLISHED,
         script=f"{SCRIPTS}/numerics_tables.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("numerics_tables"),  # what it imports from the workflow (pipeline.deps)
     output:
         result="data/numerics_result.csv",
         vars="paper/generated/numerics_vars.tex",
@@ -161,47 +137,6 @@ rule numerics_figure:
         "gnuplot {params.args} {input.script} > {log} 2>&1"
 
 
-# Time-step study (issue 14): each model of numerics.timestep at the narrowest and widest exit of the
-# experiments it stands for, at every candidate steps per t_c and the reference. An unstable run
-# (exit code 3) is a result here: it fails the equivalence test at its step.
-rule numerics_timestep_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=lambda w: TS["models"][w.model]["scene"],
-    output:
-        "data/runs/numerics/timestep/{model}/W~{width}/spt~{spt}/seed~{seed}/summary.json",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: sweeps.set_args(timestep_plan.study_sets(config, w.model, w.width, w.spt)),
-    log:
-        "logs/numerics/timestep/{model}/W~{width}/spt~{spt}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} --seed {wildcards.seed} --quiet"
-        " {params.sets} > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
-# The floor: the dense extreme scenes at every candidate step (with the extreme cases' measurement).
-rule numerics_floor_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene="scenes/numerics/{case}.yaml",
-    output:
-        "data/runs/numerics/floor/{case}/spt~{spt}/summary.json",
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        e=NUM["extreme"],
-    log:
-        "logs/numerics/floor/{case}/spt~{spt}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} --quiet"
-        " --set integration.steps_per_tc={wildcards.spt} --set measure.transient={params.e[transient]}"
-        " --set measure.window={params.e[window]} > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
 # The choice: an input of every auto simulation (workflow/rules/simulate.smk reads it at run time).
 rule timestep_choice:
     input:
@@ -209,7 +144,7 @@ rule timestep_choice:
         floor=timestep_plan.floor_runs(config),
         stability="data/numerics_stability.csv",
         script=f"{SCRIPTS}/timestep_choice.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("timestep_choice"),  # what it imports from the workflow (pipeline.deps)
     output:
         timestep_plan.CHOICE,
     params:
@@ -229,7 +164,7 @@ rule timestep_tex:
     input:
         choice=timestep_plan.CHOICE,
         script=f"{SCRIPTS}/timestep_tex.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("timestep_tex"),  # what it imports from the workflow (pipeline.deps)
     output:
         vars="paper/generated/timestep_vars.tex",
         table="paper/generated/timestep_table.tex",

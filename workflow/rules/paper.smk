@@ -21,7 +21,7 @@ rule table1_tex:
         data=f"data/{TABLE1}.csv",
         published=PUBLISHED,
         script=f"{SCRIPTS}/table1.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("table1"),  # what it imports from the workflow (pipeline.deps)
     output:
         table="paper/generated/table1.tex",
         vars="paper/generated/table1_vars.tex",
@@ -42,7 +42,7 @@ rule exponents_tex:
         means=expand("data/{exp}.csv", exp=FITTED),
         published=PUBLISHED,
         script=f"{SCRIPTS}/exponents.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("exponents"),  # what it imports from the workflow (pipeline.deps)
     output:
         table="paper/generated/exponents.tex",
         vars="paper/generated/exponents_vars.tex",
@@ -66,7 +66,7 @@ rule provenance_tex:
         scene=PARAMETER_SCENE,
         published=PUBLISHED,
         script=f"{SCRIPTS}/provenance.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("provenance"),  # what it imports from the workflow (pipeline.deps)
     output:
         vars="paper/generated/vars.tex",
         runtime="paper/generated/runtime.tex",
@@ -91,7 +91,7 @@ rule sweep_figures_tex:
     input:
         figs=expand("figures/out/{exp}.pdf", exp=SWEEP_FIGS),
         script=f"{SCRIPTS}/sweep_figures.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("sweep_figures"),  # what it imports from the workflow (pipeline.deps)
     output:
         "paper/generated/sweep_figures.tex",
     params:
@@ -119,6 +119,7 @@ rule conclusions_tex:
         pedflow="data/pedflow.json",
         timestep=timestep_plan.CHOICE,
         script=f"{SCRIPTS}/conclusions.py",
+        lib=lib_of("conclusions"),  # what it imports from the workflow (pipeline.deps)
     output:
         "paper/generated/conclusions.tex",
     params:

@@ -38,7 +38,7 @@ rule pedflow:
         social="data/social.csv",
         summaries=PF_SUMMARIES,
         script=f"{SCRIPTS}/pedflow.py",
-        lib=f"{SCRIPTS}/texutil.py",
+        lib=lib_of("pedflow"),  # what it imports from the workflow (pipeline.deps)
     output:
         points="data/pedflow.csv",
         bands="data/pedflow_bands.csv",

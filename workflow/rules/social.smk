@@ -20,6 +20,8 @@
 import social_design  # noqa: E402  (workflow/scripts/social_design.py, on the path from common.smk)
 
 SO = config["social"]
+for d, r in [*social_design.runs(SO, "steady"), *social_design.runs(SO, "evac"), *social_design.silo_runs(SO)]:
+    RUNS.add(d, r)
 SO_STEADY = social_design.summaries(SO, "steady")
 SO_EVAC = social_design.summaries(SO, "evac")
 SO_SILO = social_design.silo_summaries(SO)
@@ -40,68 +42,12 @@ SOCIAL_OUTPUTS = [
 ]
 
 
-# One run of the paper's model. A run that went unstable (exit code 3) is a result: the aggregate counts it.
-rule social_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=SO["scene"],
-    output:
-        "data/runs/social/{kind}/a~{aspect}/mu~{mu}/rep~{rep}/{desire}/D~{D}/v0~{v0}/seed~{seed}/summary.json",
-    wildcard_constraints:
-        kind="steady|evac",
-        aspect="|".join(re.escape(v) for v in social_design.texts(SO["aspects"])),
-        mu="|".join(re.escape(v) for v in social_design.texts(SO["mu"])),
-        rep="none|social",
-        desire="paper|helbing",
-        D="|".join(re.escape(v) for v in social_design.texts(SO["D_over_d"])),
-        v0="|".join(re.escape(v) for v in social_design.texts(SO["v0"])),
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: social_design.set_args(SO, w.kind, w.aspect, w.mu, w.rep, w.desire, w.D, w.v0),
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/runs/social/{kind}/a~{aspect}/mu~{mu}/rep~{rep}/{desire}/D~{D}/v0~{v0}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
-rule social_silo_run:
-    input:
-        exitflow=rules.build.output.exitflow,
-        scene=SO["silo"]["scene"],
-    output:
-        "data/runs/social/silo/mu~{mu}/D~{D}/seed~{seed}/summary.json",
-    wildcard_constraints:
-        mu="|".join(re.escape(v) for v in social_design.texts(SO["silo"]["mu"])),
-        D="|".join(re.escape(v) for v in social_design.texts(SO["silo"]["D_over_d"])),
-    params:
-        out=lambda w, output: os.path.dirname(output[0]),
-        sets=lambda w: social_design.silo_set_args(SO, w.mu, w.D),
-    threads: 1
-    resources:
-        mem_mb=config["resources"]["simulate_mem_mb"],
-        runtime=config["resources"]["simulate_runtime"],
-    log:
-        "logs/runs/social/silo/mu~{mu}/D~{D}/seed~{seed}.log",
-    conda:
-        "../envs/exitflow.yaml"
-    shell:
-        "rc=0; {input.exitflow} run {input.scene} --out {params.out} {params.sets}"
-        " --seed {wildcards.seed} --quiet > {log} 2>&1 || rc=$?; test $rc -eq 0 -o $rc -eq 3"
-
-
 rule social_aggregate:
     input:
         steady=SO_STEADY,
         evac=SO_EVAC,
         script=f"{SCRIPTS}/social_aggregate.py",
-        lib=[f"{SCRIPTS}/aggregate.py", f"{SCRIPTS}/helbing_aggregate.py"],
+        lib=lib_of("social_aggregate"),  # what it imports from the workflow (pipeline.deps)
     output:
         means="data/social.csv",
         runs="data/social_runs.csv",
@@ -125,7 +71,7 @@ rule social_verdict:
         first=SO_STEADY[0],
         published=PUBLISHED,
         script=f"{SCRIPTS}/social_verdict.py",
-        lib=[f"{SCRIPTS}/texutil.py", f"{SCRIPTS}/aggregate.py", f"{SCRIPTS}/helbing_aggregate.py"],
+        lib=lib_of("social_verdict"),  # what it imports from the workflow (pipeline.deps)
     output:
         json="data/social_verdict.json",
         vars="paper/generated/social_vars.tex",
@@ -159,7 +105,7 @@ rule clogging:
         silo=SO_SILO,
         fig2a=SO_FIG2A,
         script=f"{SCRIPTS}/clogging.py",
-        lib=[f"{SCRIPTS}/texutil.py", f"{SCRIPTS}/aggregate.py"],
+        lib=lib_of("clogging"),  # what it imports from the workflow (pipeline.deps)
     output:
         csv="data/clogging.csv",
         json="data/clogging.json",

@@ -42,6 +42,7 @@ from scipy.optimize import least_squares
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
 import fidelity_design  # noqa: E402
+from pipeline.runs import scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 from texutil import esc, f, fd, finite, macro_name, write  # noqa: E402
 
 
@@ -257,8 +258,7 @@ def main():
     heights = {}
     for spec in a.height_scene:
         name, scene = spec.split("=", 1)
-        with open(scene) as fh:
-            keys = fidelity_design.sweeps._flat(yaml.safe_load(fh) or {})
+        keys = scene_keys(scene)
         if proposal.get("count"):
             keys["particles.count"] = proposal["count"]
         if proposal.get("width"):

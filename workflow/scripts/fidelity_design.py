@@ -23,16 +23,11 @@ import json
 import math
 import shlex
 
-import yaml
 
 import sweeps
+from pipeline.runs import Run, norm, scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 
 RUNS = "data/runs/fidelity"
-
-
-def _load_scene(path):
-    with open(path) as fh:
-        return sweeps._flat(yaml.safe_load(fh) or {})
 
 
 def model_of(config, spec):
@@ -55,7 +50,7 @@ def model_of(config, spec):
 
 def resolved(scene, sets):
     """The scene file's keys with the overrides applied (flat key.path -> value)."""
-    keys = dict(_load_scene(scene))
+    keys = dict(scene_keys(scene))
     keys.update(sets)
     return keys
 
@@ -108,7 +103,7 @@ def fit_height(keys, headroom):
 
 def _identity(scene, sets):
     """What a run simulates: its scene file's keys with the overrides applied (numbers as floats)."""
-    return json.dumps(sweeps._norm(resolved(scene, sets)), sort_keys=True)
+    return json.dumps(norm(resolved(scene, sets)), sort_keys=True)
 
 
 def _entry(config, spec, study_set, change, headroom):
@@ -217,12 +212,16 @@ def sensitivity_summaries(config):
     return summaries(config, [e[2] for e in design(config)["sensitivity"]], config["sensitivity"])
 
 
-def scene_of(config, run):
-    return design(config)["runs"][run][0]
-
-
-def set_args(config, run):
-    return sweeps.set_args(design(config)["runs"][run][1])
+def runs(config):
+    """(run directory, Run) of both studies, each shared run once. A run that went unstable (exit code 3)
+    is a result: the analyses count it."""
+    named = design(config)["runs"]
+    out = {}
+    for summary in bunker_summaries(config) + sensitivity_summaries(config):
+        d = summary[: -len("/summary.json")]
+        name, seed = d.split("/")[-2], int(d.rsplit("~", 1)[1])
+        out[d] = Run(*named[name], seed, unstable_is_result=True)
+    return list(out.items())
 
 
 def bunker_args(config):

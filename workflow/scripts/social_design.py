@@ -26,6 +26,7 @@ config's `defaults:` do not apply (their window is the paper experiments').
 import itertools
 
 import sweeps
+from pipeline.runs import Run  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 
 KINDS = ("steady", "evac")
 DESIRES = ("paper", "helbing")
@@ -51,20 +52,28 @@ def model_dir(aspect, mu, rep, desire):
     return f"a~{aspect}/mu~{mu}/rep~{rep}/{desire}"
 
 
-def run_dirs(block, kind):
-    return [f"data/runs/social/{kind}/{model_dir(*m)}/D~{D}/v0~{v0}/seed~{s}"
+def runs(block, kind):
+    """(run directory, Run) of every run of the paper's model (kind steady or evac), in config order."""
+    return [(f"data/runs/social/{kind}/{model_dir(*m)}/D~{D}/v0~{v0}/seed~{s}",
+             Run(block["scene"], sets(block, kind, *m, D, v0), s, unstable_is_result=True))
             for m in models(block) for D in texts(block["D_over_d"]) for v0 in texts(block["v0"])
             for s in seeds(block)]
 
 
+def silo_runs(block):
+    """(run directory, Run) of every run of the granular silo below fig2a's widths."""
+    silo = block["silo"]
+    return [(f"data/runs/social/silo/mu~{mu}/D~{D}/seed~{s}",
+             Run(silo["scene"], silo_sets(block, mu, D), s, unstable_is_result=True))
+            for mu in texts(silo["mu"]) for D in texts(silo["D_over_d"]) for s in seeds(silo)]
+
+
 def summaries(block, kind):
-    return [d + "/summary.json" for d in run_dirs(block, kind)]
+    return [d + "/summary.json" for d, _ in runs(block, kind)]
 
 
 def silo_summaries(block):
-    silo = block["silo"]
-    return [f"data/runs/social/silo/mu~{mu}/D~{D}/seed~{s}/summary.json"
-            for mu in texts(silo["mu"]) for D in texts(silo["D_over_d"]) for s in seeds(silo)]
+    return [d + "/summary.json" for d, _ in silo_runs(block)]
 
 
 def fig2a_summaries(config, fig2a):
@@ -77,11 +86,11 @@ def _value(values, text):
     return next(v for v in values if sweeps.fmt(v) == text)
 
 
-def set_args(block, kind, aspect, mu, rep, desire, D, v0):
-    """The --set arguments of one run of the paper's model."""
+def sets(block, kind, aspect, mu, rep, desire, D, v0):
+    """The overrides of one run of the paper's model."""
     v = float(_value(block["v0"], v0))
-    sets = {**(block.get("set") or {}), **(block[{"steady": "steady", "evac": "evacuation"}[kind]].get("set") or {})}
-    sets.update({
+    out = {**(block.get("set") or {}), **(block[{"steady": "steady", "evac": "evacuation"}[kind]].get("set") or {})}
+    out.update({
         "particles.aspect_ratio": _value(block["aspects"], aspect),
         "contact.mu": _value(block["mu"], mu),
         "forces": REPULSIONS[rep],
@@ -91,15 +100,14 @@ def set_args(block, kind, aspect, mu, rep, desire, D, v0):
         "bunker.exit_width": float(_value(block["D_over_d"], D)) * float(block["d"]),
     })
     if kind == "evac":
-        sets["bunker.reinject"] = False
-    return sweeps.set_args(sets)
+        out["bunker.reinject"] = False
+    return out
 
 
-def silo_set_args(block, mu, D):
+def silo_sets(block, mu, D):
     silo = block["silo"]
-    sets = {**(silo.get("set") or {}), "contact.mu": _value(silo["mu"], mu),
+    return {**(silo.get("set") or {}), "contact.mu": _value(silo["mu"], mu),
             "bunker.exit_width": float(_value(silo["D_over_d"], D)) * float(block["d"])}
-    return sweeps.set_args(sets)
 
 
 def clogging_panels(block, helbing_v0, fig2a, exp):

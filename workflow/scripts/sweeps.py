@@ -11,31 +11,17 @@ name of one of its `variants` (a scene and/or a set of overrides).
 The `--set` overrides of one run, later ones winning:
     config `defaults` < experiment `set` < value or variant < exit width.
 
-Two runs of different experiments may be the same simulation (the original Fig. 2c's v0 = 6 is the
-default of Fig. 2b's monodisperse series): same_run() finds the first of them in the config's order, and
-the simulate rule copies its result instead of computing it again.
+runs() gives each run directory its Run (workflow/pipeline/runs.py), in the config's order: two runs of
+different experiments may be the same simulation (the original Fig. 2c's v0 = 6 is the default of Fig.
+2b's monodisperse series), and the simulate rule copies the first one's result instead of computing it
+again (RUNS.same).
 """
 
-import json
-import math
-import shlex
+import os
+import sys
 
-import yaml  # PyYAML: a Snakemake dependency
-
-
-def fmt(v):
-    """The text of a value in a path or on the command line: 0.25 -> '0.25', 6.0 -> '6'."""
-    if isinstance(v, bool):
-        return "true" if v else "false"
-    if isinstance(v, int):
-        return str(v)
-    if isinstance(v, float):
-        if math.isinf(v):
-            return ".inf" if v > 0 else "-.inf"
-        return "%.12g" % v
-    if isinstance(v, (list, tuple)):
-        return "[" + ",".join(fmt(x) for x in v) + "]"
-    return str(v)
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.runs import Run, fmt, set_args  # noqa: E402,F401  (fmt, set_args: used by the rules as sweeps.*)
 
 
 def experiment(config, name):
@@ -115,86 +101,19 @@ def overrides(config, name, value, kind, width):
     return sets
 
 
-def set_args(sets):
-    """The `--set key=value` arguments, quoted for the shell."""
-    return " ".join("--set " + shlex.quote(f"{k}={fmt(v)}") for k, v in sets.items())
-
-
 def fitted(config, name):
     exp = experiment(config, name)
     return exp.get("fit", len(widths(exp)) >= 3)
 
 
-def _flat(d, prefix=""):
-    """A scene's nested keys as a flat dict key.path -> value."""
-    out = {}
-    for k, v in d.items():
-        if isinstance(v, dict):
-            out.update(_flat(v, f"{prefix}{k}."))
-        else:
-            out[f"{prefix}{k}"] = v
-    return out
-
-
-def _norm(v):
-    """Numbers as floats (6 and 6.0 are the same value), recursively; booleans and strings as they are."""
-    if isinstance(v, bool) or isinstance(v, str) or v is None:
-        return v
-    if isinstance(v, (int, float)):
-        return float(v)
-    if isinstance(v, (list, tuple)):
-        return [_norm(x) for x in v]
-    if isinstance(v, dict):
-        return {k: _norm(x) for k, x in v.items()}
-    return v
-
-
-_scenes = {}
-
-
-def run_identity(config, name, value, kind, width, seed):
-    """What one run simulates: its scene file's keys with its overrides applied, and its seed. Equal
-    identities are the same simulation. (Keys are compared as written, not resolved against the
-    engine's defaults: a key given in one run and left at its default in another counts as different,
-    so two runs are never wrongly taken for one.)"""
-    path = scene_of(config, name, value)
-    if path not in _scenes:
-        with open(path) as f:
-            _scenes[path] = _flat(yaml.safe_load(f) or {})
-    keys = dict(_scenes[path])
-    keys.update(overrides(config, name, value, kind, width))
-    keys["seed"] = seed
-    return json.dumps(_norm(keys), sort_keys=True)
-
-
-_same = {}  # id(config) -> (config, {run directory: the first run directory simulating the same})
-
-
-def same_run(config, run_dir):
-    """The run directory of the first run, in the config's order, that simulates what `run_dir` does;
-    None when that is `run_dir` itself."""
-    if id(config) not in _same or _same[id(config)][0] is not config:  # (the config is kept: its id stays its own)
-        first, mapping = {}, {}
-        for name in experiment_names(config):
-            exp = experiment(config, name)
-            for v in param_values(exp):
-                for kind, w in widths(exp):
-                    for s in seeds(exp):
-                        d = f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}"
-                        mapping[d] = first.setdefault(run_identity(config, name, v, kind, w, s), d)
-        _same[id(config)] = (config, mapping)
-    d = _same[id(config)][1].get(run_dir)
-    return None if d is None or d == run_dir else d
-
-
-def shaped(config, name):
-    """Whether some run of experiment `name` simulates stadia or polygons (particles.aspect_ratio != 1
-    or particles.sides >= 3 after its overrides): such runs cost several times a disk run (the
-    segment-segment or polygon narrow phase) and are scheduled first (workflow/rules/schedule.smk)."""
+def runs(config, name):
+    """(run directory, Run) of every run of experiment `name`; the time step of each value is the
+    time-step study's when numerics.timestep maps it (Run.step)."""
     exp = experiment(config, name)
+    out = []
     for v in param_values(exp):
-        for kind, w in widths(exp)[:1]:
-            keys = json.loads(run_identity(config, name, v, kind, w, seeds(exp)[0]))
-            if float(keys.get("particles.aspect_ratio", 1.0)) != 1.0 or int(keys.get("particles.sides", 0) or 0) >= 3:
-                return True
-    return False
+        for kind, w in widths(exp):
+            for s in seeds(exp):
+                d = f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}"
+                out.append((d, Run(scene_of(config, name, v), overrides(config, name, v, kind, w), s, step=(name, v))))
+    return out

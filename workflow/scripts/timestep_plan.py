@@ -14,24 +14,15 @@ widest exit width (in metres) of the auto experiments it stands for (for an expe
 that width): data/runs/numerics/timestep/<model>/W~<width>/spt~<steps>/seed~<seed>/.
 """
 
-import yaml  # PyYAML: a Snakemake dependency
 
 import sweeps
+from pipeline.runs import Run, scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 
 EXPLICIT_STEP = ("integration.steps_per_tc", "integration.dt")
-_scenes = {}
 
 
 def block(config):
     return config["numerics"]["timestep"]
-
-
-def scene_keys(path):
-    """A scene file's keys as a flat dict key.path -> value (cached)."""
-    if path not in _scenes:
-        with open(path) as f:
-            _scenes[path] = sweeps._flat(yaml.safe_load(f) or {})
-    return dict(_scenes[path])
 
 
 def resolved(config, exp, value, kind, width):
@@ -137,9 +128,23 @@ def study_seeds(config):
 
 def study_runs(config):
     """Every summary.json of the study."""
-    return [f"data/runs/numerics/timestep/{m}/W~{w}/spt~{s}/seed~{seed}/summary.json"
-            for m, ws in study_widths(config).items() for w in ws
-            for s in study_steps(config) for seed in study_seeds(config)]
+    return [d + "/summary.json" for d, _ in runs(config) if "/timestep/" in d]
+
+
+def runs(config):
+    """(run directory, Run) of the study (every model at its exit widths, steps and seeds) and of the
+    floor (the dense extreme scenes at every candidate step, with the extreme cases' measurement). An
+    unstable run is a result: it fails the equivalence test at its step."""
+    b, e = block(config), config["numerics"]["extreme"]
+    out = [(f"data/runs/numerics/timestep/{m}/W~{w}/spt~{s}/seed~{seed}",
+            Run(b["models"][m]["scene"], study_sets(config, m, w, s), seed, unstable_is_result=True))
+           for m, ws in study_widths(config).items() for w in ws
+           for s in study_steps(config) for seed in study_seeds(config)]
+    out += [(f"data/runs/numerics/floor/{c}/spt~{sweeps.fmt(s)}",
+             Run(f"scenes/numerics/{c}.yaml", {"integration.steps_per_tc": s, "measure.transient": e["transient"],
+                                               "measure.window": e["window"]}, unstable_is_result=True))
+            for c in b["floor"]["cases"] for s in sorted(b["steps_per_tc"])]
+    return out
 
 
 def study_sets(config, model, width, spt):
@@ -154,9 +159,7 @@ def study_sets(config, model, width, spt):
 
 
 def floor_runs(config):
-    b = block(config)
-    return [f"data/runs/numerics/floor/{c}/spt~{sweeps.fmt(s)}/summary.json"
-            for c in b["floor"]["cases"] for s in sorted(b["steps_per_tc"])]
+    return [d + "/summary.json" for d, _ in runs(config) if "/floor/" in d]
 
 
 def experiment_plan(config):
@@ -199,22 +202,8 @@ def step_shell(python, inputs, exp, value):
     return f"ts=$({python} {getter} {choice} {shlex.quote(exp)} {shlex.quote(value)});"
 
 
-def _exp_value(run_dir):
-    parts = run_dir.strip("/").split("/")  # data/runs/<exp>/<param>~<value>/<kind>~<width>/seed~<s>
-    return parts[2], parts[3].split("~", 1)[1]
-
-
-def step_source(config, run_dir):
-    """Where a run's time step comes from: its study model when auto, else None (the engine's)."""
-    exp, value = _exp_value(run_dir)
-    return model_of(config, exp, value) if is_auto(config, exp, value) else None
-
-
-def same_if_same_step(config, w, same):
-    """simulate's `same` input (sweeps.same_run) kept only when both runs take their step from the same
-    place: sweeps.same_run compares overrides before the step is chosen."""
-    if not same:
-        return same
-    this = f"data/runs/{w.exp}/{w.param}~{w.value}/{w.wkind}~{w.width}/seed~{w.seed}"
-    first = same[0][: -len("/summary.json")]
-    return same if step_source(config, first) == step_source(config, this) else []
+def step_source_of(config, step):
+    """Where the time step of a run whose `step` is (experiment, value) comes from: its study model when
+    auto, else None (the engine's); part of a run's identity (pipeline.runs: two runs are the same
+    simulation only when they take their step from the same place)."""
+    return model_of(config, *step) if step and is_auto(config, *step) else None
