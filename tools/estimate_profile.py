@@ -42,13 +42,24 @@ RUN = re.compile(r"(?P<bin>\S*exitflow(?:-box2d)?) run (?P<args>.*?)\s+>>?\s*\S+
 COPY = re.compile(r"^if \[ -n '([^']*)' \]")  # simulate's copy of an identical run (empty: none)
 
 
+OUT = re.compile(r" --out data/(?:runs/)?([^/\s]+)/")
+
+
+def study_of(rule, command):
+    """One rule (simulate, simulate_long) runs every simulation: its jobs are told apart by the study
+    their run directory names (data/runs/<study>/..., data/crosscheck/...): 'simulate fig2a'."""
+    m = OUT.search(command) if rule in ("simulate", "simulate_long") else None
+    return f"simulate {m.group(1)}" if m else rule
+
+
 def parse_dry_run(text):
     """[(rule, command)] of every job in `snakemake -n -p` output; command is '' for a job without one."""
     jobs, rule, lines, in_cmd = [], None, [], False
 
     def close():
         if rule is not None:
-            jobs.append((rule, " ".join(l.strip() for l in lines).strip()))
+            command = " ".join(l.strip() for l in lines).strip()
+            jobs.append((study_of(rule, command), command))
 
     for raw in text.splitlines():
         line = raw.rstrip("\n")

@@ -23,6 +23,8 @@ JOBID = re.compile(r"^\s+jobid: (\d+)$")
 FINISHED = re.compile(r"^Finished job (\d+)\.$")
 CORES = re.compile(r"^Provided cores: (\d+)")
 THREADS = re.compile(r"^\s+threads: (\d+)$")
+# One rule (simulate, simulate_long) runs every simulation: its jobs are told apart by their study
+STUDY = re.compile(r"^\s+wildcards: run=(?:runs/)?([^/,]+)/")
 
 
 def parse(lines):
@@ -49,6 +51,10 @@ def parse(lines):
             last = int(m.group(1))
             jobs[last] = {"rule": rule, "start": stamp, "end": None, "threads": 1}
             rule = None
+            continue
+        m = STUDY.match(line)
+        if m and last is not None and jobs[last]["rule"] in ("simulate", "simulate_long"):
+            jobs[last]["rule"] = f"simulate {m.group(1)}"
             continue
         m = THREADS.match(line)
         if m and last is not None:

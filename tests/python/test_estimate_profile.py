@@ -55,6 +55,13 @@ This was a dry-run (flag -n). The order of jobs does not reflect the order of ex
 
 
 class EstimateProfile(unittest.TestCase):
+    def test_the_simulate_jobs_are_told_apart_by_study(self):
+        self.assertEqual(ep.study_of("simulate", "x run s.yaml --out data/runs/helbing/v0~1/seed~1 --seed 1"),
+                         "simulate helbing")
+        self.assertEqual(ep.study_of("simulate_long", "x run s.yaml --out data/crosscheck/silo/engine~box2d/D~5 --q"),
+                         "simulate crosscheck")
+        self.assertEqual(ep.study_of("paper", "latexmk --out data/runs/a/b"), "paper")
+
     def test_jobs_and_their_commands(self):
         jobs = ep.parse_dry_run(DRY.format(bin="build/exitflow"))
         self.assertEqual([r for r, _ in jobs], ["simulate", "simulate", "paper", "helbing_run"])

@@ -2,7 +2,7 @@
 #
 #   runs         one job per run of the bunker-size study and of the sensitivity table:
 #                data/runs/fidelity/<run>/seed~<s>/ (names and --set arguments: workflow/scripts/fidelity_design.py;
-#                the same command as rule simulate: exitflow run SCENE --out DIR --set ... --seed S)
+#                added to the run table RUNS, made by rule simulate: exitflow run SCENE --out DIR --set ... --seed S)
 #   bunker size  Q against the fill (particles.count) and the bunker width, the fitted deep/wide limit, the
 #                proposed defaults: data/bunker_size.csv|json, data/bunker_size_{points,curves}.csv,
 #                paper/generated/bunker_size_{vars,table}.tex          workflow/scripts/bunker_size.py
