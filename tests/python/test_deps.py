@@ -71,7 +71,7 @@ class HiddenImports(unittest.TestCase):
         got = imported_files(os.path.join(WORKFLOW, "scripts", "bunker_size.py"))
         self.assertIn("workflow/pipeline/runs.py", got)
         self.assertIn("workflow/scripts/sweeps.py", got)
-        self.assertIn("workflow/scripts/texutil.py", got)
+        self.assertIn("workflow/pipeline/tex.py", got)
 
 
 if __name__ == "__main__":

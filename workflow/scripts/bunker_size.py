@@ -40,10 +40,10 @@ import numpy as np
 import yaml
 from scipy.optimize import least_squares
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
 import fidelity_design  # noqa: E402
 from pipeline.runs import scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
-from texutil import esc, f, fd, finite, macro_name, write  # noqa: E402
+from pipeline.tex import esc, f, fd, finite, macro_name, write  # noqa: E402
 
 
 def parse_run(arg):

@@ -56,8 +56,8 @@ import numpy as np
 import yaml
 from scipy import stats
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, macro_name, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, macro_name, num, read_csv, write  # noqa: E402
 
 HOLDS, FAILS, INCONCLUSIVE, UNTESTABLE, NOT_TESTED = "holds", "fails", "inconclusive", "untestable", "not tested"
 VERDICTS = ("reproduced", "partly", "not reproduced", "inconclusive", "untestable", "not tested")

@@ -53,9 +53,9 @@ import sys
 import numpy as np
 from scipy import stats
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
 from aggregate import fnum, get, read_run_files  # noqa: E402
-from texutil import esc, f, write  # noqa: E402
+from pipeline.tex import esc, f, write  # noqa: E402
 
 MIN_TAIL = 10  # uncensored lapses above Delta t_min for an exponent
 SET_RE = re.compile(r"data/runs/(?P<set>.+)/seed~(?P<seed>\d+)/summary\.json$")

@@ -13,10 +13,13 @@ import argparse
 import csv
 import json
 import math
+import os
+import sys
 
 import yaml
 
-from texutil import write
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import write  # noqa: E402
 
 
 def fnum(x, digits=2):

@@ -18,8 +18,8 @@ import math
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, fd, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, fd, num, read_csv, write  # noqa: E402
 
 QUANTITY = {
     "a (m/s^2)": r"$a$ (m\,s$^{-2}$)",

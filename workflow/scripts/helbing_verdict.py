@@ -24,8 +24,8 @@ import sys
 import yaml
 from scipy import stats
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, fd, g, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, fd, g, num, read_csv, write  # noqa: E402
 from aggregate import get  # noqa: E402
 from helbing_aggregate import LEVEL  # noqa: E402  (the level of the intervals in data/helbing.csv)
 

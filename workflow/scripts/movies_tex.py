@@ -9,8 +9,10 @@ import argparse
 import json
 import os
 import statistics
+import sys
 
-from texutil import esc, f, write
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, write  # noqa: E402
 
 
 def macro(name, value):

@@ -19,8 +19,8 @@ import os
 import re
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, fd, macro_name, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, fd, macro_name, num, read_csv, write  # noqa: E402
 
 SCHEMES = ["verlet", "euler", "gear5"]
 METRICS = {"err_e": "e", "err_tc": "t_c", "err_angle": "angle"}

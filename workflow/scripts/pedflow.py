@@ -41,8 +41,8 @@ import numpy as np
 import yaml
 from scipy import optimize, stats
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, fd, finite, g, macro_name, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, fd, finite, g, macro_name, num, read_csv, write  # noqa: E402
 
 ENTRY_KEYS = ["id", "authors", "title", "journal", "year", "volume", "pages", "doi", "setup", "measured",
               "statement", "checked", "data", "width_range_m", "in_figure", "attribution"]

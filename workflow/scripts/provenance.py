@@ -21,8 +21,8 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, f, fd, g, macro_name, num, range_text, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, f, fd, g, macro_name, num, range_text, read_csv, write  # noqa: E402
 
 SKIP = {"bodies", "walls", "seed", "kind"}
 

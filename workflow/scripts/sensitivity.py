@@ -28,8 +28,8 @@ import sys
 import numpy as np
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, fd, finite, g, macro_name, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, fd, finite, g, macro_name, write  # noqa: E402
 
 ORDERINGS = [("granular-1.1", "granular-2.0"), ("pedestrian-1.1", "pedestrian-2.0"),
              ("granular-1.1", "pedestrian-1.1"), ("granular-2.0", "pedestrian-2.0")]

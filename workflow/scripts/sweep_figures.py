@@ -9,8 +9,8 @@ the paper without editing it.
 import os
 import sys
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import esc, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import esc, write  # noqa: E402
 
 
 def main():

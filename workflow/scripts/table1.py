@@ -11,8 +11,8 @@ import sys
 
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import f, fd, macro_name, num, read_csv, write  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import f, fd, macro_name, num, read_csv, write  # noqa: E402
 
 
 def main():

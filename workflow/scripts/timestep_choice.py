@@ -50,8 +50,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from texutil import num, read_csv  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.tex import num, read_csv  # noqa: E402
 
 
 def load(path):

@@ -1,4 +1,4 @@
-"""Small helpers shared by the scripts that write paper/generated/*.tex (stdlib only)."""
+"""TeX output shared by the scripts that write paper/generated/*.tex: number formatting, macro names, escaping, atomic writes (stdlib only)."""
 
 import csv
 import math
