@@ -35,11 +35,11 @@ validate(config, "config/schema.yaml")
 
 include: "workflow/rules/common.smk"
 include: "workflow/rules/build.smk"
+include: "workflow/rules/studies.smk"  # every study of workflow/studies/
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/crosscheck.smk"
 include: "workflow/rules/numerics.smk"
-include: "workflow/rules/helbing.smk"
 include: "workflow/rules/social.smk"
 include: "workflow/rules/movies.smk"
 include: "workflow/rules/pedflow.smk"
@@ -54,7 +54,7 @@ rule all:
         ALL_FIGURES,
         CROSSCHECK_OUTPUTS,
         NUMERICS_OUTPUTS,
-        HELBING_OUTPUTS,
+        STUDY_OUTPUTS,
         SOCIAL_OUTPUTS,
         MOVIE_OUTPUTS,
         PEDFLOW_OUTPUTS,

@@ -14,6 +14,10 @@ add_test(NAME python_pipeline_config
 add_test(NAME python_deps
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_deps
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# The study of Helbing's room (workflow/studies/helbing.py): runs and verdict.
+add_test(NAME python_helbing
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_helbing
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME python_sweeps
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_sweeps
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

@@ -12,6 +12,7 @@ sys.path.insert(0, os.path.normpath(os.path.join(workflow.current_basedir, "..",
 import sweeps  # noqa: E402  (workflow/scripts/sweeps.py)
 from pipeline.runs import RUNS, Run  # noqa: E402  (the run table that simulate.smk reads: workflow/pipeline/runs.py)
 from pipeline import deps  # noqa: E402
+import studies.helbing  # noqa: E402  (its runs' overrides: the movie of Helbing's room)
 
 # The scripts run with the interpreter that runs Snakemake: it has PyYAML (a Snakemake dependency).
 PYTHON = sys.executable
@@ -160,25 +161,10 @@ def num_list(xs):
     return ",".join(str(x) for x in xs)
 
 
-# Helbing's escape-panic room (workflow/rules/helbing.smk): the config's `helbing:` block.
+# Helbing's escape-panic room (workflow/studies/helbing.py): its config block, read by the movies and the
+# social study too.
 HB = config["helbing"]
 HB_V0 = [sweeps.fmt(v) for v in HB["v0"]]
-HB_SEEDS = list(range(1, HB["seeds"] + 1)) if isinstance(HB["seeds"], int) else list(HB["seeds"])
-
-
-def helbing_sets(v0):
-    """The overrides of one run at desired speed v0 (a number or its text): the block's `set`, then
-    driving.v0 = v0 and driving.g = v0 / tau (Helbing keeps tau fixed). The config's `defaults:` are not
-    applied."""
-    if isinstance(v0, str):
-        v0 = next(v for v in HB["v0"] if sweeps.fmt(v) == v0)
-    return {**(HB.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(HB["tau"])}
-
-
-def helbing_published_v0():
-    """Helbing's desired speed of the shortest escape time, from the published values."""
-    with open(PUBLISHED) as fh:
-        return yaml.safe_load(fh)["helbing_escape_panic"]["v0_min"]
 
 
 # Movies (workflow/rules/movies.smk): the config's `movies:` block.
@@ -197,7 +183,7 @@ def movie_runs():
         runs[v] = (sweeps.scene_of(config, TABLE1, v), sets)
     if MV.get("helbing"):
         v0 = MV["helbing"]["v0"]
-        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], helbing_sets(v0))
+        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], studies.helbing.sets(HB, v0))
     for name, (scene, sets) in runs.items():
         # the run ends 1 s more than `duration` after the exit opens (settle + transient + window):
         # the movie starts 0.5 s before the first exit, which can take a while (Helbing's crowd

@@ -159,7 +159,7 @@ rule paper:
         ),
         crosscheck=CROSSCHECK_OUTPUTS,
         numerics=NUMERICS_OUTPUTS,
-        helbing=HELBING_OUTPUTS,
+        studies=STUDY_OUTPUTS,
         movies=MOVIE_OUTPUTS,
         social=SOCIAL_OUTPUTS,
         pedflow=PEDFLOW_OUTPUTS,

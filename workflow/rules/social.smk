@@ -99,7 +99,7 @@ rule social_verdict:
 # Clogging statistics of every set of runs (a set: the runs that differ only in their seed).
 rule clogging:
     input:
-        helbing=HB_RUNS,
+        helbing=STUDY_RUNS["helbing"],
         steady=SO_STEADY,
         evac=SO_EVAC,
         silo=SO_SILO,

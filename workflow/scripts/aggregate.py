@@ -30,58 +30,17 @@ import json
 import math
 import os
 import re
-import subprocess
 import sys
 
 import yaml
+
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.results import fnum, get, git_commit  # noqa: E402
 
 RUN_RE = re.compile(
     r"data/runs/(?P<exp>[^/]+)/(?P<param>[^/~]+)~(?P<value>[^/]+)/"
     r"(?P<wkind>[DW])~(?P<width>[^/]+)/seed~(?P<seed>\d+)/summary\.json$"
 )
-
-
-def git_commit():
-    try:
-        head = subprocess.run(
-            ["git", "rev-parse", "--short=12", "HEAD"], capture_output=True, text=True, check=True
-        ).stdout.strip()
-        dirty = subprocess.run(
-            ["git", "status", "--porcelain", "--untracked-files=no"],
-            capture_output=True, text=True, check=True,
-        ).stdout.strip()
-        return head + ("-dirty" if dirty else "")
-    except (OSError, subprocess.CalledProcessError):
-        return "unknown"
-
-
-def get(d, path, default=None):
-    for k in path.split("."):
-        if not isinstance(d, dict) or k not in d:
-            return default
-        d = d[k]
-    return d
-
-
-def fnum(x):
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
-        return ""
-    return "%.10g" % x
-
-
-def read_run_files(summary_path):
-    """One run's summary.json, its resolved scene (scene.yaml beside it), its exit times (s, sorted) counted
-    from the exit's opening, and that opening time (bunker.settle_time): what the evacuation and clogging
-    scripts read of a run."""
-    folder = os.path.dirname(summary_path)
-    with open(summary_path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(folder, "scene.yaml")) as fh:
-        scene = yaml.safe_load(fh) or {}
-    opened = float(get(scene, "bunker.settle_time", 0.0))
-    with open(os.path.join(folder, "exits.csv"), newline="") as fh:
-        times = sorted(float(r["t"]) - opened for r in csv.DictReader(fh))
-    return s, scene, times, opened
 
 
 def read_run(path, d_ref):

@@ -45,7 +45,6 @@ clogged  the fraction of runs that clog for good (status clogged: no exit for me
 import argparse
 import csv
 import json
-import math
 import os
 import re
 import sys
@@ -54,7 +53,7 @@ import numpy as np
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from aggregate import fnum, get, read_run_files  # noqa: E402
+from pipeline.results import fnum, get, read_run_files  # noqa: E402
 from pipeline.tex import esc, f, write  # noqa: E402
 
 MIN_TAIL = 10  # uncensored lapses above Delta t_min for an exponent

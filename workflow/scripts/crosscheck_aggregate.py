@@ -13,30 +13,16 @@ means: one row per (engine, D/d): Q_mean over the ok runs, Q_err = max(standard 
 """
 
 import argparse
-import csv
 import json
 import math
 import os
 import re
 import sys
 
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.results import write_csv  # noqa: E402
+
 RUN_RE = re.compile(r"engine~(?P<engine>[a-z0-9]+)/D~(?P<width>[^/]+)/seed~(?P<seed>\d+)/summary\.json$")
-
-
-def fnum(x):
-    if x is None or (isinstance(x, float) and not math.isfinite(x)):
-        return ""
-    return "%.10g" % x if isinstance(x, float) else str(x)
-
-
-def write_csv(path, cols, rows):
-    os.makedirs(os.path.dirname(path) or ".", exist_ok=True)
-    with open(path + ".tmp", "w", newline="") as f:
-        w = csv.writer(f, lineterminator="\n")
-        w.writerow(cols)
-        for r in rows:
-            w.writerow([fnum(r[c]) for c in cols])
-    os.replace(path + ".tmp", path)
 
 
 def main():

@@ -14,7 +14,6 @@ SCENE is any scene the simulator accepts; only the per-key unit, doc and allowed
 
 import argparse
 import json
-import math
 import os
 import subprocess
 import sys
@@ -22,7 +21,7 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, g, macro_name, num, range_text, read_csv, write  # noqa: E402
+from pipeline.tex import esc, fd, g, macro_name, num, range_text, read_csv, write  # noqa: E402
 
 SKIP = {"bodies", "walls", "seed", "kind"}
 

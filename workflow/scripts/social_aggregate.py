@@ -31,9 +31,9 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from aggregate import fnum, get, git_commit, read_run_files  # noqa: E402
-from helbing_aggregate import summary, write_csv  # noqa: E402
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.results import fnum, get, git_commit, read_run_files, write_csv  # noqa: E402
+from pipeline.stats import t_summary as summary  # noqa: E402
 
 RUN_RE = re.compile(
     r"data/runs/social/(?P<kind>steady|evac)/a~(?P<aspect>[^/]+)/mu~(?P<mu>[^/]+)/rep~(?P<rep>[^/]+)/"

@@ -23,9 +23,9 @@ import yaml
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from aggregate import get  # noqa: E402
+from pipeline.results import get  # noqa: E402
 from pipeline.tex import esc, f, g, num, read_csv, write  # noqa: E402
-from helbing_aggregate import LEVEL  # noqa: E402  (the level of the T_k intervals in data/social.csv)
+from pipeline.stats import LEVEL  # noqa: E402  (the level of the T_k intervals in data/social.csv)
 
 MIN_N = 2  # samples a side for a Welch test
 CRITERION = (

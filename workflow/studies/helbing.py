@@ -1,11 +1,35 @@
-#!/usr/bin/env python3
-"""Faster-is-slower in Helbing's escape-panic room: the verdict, and the paper's numbers and table.
+"""Helbing, Farkas & Vicsek's escape-panic room (Nature 407, 487, 2000): "faster is slower", the
+pipeline's external anchor, as one study (workflow/studies/__init__.py): its runs, their aggregate, the
+verdict, the paper's numbers and table, and its figure. Config: the `helbing:` block (config/base.yaml and
+the profiles; config/schema.yaml); Helbing's published statement: config/published.yaml,
+helbing_escape_panic; the paper's section: paper/sections/helbing.tex; the figure: figures/helbing.gp.
 
-    helbing_verdict.py --means data/helbing.csv --runs data/helbing_runs.csv
-        --first-summary data/runs/helbing/v0~<v0>/seed~<s>/summary.json
-        --published config/published.yaml --alpha 0.05 --tau 0.5 --fraction 0.9 --seeds 3 --profile quick
-        --json data/helbing_verdict.json --vars paper/generated/helbing_vars.tex
-        --table paper/generated/helbing_table.tex
+Runs: one evacuation per (v0, seed) of helbing.scene, with driving.v0 = v0 and driving.g = v0 / tau (Helbing
+keeps tau fixed) after the block's `set`; the config's `defaults:` do not apply (they would cut the evacuation
+short). A run that went unstable (exit code 3) is a result: the aggregate counts it.
+
+Escape times are seconds after the exit opened (bunker.settle_time of the run's scene.yaml; 0 in
+scenes/helbing_room.yaml), read from the run's exits.csv:
+    T_all   the time of the last exit, for runs in which every particle left
+            (summary.json's evacuation_time, which this script checks against exits.csv)
+    T_k     the time of the k-th exit, k = ceil(fraction N): Helbing's first 180 of 200 for N = 200
+            and fraction 0.9; for runs with at least k exits (a run that clogged later counts)
+
+runs:  one row per run: v0, g, seed, status, outcome, exits, k, T_k, T_all, ...
+       outcome: evacuated (all left), clogged (no exit for measure.clog_time s), unstable, or
+       timeout (the run reached the end of measure.window with particles left).
+means: one row per v0 (config order):
+    n_runs, n_evacuated, n_clogged, n_unstable, n_timeout
+    k, n_Tk, Tk_mean, Tk_sd, Tk_lo, Tk_hi, Tk_min, Tk_max      over the runs with at least k exits
+    n_Tall, Tall_mean, Tall_sd, Tall_lo, Tall_hi, ...           over the fully evacuated runs
+    *_lo, *_hi: 95 % Student-t interval of the mean, mean -+ t(0.975, n-1) sd / sqrt(n) (n >= 2)
+    wall_seconds (summed over runs), sim_time (mean), dt, particles, and the provenance:
+    profile, git_commit, sim_version, scene_sha256 of every run (space separated).
+
+data/helbing_runs.csv: one row per run: v0, g, seed, status, outcome, exits, k, T_k, T_all, ...
+data/helbing.csv: one row per v0 (config order): the counts of each outcome, the statistics of T_k and T_all
+(*_lo, *_hi: the Student-t interval of the mean at pipeline.stats.LEVEL), wall_seconds (summed), sim_time
+(mean), dt, particles and the provenance (profile, git_commit, sim_version, every run's scene_sha256).
 
 The criterion (CRITERION below; it is written into the JSON file) is judged for each escape time:
 T_k, the time of the k-th exit, k = ceil(0.9 N) (Helbing's first 180 of 200), and T_all, the time of
@@ -15,19 +39,140 @@ alternative="greater") on the runs' escape times; its p is reported whenever the
 the largest v0.
 """
 
-import argparse
 import json
 import math
 import os
+import re
 import sys
 
 import yaml
-from scipy import stats
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, g, num, read_csv, write  # noqa: E402
-from aggregate import get  # noqa: E402
-from helbing_aggregate import LEVEL  # noqa: E402  (the level of the intervals in data/helbing.csv)
+from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
+from pipeline.runs import Run, fmt
+from pipeline.stats import LEVEL, t_summary, welch
+from pipeline.tex import esc, f, fd, g, num, read_csv, write
+
+BLOCK = "helbing"
+OUTPUTS = {
+    "means": "data/helbing.csv",
+    "runs": "data/helbing_runs.csv",
+    "json": "data/helbing_verdict.json",
+    "vars": "paper/generated/helbing_vars.tex",
+    "table": "paper/generated/helbing_table.tex",
+}
+
+
+def seeds(block):
+    s = block["seeds"]
+    return list(range(1, s + 1)) if isinstance(s, int) else list(s)
+
+
+def sets(block, v0):
+    """The overrides of one run at desired speed v0 (a number or its text in a run path): the block's
+    `set`, then driving.v0 = v0 and driving.g = v0 / tau."""
+    if isinstance(v0, str):
+        v0 = next(v for v in block["v0"] if fmt(v) == v0)
+    return {**(block.get("set") or {}), "driving.v0": v0, "driving.g": float(v0) / float(block["tau"])}
+
+
+def runs(config):
+    b = config[BLOCK]
+    return [(f"data/runs/helbing/v0~{fmt(v0)}/seed~{s}", Run(b["scene"], sets(b, v0), s, unstable_is_result=True))
+            for v0 in b["v0"] for s in seeds(b)]
+
+
+def figures(config):
+    """figure name -> (gnuplot script, its data as OUTPUTS names, its other gnuplot variables)."""
+    b = config[BLOCK]
+    n = len(seeds(b))
+    with open(config["published"]) as fh:
+        published_v0 = yaml.safe_load(fh)["helbing_escape_panic"]["v0_min"]
+    title = "Escape time vs desired speed, tau = {} s [{} profile, {} seed{} per point]".format(
+        fmt(b["tau"]), config["profile"], n, "s" if n > 1 else "")
+    return {"helbing": ("figures/helbing.gp", {"datafile": "means", "runsfile": "runs"},
+                        {"published_v0": published_v0, "plottitle": title})}
+
+
+# --- aggregate --------------------------------------------------------------------------------------
+
+RUN_RE = re.compile(r"data/runs/helbing/v0~(?P<v0>[^/]+)/seed~(?P<seed>\d+)/summary\.json$")
+
+
+def read_run(path, tau, fraction):
+    m = RUN_RE.search(path.replace(os.sep, "/"))
+    if not m:
+        sys.exit(f"helbing: {path} is not data/runs/helbing/v0~V/seed~S/summary.json")
+    folder = os.path.dirname(path)
+    s, scene, times, _ = read_run_files(path)
+    v0 = float(get(scene, "driving.v0"))
+    g = float(get(scene, "driving.g"))
+    if abs(v0 - float(m["v0"])) > 1e-12 or abs(g - v0 / tau) > 1e-9 * max(1.0, g):
+        sys.exit(f"helbing: {folder}: scene has v0 = {v0}, g = {g}; expected v0 = {m['v0']}, "
+                 f"g = v0 / {tau}")
+    n = int(s["particles"])
+    k = math.ceil(fraction * n - 1e-9)
+    evac = s.get("evacuation_time")
+    t_all = times[-1] if evac is not None else None
+    if evac is not None and (len(times) != n or abs(t_all - float(evac)) > 1e-6):
+        sys.exit(f"helbing: {folder}: evacuation_time {evac} but exits.csv has {len(times)} "
+                 f"exits, the last at {times[-1] if times else None}")
+    status = s.get("status", "missing")
+    if evac is not None:
+        outcome = "evacuated"
+    elif status in ("clogged", "unstable"):
+        outcome = status
+    else:
+        outcome = "timeout"
+    return {
+        "v0": m["v0"], "v0_value": v0, "g": g, "seed": int(m["seed"]), "status": status,
+        "outcome": outcome, "particles": n, "exits": len(times), "k": k,
+        "Tk": times[k - 1] if len(times) >= k else None, "Tall": t_all,
+        "last_exit": times[-1] if times else None,
+        "sim_time": s.get("sim_time"), "wall_seconds": s.get("wall_seconds"), "dt": s.get("dt"),
+        "version": s.get("version", ""), "scene_sha256": s.get("scene_sha256", ""),
+    }
+
+
+def aggregate(summaries, tau, fraction, profile, out):
+    runs = [read_run(p, tau, fraction) for p in summaries]
+    run_cols = ["v0", "g", "seed", "status", "outcome", "particles", "exits", "k", "Tk", "Tall",
+                "last_exit", "sim_time", "wall_seconds", "dt", "version", "scene_sha256"]
+    write_csv(out.runs, run_cols, runs)
+
+    commit = git_commit()
+    groups = {}
+    for r in runs:  # in the order of the inputs = the config's order of v0
+        groups.setdefault(r["v0"], []).append(r)
+    rows = []
+    for v0, rs in groups.items():
+        if len({r["k"] for r in rs}) != 1:
+            sys.exit(f"helbing: v0 = {v0}: runs with different particle counts")
+        tk = t_summary([r["Tk"] for r in rs if r["Tk"] is not None])
+        ta = t_summary([r["Tall"] for r in rs if r["Tall"] is not None])
+        row = {"v0": v0, "g": rs[0]["g"], "tau": tau, "n_runs": len(rs),
+               **{f"n_{o}": sum(r["outcome"] == o for r in rs)
+                  for o in ("evacuated", "clogged", "unstable", "timeout")},
+               "particles": rs[0]["particles"], "k": rs[0]["k"]}
+        for name, st in (("Tk", tk), ("Tall", ta)):
+            row[f"n_{name}"] = st["n"]
+            for key in ("mean", "sd", "lo", "hi", "min", "max"):
+                row[f"{name}_{key}"] = st[key]
+        row.update({
+            "wall_seconds": sum(float(r["wall_seconds"] or 0) for r in rs),
+            "sim_time": sum(float(r["sim_time"] or 0) for r in rs) / len(rs),
+            "dt": rs[0]["dt"], "profile": profile, "git_commit": commit,
+            "sim_version": rs[0]["version"], "scene_sha256": " ".join(r["scene_sha256"] for r in rs),
+        })
+        rows.append(row)
+    write_csv(out.means, list(rows[0]), rows)
+    for r in rows:
+        print(f"v0 = {r['v0']}: {r['n_runs']} runs, {r['n_evacuated']} evacuated, "
+              f"T_k = {fnum(r['Tk_mean'])} s (n = {r['n_Tk']}), T_all = {fnum(r['Tall_mean'])} s "
+              f"(n = {r['n_Tall']})")
+    print(f"helbing: {len(runs)} runs, {len(rows)} points -> {out.means}")
+
+
+# --- verdict ----------------------------------------------------------------------------------------
 
 MEASURES = {"Tk": "T_k", "Tall": "T_all"}
 MIN_N = 2  # runs at each of the two speeds the test compares (and seeds per point) for a verdict
@@ -77,8 +222,7 @@ def judge(name, means, runs, alpha, seeds, published_v0):
                 and (upper is None or published_v0 < upper)})
     a, b = values[order[-1]], values[vmin]
     if vmin != order[-1] and len(a) >= 2 and len(b) >= 2:  # a t-test needs 2 values a side
-        t, p = stats.ttest_ind(a, b, equal_var=False, alternative="greater")
-        out["welch_t"], out["p_one_sided"] = float(t), float(p)
+        out["welch_t"], out["p_one_sided"] = welch(a, b, "greater")
     p = out["p_one_sided"]
     if seeds < MIN_N:
         out["reason"] = f"{seeds} seed per point (at least {MIN_N} are needed)"
@@ -126,7 +270,7 @@ def interval(r, name):
 
 def table(means, k, minima):
     ci = f"{100 * LEVEL:g}\\,\\% interval"
-    out = [r"% generated by workflow/scripts/helbing_verdict.py -- do not edit",
+    out = [r"% generated by workflow/studies/helbing.py -- do not edit",
            r"\begin{tabular}{@{}rrrrrrrrr@{}}",
            r"\toprule $v_0$ & $g$ & runs & evac. & clog. & \multicolumn{2}{c}{$T_{" + str(k) + r"}$ (s)} & "
            r"\multicolumn{2}{c}{$T_\mathrm{all}$ (s)} \\",
@@ -146,49 +290,34 @@ def table(means, k, minima):
     return "\n".join(out) + "\n"
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--means", required=True)
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("--first-summary", required=True, help="a run's summary.json; its scene.yaml is beside it")
-    ap.add_argument("--published", required=True)
-    ap.add_argument("--alpha", type=float, required=True)
-    ap.add_argument("--tau", type=float, required=True)
-    ap.add_argument("--fraction", type=float, required=True, help="T_k: k = ceil(fraction N)")
-    ap.add_argument("--seeds", type=int, required=True, help="seeds per v0 in the config")
-    ap.add_argument("--profile", required=True)
-    ap.add_argument("--json", required=True)
-    ap.add_argument("--vars", required=True)
-    ap.add_argument("--table", required=True)
-    a = ap.parse_args()
-
-    means, runs = read_csv(a.means), read_csv(a.runs)
-    with open(a.published) as fh:
+def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
+    means, runs = read_csv(out.means), read_csv(out.runs)
+    with open(published) as fh:
         pub = yaml.safe_load(fh)["helbing_escape_panic"]
-    with open(a.first_summary) as fh:
+    with open(summaries[0]) as fh:
         first = json.load(fh)
-    with open(os.path.join(os.path.dirname(a.first_summary), "scene.yaml")) as fh:
+    with open(os.path.join(os.path.dirname(summaries[0]), "scene.yaml")) as fh:
         scene = yaml.safe_load(fh)
     pv0 = float(pub["v0_min"])
     k = int(means[0]["k"])
     n = int(means[0]["particles"])
 
-    results = {name: judge(name, means, runs, a.alpha, a.seeds, pv0) for name in MEASURES}
+    results = {name: judge(name, means, runs, alpha, seeds, pv0) for name in MEASURES}
     doc = {
-        "criterion": CRITERION.format(fraction=a.fraction, alpha=a.alpha, min_n=MIN_N),
-        "profile": a.profile, "alpha": a.alpha, "fraction": a.fraction, "tau": a.tau,
-        "seeds_per_point": a.seeds,
+        "criterion": CRITERION.format(fraction=fraction, alpha=alpha, min_n=MIN_N),
+        "profile": profile, "alpha": alpha, "fraction": fraction, "tau": tau,
+        "seeds_per_point": seeds,
         "particles": n, "k": k, "v0": [num(r["v0"]) for r in means],
         "published": {"v0_min": pv0, "source": pub["source"], "statement": pub["statement"],
                       "where": pub.get("where", "")},
         "measures": {MEASURES[name]: r for name, r in results.items()},
         "verdict": overall([r["verdict"] for r in results.values()]),
     }
-    os.makedirs(os.path.dirname(a.json) or ".", exist_ok=True)
-    with open(a.json + ".tmp", "w") as fh:
+    os.makedirs(os.path.dirname(out.json) or ".", exist_ok=True)
+    with open(out.json + ".tmp", "w") as fh:
         json.dump(doc, fh, indent=2)
         fh.write("\n")
-    os.replace(a.json + ".tmp", a.json)
+    os.replace(out.json + ".tmp", out.json)
 
     # The paper's numbers: setup (resolved scene of the first run, the config), results, Helbing's.
     setup = pub.get("setup", {})
@@ -196,7 +325,7 @@ def main():
     rng, B = float(get(scene, "social.range")), float(get(scene, "social.B"))
     v0_texts = [r["v0"] for r in means]
     m = [
-        "% generated by workflow/scripts/helbing_verdict.py -- do not edit",
+        "% generated by workflow/studies/helbing.py -- do not edit",
         macro("HbN", n), macro("HbK", k),
         macro("HbFraction", fd(100 * k / n, 0)),
         macro("HbRoomW", g(float(get(scene, "bunker.width")))),
@@ -218,9 +347,9 @@ def main():
         macro("HbStepsPerTc", g(get(scene, "integration.steps_per_tc"))),
         macro("HbScheme", esc(get(scene, "integration.scheme"))),
         macro("HbDtMs", f(1e3 * float(first["dt"]))), macro("HbTcMs", f(1e3 * float(first["t_c"]))),
-        macro("HbTau", g(a.tau)), macro("HbVZeroList", listing(v0_texts)),
+        macro("HbTau", g(tau)), macro("HbVZeroList", listing(v0_texts)),
         macro("HbVZeroLo", v0_texts[0]), macro("HbVZeroHi", v0_texts[-1]),
-        macro("HbSeeds", a.seeds), macro("HbRuns", len(runs)), macro("HbAlpha", g(a.alpha)),
+        macro("HbSeeds", seeds), macro("HbRuns", len(runs)), macro("HbAlpha", g(alpha)),
         macro("HbNEvacuated", sum(int(r["n_evacuated"]) for r in means)),
         macro("HbNClogged", sum(int(r["n_clogged"]) for r in means)),
         macro("HbNUnstable", sum(int(r["n_unstable"]) for r in means)),
@@ -230,7 +359,7 @@ def main():
         macro("HbPubVmin", g(pv0)), macro("HbPubSource", esc(pub["source"])),
         macro("HbPubFigure", esc(pub.get("figure", "a figure")).replace(". ", ".~")),
         macro("HbPubN", g(setup.get("pedestrians", "--"))),
-        macro("HbPubK", math.ceil(a.fraction * setup["pedestrians"] - 1e-9) if "pedestrians" in setup else "--"),
+        macro("HbPubK", math.ceil(fraction * setup["pedestrians"] - 1e-9) if "pedestrians" in setup else "--"),
         macro("HbPubRoom", g(setup.get("room", "--"))),
         macro("HbPubDoor", g(setup.get("door", "--"))),
         macro("HbPubRadiusLo", g((setup.get("radius") or ["--", "--"])[0])),
@@ -258,11 +387,13 @@ def main():
             macro(f"Hb{tag}Agrees", {True: "agrees", False: "does not agree", None: "cannot be compared"}
                   [r["agrees_with_published"]]),
         ]
-    write(a.vars, "\n".join(m) + "\n")
-    write(a.table, table(means, k, {name: r["v0_min"] for name, r in results.items()}))
+    write(out.vars, "\n".join(m) + "\n")
+    write(out.table, table(means, k, {name: r["v0_min"] for name, r in results.items()}))
     print(json.dumps({k2: (v["verdict"], v["v0_min"], v["p_one_sided"]) for k2, v in doc["measures"].items()}))
-    print(f"helbing: {doc['verdict']} -> {a.json}")
+    print(f"helbing: {doc['verdict']} -> {out.json}")
 
 
-if __name__ == "__main__":
-    main()
+def analyse(config, summaries, published, out):
+    b = config[BLOCK]
+    aggregate(summaries, b["tau"], b["fraction"], config["profile"], out)
+    verdict(summaries, published, b["alpha"], b["tau"], b["fraction"], len(seeds(b)), config["profile"], out)

@@ -1,0 +1,36 @@
+"""The studies of the pipeline, one module each: workflow/studies/<name>.py is the whole study but for its
+gnuplot script, its paper section and its config block. workflow/rules/studies.smk makes the rules of every
+study whose config block is present; adding a study edits no rule file and not the Snakefile.
+
+A study module defines:
+    BLOCK                 the key of its config block (the study is left out when the config lacks it)
+    OUTPUTS               {name: path} of every file analyse writes (data/..., paper/generated/...)
+    runs(config)          [(run directory, Run)]: its simulations, made by the one simulate rule
+    analyse(config, summaries, published, out)
+                          aggregate, judge and write its TeX: summaries are its runs' summary.json in
+                          the order runs() gives them, published the path of config/published.yaml, out
+                          the outputs by name (out.means, ...)
+    figures(config)       {figure name: (gnuplot script, {gnuplot variable: OUTPUTS name}, {variable: value})}:
+                          figures/out/<name>.pdf and .png, drawn with those variables, pdf and png
+and its paper section is paper/sections/<name>.tex.
+"""
+
+import importlib
+import os
+import pkgutil
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def names():
+    return sorted(m.name for m in pkgutil.iter_modules([HERE]) if not m.name.startswith("_"))
+
+
+def load(config):
+    """{name: module} of the studies whose config block the config has, in name order."""
+    out = {}
+    for name in names():
+        module = importlib.import_module(f"studies.{name}")
+        if module.BLOCK in config:
+            out[name] = module
+    return out
