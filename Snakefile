@@ -40,7 +40,6 @@ include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/crosscheck.smk"
 include: "workflow/rules/numerics.smk"
-include: "workflow/rules/social.smk"
 include: "workflow/rules/movies.smk"
 include: "workflow/rules/pedflow.smk"
 include: "workflow/rules/fidelity.smk"
@@ -55,7 +54,6 @@ rule all:
         CROSSCHECK_OUTPUTS,
         NUMERICS_OUTPUTS,
         STUDY_OUTPUTS,
-        SOCIAL_OUTPUTS,
         MOVIE_OUTPUTS,
         PEDFLOW_OUTPUTS,
         FIDELITY_OUTPUTS,

@@ -64,14 +64,18 @@ class HiddenImports(unittest.TestCase):
                     missing.append(f"rule {job['rule']} runs {name}.py but does not list {sorted(hidden)}")
                 checked.add(name)
             m = re.fullmatch(r"(\w+)_analyse", job["rule"])  # a study's analysis (workflow/rules/studies.smk)
-            module = os.path.join(WORKFLOW, "studies", f"{m.group(1)}.py") if m else None
-            if module and os.path.isfile(module):
+            module = None
+            for cand in (os.path.join(WORKFLOW, "studies", f"{m.group(1)}.py") if m else "",
+                         os.path.join(WORKFLOW, "studies", m.group(1), "__init__.py") if m else ""):
+                module = cand if os.path.isfile(cand) else module
+            if module:
                 hidden = (imported_files(module) | {os.path.relpath(module, ROOT)}) - job["inputs"]
                 if hidden:
                     missing.append(f"rule {job['rule']} runs studies/{m.group(1)}.py but does not list {sorted(hidden)}")
                 checked.add(f"studies.{m.group(1)}")
         self.assertGreater(len(checked), 20, f"only {sorted(checked)} were found in the dry run")
         self.assertIn("studies.helbing", checked)
+        self.assertIn("studies.social", checked)
         self.assertEqual(missing, [], "\n".join(sorted(set(missing))))
 
     def test_the_finder_sees_the_library(self):

@@ -74,7 +74,7 @@ rule claims:
         speed_runs="data/{}_runs.csv".format(config["claims"]["speed"]),
         table1=f"data/{TABLE1}.csv",
         forces="data/forces.csv",
-        # C8: faster-is-slower (workflow/rules/helbing.smk, workflow/rules/social.smk)
+        # C8: faster-is-slower (workflow/studies/helbing.py, workflow/studies/social/)
         helbing_verdict="data/helbing_verdict.json",
         social_verdict="data/social_verdict.json",
         fits=expand("data/{exp}_fit.json", exp=FITTED),

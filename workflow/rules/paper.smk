@@ -1,6 +1,6 @@
 # The paper: every number in its text comes from paper/generated/*.tex, written by the rules below
-# (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk, workflow/rules/helbing.smk and
-# workflow/rules/social.smk);
+# (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk and the studies of workflow/studies/,
+# workflow/rules/studies.smk);
 # latexmk builds paper/paper.pdf.
 
 # Experiments drawn by the generic figures/sweep.gp get a figure in the paper automatically.
@@ -161,7 +161,6 @@ rule paper:
         numerics=NUMERICS_OUTPUTS,
         studies=STUDY_OUTPUTS,
         movies=MOVIE_OUTPUTS,
-        social=SOCIAL_OUTPUTS,
         pedflow=PEDFLOW_OUTPUTS,
         fidelity=FIDELITY_OUTPUTS,
     output:

@@ -14,7 +14,7 @@ for _name, _study in STUDIES.items():
     for _d, _r in _study.runs(config):
         RUNS.add(_d, _r)
         STUDY_RUNS[_name].append(f"{_d}/summary.json")
-    _module = f"workflow/studies/{_name}.py"
+    _module = studies.path(_name)
     STUDY_OUTPUTS += list(_study.OUTPUTS.values())
 
     rule:
@@ -23,13 +23,14 @@ for _name, _study in STUDIES.items():
         input:
             summaries=STUDY_RUNS[_name],
             published=PUBLISHED,
+            **(_study.inputs(config) if hasattr(_study, "inputs") else {}),
             module=_module,
             lib=deps.imports(_module),  # what it imports from the workflow (pipeline.deps)
         output:
             **_study.OUTPUTS,
         params:
             study=_name,
-            path=os.path.join(workflow.basedir, "workflow"),
+            path=[os.path.join(workflow.basedir, "workflow"), os.path.join(workflow.basedir, "workflow", "scripts")],
         log:
             f"logs/studies/{_name}.log",
         conda:

@@ -42,7 +42,7 @@ The rules before this revision are kept as previous_*() functions, only to show 
 verdicts changed (paper/generated/verdict_changes.tex).
 
 C8 (faster-is-slower from a social repulsion) is judged from data/social_verdict.json (the paper's
-model with and without repulsion, workflow/scripts/social_verdict.py) and data/helbing_verdict.json
+model with and without repulsion, workflow/studies/social/verdict.py) and data/helbing_verdict.json
 (Helbing's room); its criterion is in judge_c8().
 """
 

@@ -6,7 +6,7 @@ import importlib
 import sys
 
 sm = snakemake  # noqa: F821  (Snakemake's object, given to a script: directive)
-sys.path.insert(0, sm.params.path)  # workflow/: the studies and the pipeline package
+sys.path[:0] = sm.params.path  # workflow/ (the studies, the pipeline package) and workflow/scripts/
 study = importlib.import_module(f"studies.{sm.params.study}")
 with open(sm.log[0], "w") as log, contextlib.redirect_stdout(log), contextlib.redirect_stderr(log):
-    study.analyse(sm.config, list(sm.input.summaries), sm.input.published, sm.output)
+    study.analyse(sm.config, sm.input, sm.output)

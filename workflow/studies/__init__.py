@@ -6,13 +6,17 @@ A study module defines:
     BLOCK                 the key of its config block (the study is left out when the config lacks it)
     OUTPUTS               {name: path} of every file analyse writes (data/..., paper/generated/...)
     runs(config)          [(run directory, Run)]: its simulations, made by the one simulate rule
-    analyse(config, summaries, published, out)
-                          aggregate, judge and write its TeX: summaries are its runs' summary.json in
-                          the order runs() gives them, published the path of config/published.yaml, out
-                          the outputs by name (out.means, ...)
+    inputs(config)        {name: path or list of paths}: what else its analysis reads (optional; another
+                          study's runs, say)
+    analyse(config, inputs, out)
+                          aggregate, judge and write its TeX: inputs.summaries are its runs' summary.json
+                          in the order runs() gives them, inputs.published the path of
+                          config/published.yaml, inputs.<name> those of inputs(config); out the outputs
+                          by name (out.means, ...)
     figures(config)       {figure name: (gnuplot script, {gnuplot variable: OUTPUTS name}, {variable: value})}:
                           figures/out/<name>.pdf and .png, drawn with those variables, pdf and png
-and its paper section is paper/sections/<name>.tex.
+and its paper section is paper/sections/<name>.tex. A study of several parts is a package,
+workflow/studies/<name>/, whose __init__.py defines the above.
 """
 
 import importlib
@@ -20,6 +24,12 @@ import os
 import pkgutil
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def path(name):
+    """The file of study `name` (a module, or a package's __init__.py), relative to the repository."""
+    package = os.path.join(HERE, name, "__init__.py")
+    return os.path.relpath(package if os.path.isfile(package) else os.path.join(HERE, f"{name}.py"))
 
 
 def names():

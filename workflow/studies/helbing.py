@@ -393,7 +393,8 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
     print(f"helbing: {doc['verdict']} -> {out.json}")
 
 
-def analyse(config, summaries, published, out):
+def analyse(config, inputs, out):
     b = config[BLOCK]
+    summaries, published = list(inputs.summaries), inputs.published
     aggregate(summaries, b["tau"], b["fraction"], config["profile"], out)
     verdict(summaries, published, b["alpha"], b["tau"], b["fraction"], len(seeds(b)), config["profile"], out)

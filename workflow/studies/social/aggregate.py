@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Aggregate the runs of the paper's model with and without social repulsion into two CSV files.
 
-    social_aggregate.py --profile P --fraction 0.9 --means data/social.csv --runs data/social_runs.csv
-        data/runs/social/<steady|evac>/a~A/mu~M/rep~R/<desire>/D~D/v0~V/seed~S/summary.json ...
+    run(a): a.summaries data/runs/social/<steady|evac>/a~A/mu~M/rep~R/<desire>/D~D/v0~V/seed~S/summary.json
+    -> a.means (data/social.csv), a.runs (data/social_runs.csv)
 
 Times are seconds after the exit opened (bunker.settle_time of the run's scene.yaml), from exits.csv.
     steady runs (re-injection):  Q = exits in the nominal window [transient, transient + window) / window.
@@ -12,7 +11,7 @@ Times are seconds after the exit opened (bunker.settle_time of the run's scene.y
              flow_rate. The block rates are the same count in measure.blocks equal blocks.
     evac runs (no re-injection): T_all, the time of the last exit when everyone left
              (summary.json's evacuation_time), and T_k, the time of the k-th exit, k = ceil(fraction N)
-             (for runs with at least k exits), as for Helbing's room (helbing_aggregate.py).
+             (for runs with at least k exits), as for Helbing's room (workflow/studies/helbing.py).
 
 runs:  one row per run.
 means: one row per model (aspect, mu, rep, desire), D/d and v0 (config order):
@@ -23,7 +22,6 @@ means: one row per model (aspect, mu, rep, desire), D/d and v0 (config order):
     and the provenance: profile, git_commit, sim_version, scene_sha256 of every run.
 """
 
-import argparse
 import math
 import os
 import re
@@ -31,9 +29,8 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.results import fnum, get, git_commit, read_run_files, write_csv  # noqa: E402
-from pipeline.stats import t_summary as summary  # noqa: E402
+from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
+from pipeline.stats import t_summary as summary
 
 RUN_RE = re.compile(
     r"data/runs/social/(?P<kind>steady|evac)/a~(?P<aspect>[^/]+)/mu~(?P<mu>[^/]+)/rep~(?P<rep>[^/]+)/"
@@ -44,7 +41,7 @@ KEYS = ("aspect", "mu", "rep", "desire", "D", "v0")
 def read_run(path, fraction):
     m = RUN_RE.search(path.replace(os.sep, "/"))
     if not m:
-        sys.exit(f"social_aggregate.py: {path} is not a run path of workflow/scripts/social_design.py")
+        sys.exit(f"social: {path} is not a run path of workflow/studies/social/design.py")
     folder = os.path.dirname(path)
     s, scene, times, _ = read_run_files(path)
     status = s.get("status", "missing")
@@ -81,14 +78,8 @@ def read_run(path, fraction):
     return row
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--profile", required=True)
-    ap.add_argument("--fraction", type=float, required=True, help="T_k: k = ceil(fraction N)")
-    ap.add_argument("--means", required=True)
-    ap.add_argument("--runs", required=True)
-    ap.add_argument("summaries", nargs="+")
-    a = ap.parse_args()
+def run(a):
+    """a: profile, fraction (T_k: k = ceil(fraction N)), means and runs (the two CSV paths), summaries."""
 
     runs = [read_run(p, a.fraction) for p in a.summaries]
     cols = ["kind", *KEYS, "seed", "status", "outcome", "particles", "exits", "v0_value", "g", "Q",
@@ -134,6 +125,3 @@ def main():
     print(f"social: {len(runs)} runs, {len(rows)} points, "
           f"{sum(float(r['wall_seconds'] or 0) for r in runs):.1f} s of simulator time -> {a.means}")
 
-
-if __name__ == "__main__":
-    main()

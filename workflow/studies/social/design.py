@@ -1,4 +1,4 @@
-"""The runs of the config's `social:` block (workflow/rules/social.smk), stdlib only.
+"""The runs of the config's `social:` block (the study workflow/studies/social/), stdlib only.
 
 The paper's pedestrian model with and without Helbing's social repulsion, crossed over
     kind      steady (re-injection: the flow rate Q) or evac (a finite crowd: the evacuation time)
@@ -25,8 +25,8 @@ config's `defaults:` do not apply (their window is the paper experiments').
 
 import itertools
 
-import sweeps
-from pipeline.runs import Run  # noqa: E402  (workflow/pipeline, on the path from sweeps)
+import sweeps  # (workflow/scripts/: the sweeps' run directories, for fig2a's)
+from pipeline.runs import Run
 
 KINDS = ("steady", "evac")
 DESIRES = ("paper", "helbing")
