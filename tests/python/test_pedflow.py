@@ -1,4 +1,4 @@
-"""Tests of workflow/scripts/pedflow.py and of reference/bottleneck_experiments.yaml: the reference file's
+"""Tests of workflow/studies/pedflow.py and of reference/bottleneck_experiments.yaml: the reference file's
 form (every entry has a source and a width range; bad entries are refused with file, entry and key), the
 straight-line fit and the pooled fits on made-up data with a known answer, the band comparison, the
 stadium of the size rule, and the whole script on synthetic CSV files.
@@ -15,13 +15,14 @@ import re
 import sys
 import tempfile
 import unittest
+from types import SimpleNamespace
 
 import numpy as np
 import yaml
 
 ROOT = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..")
-sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
-import pedflow  # noqa: E402
+sys.path[:0] = [os.path.join(ROOT, "workflow"), os.path.join(ROOT, "workflow", "scripts")]
+from studies import pedflow  # noqa: E402
 
 REFERENCE = os.path.join(ROOT, "reference", "bottleneck_experiments.yaml")
 
@@ -207,12 +208,9 @@ class Script(unittest.TestCase):
                 yaml.safe_dump({"model": "pedestrian", "driving": {"v0": 6.0, "g": 1.0},
                                 "particles": {"diameter": 0.36, "aspect_ratio": 2, "size_rule": "equal_area"}}, fh)
             out = {k: os.path.join(t, k) for k in ("points", "bands", "experiments", "curves", "json", "vars", "table")}
-            args = ["--reference", reference, "--published", published, "--pedexp", pedexp, "--pedexp-fit", fit,
-                    "--table1", table1, "--social", social, "--social-d", "0.36", "--level", "0.95",
-                    "--profile", "test", "--summaries", os.path.join(run, "summary.json")]
-            for k, v in out.items():
-                args += [f"--{k}", v]
-            self.assertEqual(pedflow.main(args), 0)
+            pedflow.run(SimpleNamespace(
+                reference=reference, published=published, pedexp=pedexp, pedexp_fit=fit, table1=table1, social=social,
+                social_d=0.36, level=0.95, profile="test", summaries=[os.path.join(run, "summary.json")], **out))
 
             with open(out["points"], newline="") as fh:
                 pts = list(csv.DictReader(fh))

@@ -161,7 +161,6 @@ rule paper:
         numerics=NUMERICS_OUTPUTS,
         studies=STUDY_OUTPUTS,
         movies=MOVIE_OUTPUTS,
-        pedflow=PEDFLOW_OUTPUTS,
         fidelity=FIDELITY_OUTPUTS,
     output:
         "paper/paper.pdf",

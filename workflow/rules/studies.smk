@@ -66,7 +66,9 @@ rule studies_tex:
     output:
         "paper/generated/studies.tex",
     params:
-        lines="".join(f"\\\\input{{sections/{name}.tex}}\\n" for name in STUDIES),
+        lines="".join(
+            f"\\\\input{{sections/{name}.tex}}\\n" for name, st in STUDIES.items() if getattr(st, "LISTED", True)
+        ),
     log:
         "logs/paper/studies_tex.log",
     conda:

@@ -15,7 +15,9 @@ A study module defines:
                           by name (out.means, ...)
     figures(config)       {figure name: (gnuplot script, {gnuplot variable: OUTPUTS name}, {variable: value})}:
                           figures/out/<name>.pdf and .png, drawn with those variables, pdf and png
-and its paper section is paper/sections/<name>.tex. A study of several parts is a package,
+and its paper section is paper/sections/<name>.tex, which paper/generated/studies.tex inputs (among the
+studies' sections of the paper) unless the module sets LISTED = False (paper/paper.tex then inputs it
+where it belongs). A study of several parts is a package,
 workflow/studies/<name>/, whose __init__.py defines the above.
 """
 

@@ -1,14 +1,10 @@
-#!/usr/bin/env python3
 """The pedestrian model against bottleneck experiments with people: specific flow Q/D against the exit
-width D, beside the published experiments (issue 15, item 4; paper/sections/pedflow.tex).
-
-    pedflow.py --reference reference/bottleneck_experiments.yaml --published config/published.yaml
-        --pedexp data/pedexp.csv --pedexp-fit data/pedexp_fit.json --table1 data/table1.csv
-        --social data/social.csv --social-d 0.36 --level 0.95 --profile quick
-        --summaries data/runs/pedexp/.../seed~1/summary.json ... (first-seed runs: their scene.yaml)
-        --points data/pedflow.csv --bands data/pedflow_bands.csv --experiments data/pedflow_exp.csv
-        --curves data/pedflow_curves.csv --json data/pedflow.json
-        --vars paper/generated/pedflow_vars.tex --table paper/generated/pedflow_table.tex
+width D, beside the published experiments (issue 15, item 4; paper/sections/pedflow.tex), as one study
+(workflow/studies/__init__.py) with no simulation of its own. Config: the `pedflow:` block (its reference
+file, reference/bottleneck_experiments.yaml, and the pedestrian-exponent experiment); the figure:
+figures/pedflow.gp. Inputs: the exponent experiment's means and fit, Table 1's means, the social study's
+data/social.csv and the first-seed runs of the first two (the particle shape their resolved scenes give);
+outputs: OUTPUTS below.
 
 Units: one particle is one person, so the model's Q (particles/s) is persons/s and Q/D with D in metres
 is persons/(m s), the experiments' specific flow J/b. What is computed (every number of the paper's
@@ -30,19 +26,31 @@ section comes from here):
     equal_width; sim/src/bodies.cpp shape_from_diameter): its length (the shoulder width), its width, its area.
 """
 
-import argparse
 import json
 import math
 import os
 import re
 import sys
+from types import SimpleNamespace
 
 import numpy as np
 import yaml
 from scipy import optimize, stats
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, finite, g, macro_name, num, read_csv, write  # noqa: E402
+import sweeps  # workflow/scripts/: the sweeps' experiments
+from pipeline.tex import esc, f, fd, finite, g, macro_name, num, read_csv, write
+
+BLOCK = "pedflow"
+LISTED = False  # its section is part of the reproduction's results: paper/paper.tex inputs it there
+OUTPUTS = {
+    "points": "data/pedflow.csv",
+    "bands": "data/pedflow_bands.csv",
+    "experiments": "data/pedflow_exp.csv",
+    "curves": "data/pedflow_curves.csv",
+    "json": "data/pedflow.json",
+    "vars": "paper/generated/pedflow_vars.tex",
+    "table": "paper/generated/pedflow_table.tex",
+}
 
 ENTRY_KEYS = ["id", "authors", "title", "journal", "year", "volume", "pages", "doi", "setup", "measured",
               "statement", "checked", "data", "width_range_m", "in_figure", "attribution"]
@@ -277,7 +285,7 @@ def model_points(pedexp, table1, social, social_d, published):
     return pts
 
 
-def analyse(ref, pedexp, fit_json, table1, social, social_d, published, shapes, drive, level):
+def compute(ref, pedexp, fit_json, table1, social, social_d, published, shapes, drive, level):
     bl = bands(ref)
     exp_pts = experiment_points(ref)
     pts = model_points(pedexp, table1, social, social_d, published)
@@ -485,29 +493,24 @@ def table(res):
     return "\n".join(rows) + "\n"
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    for k in ("reference", "published", "pedexp", "pedexp-fit", "table1", "social", "points", "bands",
-              "experiments", "curves", "json", "vars", "table", "profile"):
-        ap.add_argument(f"--{k}", required=True)
-    ap.add_argument("--social-d", type=float, required=True, help="m, the reference diameter of social.D (D/d)")
-    ap.add_argument("--level", type=float, required=True, help="two-sided level of the intervals, in (0, 1)")
-    ap.add_argument("--summaries", nargs="*", default=[], help="first-seed summaries: their scene.yaml")
-    a = ap.parse_args(argv)
+def run(a):
+    """a: reference, published, pedexp, pedexp_fit, table1, social (the input paths), social_d (m), level,
+    profile, summaries (first-seed runs: their scene.yaml), points, bands, experiments, curves, json, vars,
+    table (the outputs)."""
     if not 0 < a.level < 1:
-        ap.error(f"--level {a.level}: allowed (0, 1) (config key pedflow.level)")
+        sys.exit(f"pedflow: level {a.level}: allowed (0, 1) (config key pedflow.level)")
     if not a.social_d > 0:
-        ap.error(f"--social-d {a.social_d}: allowed > 0 m (config key social.d)")
+        sys.exit(f"pedflow: social d {a.social_d}: allowed > 0 m (config key social.d)")
     try:
         ref = load_reference(a.reference)
     except ReferenceError as err:
-        sys.exit(f"pedflow.py: {err}")
+        sys.exit(f"pedflow: {err}")
     with open(a.published) as fh:
         published = yaml.safe_load(fh)
     with open(a.pedexp_fit) as fh:
         fit_json = json.load(fh)
     shapes, drive = scene_shapes(a.summaries)
-    res = analyse(ref, read_csv(a.pedexp), fit_json, read_csv(a.table1), read_csv(a.social), a.social_d,
+    res = compute(ref, read_csv(a.pedexp), fit_json, read_csv(a.table1), read_csv(a.social), a.social_d,
                   published, shapes, drive, a.level)
     res["ref_entries"] = ref["experiments"]
 
@@ -529,11 +532,52 @@ def main(argv=None):
                         "'within' otherwise; 'no band' where no band covers its width. Descriptive, not a claim.")
     write(a.json, json.dumps(finite(out), indent=1, allow_nan=False) + "\n")
     m = macros(res, a.profile)
-    write(a.vars, "% written by workflow/scripts/pedflow.py; do not edit\n"
+    write(a.vars, "% written by workflow/studies/pedflow.py; do not edit\n"
           + "".join(f"\\newcommand{{\\{k}}}{{{v}}}\n" for k, v in m.items()))
     write(a.table, table(res))
-    return 0
 
 
-if __name__ == "__main__":
-    sys.exit(main())
+def runs(config):
+    return []  # no simulation of its own
+
+
+def inputs(config):
+    return {"reference": config[BLOCK]["reference"], "pedexp": f"data/{_exp(config)}.csv",
+            "pedexp_fit": f"data/{_exp(config)}_fit.json", "table1": f"data/{_table1(config)}.csv",
+            "social": "data/social.csv", "first": _first_seed_summaries(config)}
+
+
+def analyse(config, inputs, out):
+    run(SimpleNamespace(
+        reference=inputs.reference, published=inputs.published, pedexp=inputs.pedexp, pedexp_fit=inputs.pedexp_fit,
+        table1=inputs.table1, social=inputs.social, social_d=float(config["social"]["d"]),
+        level=float(config[BLOCK]["level"]), profile=config["profile"], summaries=list(inputs.first),
+        points=out.points, bands=out.bands, experiments=out.experiments, curves=out.curves, json=out.json,
+        vars=out.vars, table=out.table))
+
+
+def figures(config):
+    exp = sweeps.experiment(config, _exp(config))
+    n = len(sweeps.seeds(exp))
+    return {"pedflow": ("figures/pedflow.gp",
+                        {"pointsfile": "points", "bandsfile": "bands", "expfile": "experiments", "curvesfile": "curves"},
+                        {"aspects": " ".join(sweeps.param_values(exp)),
+                         "plottitle": "Specific flow, model and experiments [{} profile, {} seed{} per model point]".format(
+                             config["profile"], n, "s" if n > 1 else "")})}
+
+
+def _exp(config):
+    return config[BLOCK]["experiment"]
+
+
+def _table1(config):
+    return config["table1"]["experiment"]
+
+
+def _first_seed_summaries(config):
+    """The first-seed runs of the pedestrian-exponent experiment and of Table 1: their resolved scenes give
+    the stadium the model's pedestrians are."""
+    out = []
+    for name in (_exp(config), _table1(config)):
+        out += sweeps.summaries(config, name, seed=sweeps.seeds(sweeps.experiment(config, name))[0])
+    return out
