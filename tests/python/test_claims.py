@@ -1,6 +1,6 @@
 """Tests of the statistical verdicts of workflow/scripts/claims.py (issue 15, item 6): each test
-builds data on which the previous rule (kept as previous_*) and the revised one disagree, or
-checks a revised rule's error rate.
+builds data on which the previous rule (retired; in the history up to f1699d4) and the revised one
+disagree, or checks a revised rule's error rate.
 
     python3 -m unittest -v test_claims        (from tests/python; CTest runs it: tests/python/CMakeLists.txt)
 """
@@ -38,8 +38,6 @@ class Combine(unittest.TestCase):
 class Exponents(unittest.TestCase):
     def test_interval_that_cannot_tell_3_2_from_1_9_is_inconclusive(self):
         wide = fit(1.7, [1.45, 1.95])  # 0.5 wide: the previous rule (<= 0.6) called it conclusive
-        claims.MAX_WIDTH[0] = 0.6
-        self.assertTrue(claims.previous_overlaps(wide["beta_ci_boot"], 1.4, 1.7))
         self.assertEqual(claims.exponent_part(wide, 1.4, 1.7, 0.6, 0.05, TELL)[0], claims.INCONCLUSIVE)
         narrow = fit(1.55, [1.45, 1.65])
         self.assertEqual(claims.exponent_part(narrow, 1.4, 1.7, 0.6, 0.05, TELL)[0], claims.HOLDS)
@@ -101,6 +99,7 @@ class Multiplicity(unittest.TestCase):
         trials, alpha = 300, 0.05
         for n_v0, n_widths in ((3, 5), (5, 7), (8, 9)):
             new_fail = old_fail = 0
+            # the previous rule: a decrease beyond 2 combined standard errors in any pair, uncorrected
             for _ in range(trials):
                 means, runs = {}, {}
                 for i in range(n_v0):
@@ -111,7 +110,7 @@ class Multiplicity(unittest.TestCase):
                 self.assertEqual(m, (n_v0 - 1) * n_widths)
                 new_fail += rejected > 0
                 vs = sorted(means, key=float)
-                old_fail += claims.previous_c4_drops(means, vs, 2.0)[0] > 0
+                old_fail += any(claims.compare(means[hi], means[lo], 2.0)[2] for lo, hi in zip(vs, vs[1:]))
             self.assertLessEqual(new_fail / trials, alpha + 0.03, (n_v0, n_widths, new_fail))
             if n_v0 * n_widths >= 35:  # the uncorrected rule fails ever more often
                 self.assertGreater(old_fail / trials, 3 * alpha, (n_v0, n_widths, old_fail))
@@ -161,8 +160,9 @@ class ForcesChangeInTime(unittest.TestCase):
         rng = np.random.default_rng(3)
         noise = {(s, k): 0.4 + 0.05 * rng.standard_normal() for s in range(1, 4) for k in range(10)}
         rows = force_rows("v", 3, 10, lambda s, k: noise[(s, k)], 0.3)
-        old_parts, _ = claims.previous_c6(rows)
-        self.assertEqual(old_parts, [True])  # top10_share 0.3 >= 0.2 and 'varies'
+        # the previous rule: some seed and band whose SD over times exceeds the binomial SD
+        sd = np.std([noise[(1, k)] for k in range(10)], ddof=1)
+        self.assertGreater(sd, np.sqrt(0.4 * 0.6 / 600))
         r = claims.judge_c6(rows, 0.05)
         self.assertIn("fails)", r["evidence"])
         self.assertNotEqual(r["verdict"], "reproduced")

@@ -86,7 +86,6 @@ rule claims:
         json="data/claims.json",
         tex="paper/generated/claims.tex",
         vars="paper/generated/claims_vars.tex",
-        changes="paper/generated/verdict_changes.tex",
     params:
         python=PYTHON,
         pedestrian=config["claims"]["pedestrian"],
@@ -107,5 +106,5 @@ rule claims:
         " --pedestrian {params.pedestrian} --published {input.published}"
         " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
         " --max-interval {params.max_interval} --alpha {params.alpha}"
-        " --json {output.json} --tex {output.tex} --vars {output.vars} --changes {output.changes}"
+        " --json {output.json} --tex {output.tex} --vars {output.vars}"
         " {input.fits} > {log} 2>&1"

@@ -146,7 +146,6 @@ rule paper:
             "paper/generated/exponents_vars.tex",
             "paper/generated/claims.tex",
             "paper/generated/claims_vars.tex",
-            "paper/generated/verdict_changes.tex",
             "paper/generated/vars.tex",
             "paper/generated/runtime.tex",
             "paper/generated/choices.tex",

@@ -38,9 +38,6 @@ is), *not tested* when no part has data (combine()).
   "Changes with time": a one-way ANOVA (scipy f_oneway) of each band's fraction over the force
   times, the seeds as replicates (between-time vs between-seed variance), Holm over the bands.
 
-The rules before this revision are kept as previous_*() functions, only to show in the paper which
-verdicts changed (paper/generated/verdict_changes.tex).
-
 C8 (faster-is-slower from a social repulsion) is judged from data/social_verdict.json (the paper's
 model with and without repulsion, workflow/scripts/social_verdict.py) and data/helbing_verdict.json
 (Helbing's room); its criterion is in judge_c8().
@@ -438,285 +435,6 @@ def judge_c6(rows, alpha):
     }
 
 
-# ---- The rules before issue 15 item 6, KEPT ONLY for the table of changed verdicts ------------
-# (paper/generated/verdict_changes.tex). Not used for any verdict of data/claims.json.
-
-def previous_verdict(parts):
-    if all(parts):
-        return "reproduced"
-    return "partly" if any(parts) else "not reproduced"
-
-
-def previous_interval(fit):
-    ci = fit.get("beta_ci_boot") or fit.get("beta_ci_cov")
-    kind = "bootstrap" if fit.get("beta_ci_boot") else "covariance"
-    return ci, kind
-
-
-MAX_WIDTH = [0.6]  # set from --max-interval
-
-
-def previous_conclusive(ci):
-    return ci is not None and ci[1] - ci[0] <= MAX_WIDTH[0]
-
-
-def previous_overlaps(ci, lo, hi):
-    return previous_conclusive(ci) and ci[0] <= hi and ci[1] >= lo
-
-
-def previous_load_fits(paths):
-    """The old reading of the fits: converged ones only (a failed fit did not count)."""
-    return [(e, g, m, {k: x for k, x in forms.items() if x["converged"]})
-            for e, g, m, forms in load_fits(paths)
-            if any(x["converged"] for x in forms.values())]
-
-
-def previous_beta_text(exp, group, forms):
-    parts = []
-    for form in ("power", "beverloo"):
-        fit = forms.get(form)
-        if not fit:
-            continue
-        ci, kind = previous_interval(fit)
-        ci_s = f"[{f(ci[0])}, {f(ci[1])}]" if ci else "(no interval)"
-        parts.append(f"{'plain' if form == 'power' else 'Beverloo'} {f(fit['beta'])} {ci_s}")
-    return f"{exp} {group}: " + ", ".join(parts)
-
-
-def previous_c6(fo):
-    """C6's previous parts: ([nondemocratic and varies per variant], evidence)."""
-    band_cols = [c for c in fo[0] if c.startswith("frac_")] if fo else []
-    parts, ev = [], []
-    by_var = {}
-    for r in fo:
-        by_var.setdefault(r["variant"], []).append(r)
-    for v, rows in by_var.items():
-        top = [num(r["top10_share"]) for r in rows if math.isfinite(num(r["top10_share"]))]
-        top_mean = sum(top) / len(top) if top else float("nan")
-        nondemo = top_mean >= 0.2
-        varies = False
-        seeds = {r["seed"] for r in rows}
-        for s in seeds:
-            rs = [r for r in rows if r["seed"] == s]
-            n = sum(num(r["n_particles"]) for r in rs) / len(rs)
-            for c in band_cols:
-                p = [num(r[c]) for r in rs]
-                if len(p) < 3:
-                    continue
-                m = sum(p) / len(p)
-                sd = math.sqrt(sum((x - m) ** 2 for x in p) / (len(p) - 1))
-                if m > 0 and sd > math.sqrt(m * (1 - m) / n):
-                    varies = True
-        parts.append(nondemo and varies)
-        ev.append(f"{v}: top 10\\% carry {f(top_mean * 100, 2)}\\% of the load, band fractions "
-                  f"{'vary' if varies else 'do not vary'} beyond sampling noise")
-    return parts, ev
-
-
-def previous_c4_drops(sp, vs, S):
-    """C4's previous count of significant decreases between neighbouring v0 (no correction)."""
-    drops = 0
-    pairs = 0
-    for i in range(len(vs) - 1):
-        c, _, lw, _ = compare(sp[vs[i + 1]], sp[vs[i]], S)
-        drops += lw
-        pairs += len(c)
-    return drops, pairs
-
-
-def previous_claims(a, pub):
-    """The verdicts of C1-C7 by the previous rules (code as it was, evidence dropped)."""
-    S, M = a.sigmas, a.majority
-    MAX_WIDTH[0] = a.max_interval
-    results = {}
-    fits = previous_load_fits(a.fits)
-    gran = [x for x in fits if x[2] == "granular"]
-    ped = [x for x in fits if x[0] == a.pedestrian]
-
-    # C1: granular power law with exponent in the published range, judged with each form.
-    lo, hi = pub["power_law"]["granular_beta_range"]
-    agree = {form: [previous_overlaps(previous_interval(x[3][form])[0], lo, hi) for x in gran if form in x[3]]
-             for form in FORMS}
-    if not gran:
-        v1 = "not tested"
-    elif any(v and all(v) and len(v) == len(gran) for v in agree.values()):
-        v1 = "reproduced"
-    else:
-        v1 = "partly" if any(any(v) for v in agree.values()) else "not reproduced"
-    results["C1"] = {
-        "verdict": v1,
-        "criterion": f"with one of the two fitted forms, the 95\\% interval of the exponent of every "
-                     f"granular series is narrower than {f(a.max_interval, 2)} and overlaps [{lo}, {hi}] "
-                     f"(partly: some series, or some series with either form)",
-        "evidence": "; ".join(f"{FORMS[form]}: {sum(v)} of {len(v)} series agree, "
-                              f"{sum(previous_conclusive(previous_interval(x[3][form])[0]) for x in gran if form in x[3])}"
-                              f" conclusive"
-                              for form, v in agree.items()) + "; "
-                    + "; ".join(previous_beta_text(e, g, forms) for e, g, _, forms in gran),
-    }
-
-    # C2: mu != 0 similar to each other; mu = 0 clearly higher.
-    fr = series(read_csv(a.friction))
-    zero = [v for v in fr if num(v) == 0]
-    nonzero = [v for v in fr if num(v) != 0 and math.isfinite(num(v))]
-    parts, ev = [], []
-    if len(nonzero) >= 2:
-        sims = []
-        for i in range(len(nonzero)):
-            for j in range(i + 1, len(nonzero)):
-                common, _, _, rel = compare(fr[nonzero[i]], fr[nonzero[j]], S)
-                frac = sum(r < a.similar for r in rel) / len(rel) if rel else 0
-                sims.append(frac >= M)
-                ev.append(f"$\\mu={nonzero[i]}$ vs {nonzero[j]}: relative difference "
-                          f"{f(min(rel) * 100, 2)}--{f(max(rel) * 100, 2)}\\%, below "
-                          f"{f(a.similar * 100, 2)}\\% at {sum(r < a.similar for r in rel)} of {len(rel)} widths"
-                          if rel else "no common widths")
-        parts.append(all(sims))
-    else:
-        parts.append(False)
-        ev.append("similarity of $\\mu\\neq0$ series not testable (fewer than two such values)")
-    if zero and nonzero:
-        highs = []
-        for v in nonzero:
-            common, higher, lower, _ = compare(fr[zero[0]], fr[v], S)
-            highs.append(bool(common) and higher / len(common) >= M)
-            ev.append(f"$\\mu=0$ above $\\mu={v}$ at {higher} of {len(common)} widths")
-        parts.append(all(highs))
-    results["C2"] = {
-        "verdict": previous_verdict(parts) if parts else "not tested",
-        "criterion": f"$\\mu\\neq0$ series similar (relative difference $<{f(a.similar * 100, 2)}$\\%) and "
-                     f"$\\mu=0$ significantly higher, each at $\\geq{f(M * 100, 2)}$\\% of the widths",
-        "evidence": "; ".join(ev),
-    }
-
-    # C3: poly faster than mono, gap growing with D/d.
-    po = series(read_csv(a.poly))
-    parts, ev = [], []
-    if "mono" in po and "poly" in po:
-        common, higher, lower, _ = compare(po["poly"], po["mono"], S)
-        parts.append(bool(common) and higher / len(common) >= M)
-        ev.append(f"poly above mono at {higher} of {len(common)} widths (below at {lower})")
-        xs = common
-        gaps = [po["poly"][x][0] - po["mono"][x][0] for x in xs]
-        errs = [max(math.hypot(po["poly"][x][1], po["mono"][x][1]), 1e-12) for x in xs]
-        if len(xs) >= 3:
-            w = [1 / e ** 2 for e in errs]
-            sw = sum(w)
-            mx = sum(wi * x for wi, x in zip(w, xs)) / sw
-            my = sum(wi * g for wi, g in zip(w, gaps)) / sw
-            sxx = sum(wi * (x - mx) ** 2 for wi, x in zip(w, xs))
-            slope = sum(wi * (x - mx) * (g - my) for wi, x, g in zip(w, xs, gaps)) / sxx
-            se = math.sqrt(1 / sxx)
-            parts.append(slope > S * se)
-            ev.append(f"slope of the gap vs $D/d$: {f(slope)} $\\pm$ {f(se)} s$^{{-1}}$")
-    results["C3"] = {
-        "verdict": previous_verdict(parts) if parts else "not tested",
-        "criterion": f"poly significantly above mono at $\\geq{f(M * 100, 2)}$\\% of the widths, and the "
-                     f"weighted slope of the gap vs $D/d$ positive by more than {f(S, 2)} standard errors",
-        "evidence": "; ".join(ev),
-    }
-
-    # C4: higher v0, higher Q; no significant decrease.
-    sp = series(read_csv(a.speed))
-    vs = sorted((v for v in sp if math.isfinite(num(v))), key=num)
-    parts, ev = [], []
-    if len(vs) >= 2:
-        common, higher, lower, _ = compare(sp[vs[-1]], sp[vs[0]], S)
-        parts.append(bool(common) and higher / len(common) >= M)
-        ev.append(f"$v_0={vs[-1]}$ above $v_0={vs[0]}$ at {higher} of {len(common)} widths")
-        drops, pairs = previous_c4_drops(sp, vs, S)
-        parts.append(drops == 0)
-        ev.append(f"significant decreases between neighbouring $v_0$: {drops} of {pairs}")
-    results["C4"] = {
-        "verdict": previous_verdict(parts) if parts else "not tested",
-        "criterion": f"largest $v_0$ significantly above smallest at $\\geq{f(M * 100, 2)}$\\% of the "
-                     f"widths, and no significant decrease between neighbouring $v_0$",
-        "evidence": "; ".join(ev),
-    }
-
-    # C5: Table 1 orderings.
-    t1 = {}
-    for r in read_csv(a.table1):
-        t1[(r["model"], round(num(r["aspect_ratio"]), 3))] = (num(r["Q_mean"]), num(r["Q_err"]))
-    aspects = sorted({k[1] for k in t1})
-    parts, ev = [], []
-    if len(aspects) == 2 and len(t1) == 4:
-        a1, a2 = aspects
-
-        def sig(x, y, what):
-            qx, ex = t1[x]
-            qy, ey = t1[y]
-            holds = qx - qy > S * math.hypot(ex, ey)
-            ev.append(f"{what}: {f(qx)} vs {f(qy)} ({'holds' if holds else 'does not hold'})")
-            return holds
-
-        parts.append(sig(("granular", a1), ("granular", a2), f"granular {a1} $>$ {a2}"))
-        parts.append(sig(("pedestrian", a1), ("pedestrian", a2), f"pedestrian {a1} $>$ {a2}"))
-        parts.append(sig(("granular", a1), ("pedestrian", a1), f"granular $>$ pedestrian at {a1}"))
-        parts.append(sig(("granular", a2), ("pedestrian", a2), f"granular $>$ pedestrian at {a2}"))
-    results["C5"] = {
-        "verdict": previous_verdict(parts) if parts else "not tested",
-        "criterion": "each of the four orderings of Table 1 significant",
-        "evidence": "; ".join(ev),
-    }
-
-    # C6: non-democratic and time-dependent forces.
-    parts, ev = previous_c6(read_csv(a.forces))
-    results["C6"] = {
-        "verdict": previous_verdict(parts) if parts else "not tested",
-        "criterion": "in every Table 1 model the 10\\% most loaded particles carry $\\geq20$\\% of the "
-                     "summed contact force (twice an equal share), and the fraction of particles in some "
-                     "band varies over the force times by more than the binomial standard deviation",
-        "evidence": "; ".join(ev),
-    }
-
-    # C7: pedestrian exponent 1.9 +- 0.1.
-    pb = pub["power_law"]["pedestrian_beta"]
-    plo, phi = pb["value"] - pb["err"], pb["value"] + pb["err"]
-    ev = []
-    if ped:
-        v7 = "not reproduced"
-        for form in FORMS:
-            cis = [previous_interval(x[3][form])[0] for x in ped if form in x[3]]
-            g_hi = [previous_interval(x[3][form])[0][1] for x in gran
-                    if form in x[3] and previous_conclusive(previous_interval(x[3][form])[0])]
-            if cis and all(previous_overlaps(c, plo, phi) for c in cis):
-                v7 = "reproduced"
-            elif (v7 != "reproduced" and cis and g_hi
-                  and all(previous_conclusive(c) and c[0] > max(g_hi) for c in cis)):
-                v7 = "partly"
-        ev += [previous_beta_text(e, g, forms) for e, g, _, forms in ped]
-    else:
-        v7 = "not tested"
-    results["C7"] = {
-        "verdict": v7,
-        "criterion": f"with one of the two fitted forms, the 95\\% interval of every pedestrian "
-                     f"exponent is narrower than {f(a.max_interval, 2)} and overlaps [{f(plo)}, {f(phi)}] (partly: with one form it lies above the "
-                     f"intervals of all granular series, i.e. the deviation from Beverloo is seen but "
-                     f"not its size)",
-        "evidence": "; ".join(ev),
-    }
-
-    return {k: v["verdict"] for k, v in results.items()}
-
-
-# Old rule and new rule of each claim, in a few words, for the table of changed verdicts.
-RULE_CHANGES = {
-    "C1": ("bootstrap interval (else covariance) narrower than the maximum and overlapping the range; failed fits dropped",
-           "covariance interval (Student $t$); inconclusive if it cannot tell {beverloo} from {pbeta}; $\\chi^2$ goodness of fit; failed fits count"),
-    "C2": ("similar: relative difference of the means below the margin",
-           "similar: TOST equivalence (two one-sided Welch tests) within the margin"),
-    "C3": ("unchanged", "unchanged"),
-    "C4": ("no decrease beyond {sigmas} standard errors in any of the pairs (no multiplicity correction)",
-           "one-sided Welch tests, Holm over all pairs and widths"),
-    "C5": ("each ordering significant, or not",
-           "untestable where the 95\\% interval of the difference is wider than the published gap"),
-    "C6": ("top 10\\% carry $\\geq${top}\\% of the raw load; some seed and band varies beyond the binomial SD",
-           "top 10\\% of the load relative to a smooth position field; ANOVA of time vs seed variance, Holm"),
-    "C7": ("as C1, on the converged fits only", "as C1, a failed fit counts"),
-}
-
-
 def judge_c8(helbing_path, social_path):
     """C8 from Helbing's room (helbing_verdict.py) and the paper's model with and without social
     repulsion (social_verdict.py), each judged there by its own stated criterion."""
@@ -776,7 +494,7 @@ def judge_c8(helbing_path, social_path):
 def main():
     ap = argparse.ArgumentParser()
     for k in ("friction", "friction-runs", "poly", "speed", "speed-runs", "table1", "forces", "published",
-              "json", "tex", "vars", "changes", "pedestrian", "helbing-verdict", "social-verdict"):
+              "json", "tex", "vars", "pedestrian", "helbing-verdict", "social-verdict"):
         ap.add_argument("--" + k, required=True)
     ap.add_argument("--sigmas", type=float, default=2.0)
     ap.add_argument("--majority", type=float, default=0.8)
@@ -810,11 +528,9 @@ def main():
     results["C7"] = judge_c7(ped, gran, pb["value"] - pb["err"], pb["value"] + pb["err"], a.max_interval,
                              a.alpha, tell)
     results["C8"] = judge_c8(a.helbing_verdict, a.social_verdict)
-    previous = previous_claims(a, pub)
-    previous["C8"] = results["C8"]["verdict"]  # unchanged rule
 
     texts = {c["id"]: c["text"] for c in pub["claims"]}
-    out = {k: dict(v, text=texts.get(k, ""), previous_verdict=previous.get(k)) for k, v in results.items()}
+    out = {k: dict(v, text=texts.get(k, "")) for k, v in results.items()}
     out["_criteria"] = {"sigmas": S, "majority": M, "similar": a.similar,
                         "max_interval": a.max_interval, "alpha": a.alpha}
     write(a.json, json.dumps(out, indent=1) + "\n")
@@ -829,21 +545,7 @@ def main():
     lines += [r"\bottomrule", r"\end{longtable}"]
     write(a.tex, "\n".join(lines) + "\n")
 
-    lines = [r"% generated by workflow/scripts/claims.py -- do not edit",
-             r"\begin{longtable}{@{}p{0.05\linewidth}p{0.3\linewidth}p{0.33\linewidth}p{0.11\linewidth}p{0.11\linewidth}@{}}",
-             r"\toprule claim & previous rule & new rule & previous verdict & new verdict \\ \midrule \endhead"]
-    for k in sorted(RULE_CHANGES):
-        old_rule, new_rule = (x.format(beverloo=f(BEVERLOO_BETA), pbeta=f(tell[1]), sigmas=f(S, 2),
-                                       top=f(TOP10_SHARE * 100, 2))
-                              for x in RULE_CHANGES[k])
-        changed = previous[k] != results[k]["verdict"]
-        new = f"\\textbf{{{results[k]['verdict']}}}" if changed else results[k]["verdict"]
-        lines.append(f"{k} & {old_rule} & {new_rule} & {previous[k]} & {new} \\\\")
-    lines += [r"\bottomrule", r"\end{longtable}"]
-    write(a.changes, "\n".join(lines) + "\n")
-
     counts = {v: sum(r["verdict"] == v for r in results.values()) for v in VERDICTS}
-    n_changed = sum(previous[k] != results[k]["verdict"] for k in RULE_CHANGES)
     lines = [r"% generated by workflow/scripts/claims.py -- do not edit"]
     lines += [
         f"\\newcommand{{\\ClaimsReproduced}}{{{counts['reproduced']}}}",
@@ -852,7 +554,6 @@ def main():
         f"\\newcommand{{\\ClaimsInconclusive}}{{{counts['inconclusive']}}}",
         f"\\newcommand{{\\ClaimsUntestable}}{{{counts['untestable']}}}",
         f"\\newcommand{{\\ClaimsNotTested}}{{{counts['not tested']}}}",
-        f"\\newcommand{{\\ClaimsChanged}}{{{n_changed}}}",
         f"\\newcommand{{\\ClaimSigmas}}{{{f(S, 2)}}}",
         f"\\newcommand{{\\ClaimMajority}}{{{f(M * 100, 2)}\\%}}",
         f"\\newcommand{{\\ClaimAlpha}}{{{f(a.alpha, 2)}}}",
@@ -860,9 +561,8 @@ def main():
     ]
     for k, r in results.items():
         lines.append(f"\\newcommand{{\\{macro_name('Verdict', k)}}}{{{r['verdict']}}}")
-        lines.append(f"\\newcommand{{\\{macro_name('PreviousVerdict', k)}}}{{{previous[k]}}}")
     write(a.vars, "\n".join(lines) + "\n")
-    print(json.dumps({k: [previous[k], v["verdict"]] for k, v in results.items()}))
+    print(json.dumps({k: v["verdict"] for k, v in results.items()}))
 
 
 if __name__ == "__main__":
