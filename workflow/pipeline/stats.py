@@ -1,7 +1,9 @@
-"""The statistics every verdict uses, on scipy: one home for the intervals and tests."""
+"""The statistics every verdict uses, on scipy: one home for the intervals and tests (Student t
+intervals, Welch's test, TOST equivalence, Holm's correction)."""
 
 import math
 
+import numpy as np
 from scipy import stats
 
 LEVEL = 0.95  # two-sided level of the Student-t intervals of a mean
@@ -24,3 +26,32 @@ def welch(a, b, alternative="two-sided"):
     """Welch's t-test of the means of a and b (scipy.stats.ttest_ind, equal_var=False): (t, p)."""
     r = stats.ttest_ind(a, b, equal_var=False, alternative=alternative)
     return float(r.statistic), float(r.pvalue)
+
+
+def welch_p(a, b, alternative, shift=0.0):
+    """p of the Welch test of mean(a) - mean(b) against `shift` (alternative 'less'/'greater'); NaN with
+    fewer than 2 values in a or b, 1 (no evidence) when p is undefined (no spread)."""
+    a, b = np.asarray(a, dtype=float), np.asarray(b, dtype=float)
+    if len(a) < 2 or len(b) < 2:
+        return float("nan")
+    p = welch(a - shift, b, alternative)[1]
+    return p if math.isfinite(p) else 1.0
+
+
+def tost(a, b, margin):
+    """(p of equivalence |mean(a) - mean(b)| < margin, p of a difference beyond the margin):
+    two one-sided Welch tests each (TOST; the second is Bonferroni-corrected over its two sides)."""
+    p_eq = max(welch_p(a, b, "greater", -margin), welch_p(a, b, "less", margin))
+    p_diff = min(1.0, 2 * min(welch_p(a, b, "greater", margin), welch_p(a, b, "less", -margin)))
+    return p_eq, p_diff
+
+
+def holm(pvalues, alpha):
+    """Holm's step-down rejections (family-wise error <= alpha) of a list of p values."""
+    p = np.asarray(pvalues, dtype=float)
+    reject = np.zeros(len(p), dtype=bool)
+    for rank, i in enumerate(np.argsort(p)):
+        if not p[i] <= alpha / (len(p) - rank):
+            break
+        reject[i] = True
+    return reject
