@@ -73,6 +73,11 @@ def fd(x, decimals=2):
     return f"{x:.{decimals}f}"
 
 
+def macro(name, value):
+    """\\newcommand{\\name}{value} (one line, no newline)."""
+    return f"\\newcommand{{\\{name}}}{{{value}}}"
+
+
 def macro_name(*parts):
     """A LaTeX macro name from arbitrary parts: letters only (digits spelled out)."""
     digits = "Zero One Two Three Four Five Six Seven Eight Nine".split()

@@ -19,7 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, num, read_csv, write  # noqa: E402
+from pipeline.tex import esc, f, fd, macro, num, read_csv, write  # noqa: E402
 
 QUANTITY = {
     "a (m/s^2)": r"$a$ (m\,s$^{-2}$)",
@@ -66,10 +66,6 @@ def count(x):
     """A large count as LaTeX: 1.06e6 -> $1.06\times10^{6}$."""
     mant, exp = f"{x:.2e}".split("e")
     return f"${mant}\\times10^{{{int(exp)}}}$"
-
-
-def macro(name, value):
-    return f"\\newcommand{{\\{name}}}{{{value}}}"
 
 
 def cases_table(rows):

@@ -12,11 +12,7 @@ import statistics
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, write  # noqa: E402
-
-
-def macro(name, value):
-    return f"\\newcommand{{\\{name}}}{{{value}}}\n"
+from pipeline.tex import esc, f, macro, write  # noqa: E402
 
 
 def main():
@@ -39,7 +35,6 @@ def main():
 
     mean = lambda key: statistics.fmean(m[key] for m in movies)  # noqa: E731
     out = [
-        f"% written by workflow/scripts/movies_tex.py from {len(movies)} exitflow-render --stats files\n",
         macro("MovieCount", len(movies)),
         macro("MovieProfile", esc(a.profile)),
         macro("MovieFps", "%g" % movies[0]["fps"]),
@@ -55,7 +50,8 @@ def main():
         macro("MovieGifKB", f(mean("gif_bytes") / 1e3)),
         macro("MovieGifFrames", movies[0]["gif_frames"]),
     ]
-    write(a.vars, "".join(out))
+    write(a.vars, f"% written by workflow/scripts/movies_tex.py from {len(movies)} exitflow-render --stats files\n"
+          + "".join(m + "\n" for m in out))
 
     # The posters side by side (figures/out/ is the paper's graphicspath), then one row per movie.
     width = min(0.32, 0.98 / len(movies))

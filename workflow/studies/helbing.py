@@ -50,7 +50,7 @@ import yaml
 from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
 from pipeline.runs import Run, fmt
 from pipeline.stats import LEVEL, t_summary, welch
-from pipeline.tex import esc, f, fd, g, num, read_csv, write
+from pipeline.tex import esc, f, fd, g, macro, num, read_csv, write
 
 BLOCK = "helbing"
 OUTPUTS = {
@@ -188,10 +188,6 @@ CRITERION = (
     "with Helbing's v0 (published.yaml, helbing_escape_panic.v0_min) when that lies strictly between "
     "the grid values next to our minimum (beyond an end of the grid: open towards 0 or infinity)."
 )
-
-
-def macro(name, value):
-    return f"\\newcommand{{\\{name}}}{{{value}}}"
 
 
 def judge(name, means, runs, alpha, seeds, published_v0):

@@ -15,11 +15,10 @@ import os
 import warnings
 
 import yaml
-from scipy import stats
 
 from pipeline.results import get
-from pipeline.tex import esc, f, g, num, read_csv, write
-from pipeline.stats import LEVEL  # the level of the T_k intervals in data/social.csv
+from pipeline.tex import esc, f, g, macro, num, read_csv, write
+from pipeline.stats import LEVEL, welch  # LEVEL: the level of the T_k intervals in data/social.csv
 
 MIN_N = 2  # samples a side for a Welch test
 CRITERION = (
@@ -44,10 +43,10 @@ def welch_greater(a, b):
         return (None, 1.0) if a[0] <= b[0] else (None, None)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # zero variance both sides: t is NaN
-        t, p = stats.ttest_ind(a, b, equal_var=False, alternative="greater")
+        t, p = welch(a, b, "greater")
     if not math.isfinite(p):
         return None, None
-    return float(t), float(p)
+    return t, p
 
 
 def q_samples(at_a, at_b):
@@ -92,10 +91,6 @@ def judge(model, rows, runs, alpha):
             "Q": {r["v0"]: num(r["Q_mean"]) for r in rows}, "Tk": {r["v0"]: num(r["Tk_mean"]) for r in rows},
             "clogged_evac": {r["v0"]: int(r["n_clogged"]) for r in rows},
             "clogged_steady": {r["v0"]: int(r["n_steady_clogged"]) for r in rows}}
-
-
-def macro(name, value):
-    return f"\\newcommand{{\\{name}}}{{{value}}}"
 
 
 def listing(texts):
