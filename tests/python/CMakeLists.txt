@@ -18,6 +18,10 @@ add_test(NAME python_deps
 add_test(NAME python_helbing
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_helbing
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
+# TeX output of the workflow's library (workflow/pipeline/tex.py): numbers by their size.
+add_test(NAME python_pipeline_tex
+         COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_pipeline_tex
+         WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
 add_test(NAME python_sweeps
          COMMAND ${EXITFLOW_PYTHON3} -m unittest -v test_sweeps
          WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})

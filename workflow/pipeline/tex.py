@@ -32,12 +32,16 @@ def esc(text):
 
 
 def f(x, digits=3):
-    """A number for the text: NaN -> '--', otherwise `digits` significant digits."""
+    """A number for the text: NaN -> '--', otherwise `digits` significant digits; below 1e-4 in
+    magnitude as a power of ten (3.1e-86 -> \\ensuremath{3.1\\times10^{-86}}), not as 88 decimals."""
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return "--"
     if x == 0:
         return "0"
     mag = math.floor(math.log10(abs(x)))
+    if mag < -4:
+        mant, exp = f"{x:.{max(0, digits - 1)}e}".split("e")
+        return f"\\ensuremath{{{mant}\\times10^{{{int(exp)}}}}}"
     decimals = max(0, digits - 1 - mag)
     return f"{x:.{decimals}f}"
 
