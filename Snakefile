@@ -7,7 +7,7 @@
 #
 # See docs/pipeline.md. The workflow lives in workflow/ (Snakemake catalog layout): rules in
 # workflow/rules/*.smk, scripts in workflow/scripts/ (the sweeps are expanded from the config by
-# workflow/scripts/sweeps.py), the library workflow/pipeline/, the conda environment in workflow/envs/, the SLURM profile in
+# workflow/pipeline/sweeps.py), the library workflow/pipeline/, the conda environment in workflow/envs/, the SLURM profile in
 # workflow/profiles/slurm/; the configs (config/base.yaml and its overlays) and the published values in
 # config/ (config/published.yaml). This file only includes the rule files and holds `rule all`.
 import os

@@ -35,7 +35,7 @@ from scipy import stats
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow", "scripts"))
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "workflow"))
 from pipeline import config as profiles  # noqa: E402  (config/base.yaml under an overlay)
-import sweeps  # noqa: E402
+from pipeline import sweeps  # noqa: E402
 
 
 def beverloo_jacobian(x, C, k, beta):

@@ -9,7 +9,7 @@ import unittest
 import numpy as np
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path.insert(0, os.path.join(ROOT, "workflow", "scripts"))
+sys.path[:0] = [os.path.join(ROOT, "workflow", "scripts"), os.path.join(ROOT, "workflow")]
 import bunker_size  # noqa: E402
 import fidelity_design  # noqa: E402
 

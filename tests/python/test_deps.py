@@ -79,10 +79,11 @@ class HiddenImports(unittest.TestCase):
         self.assertEqual(missing, [], "\n".join(sorted(set(missing))))
 
     def test_the_finder_sees_the_library(self):
-        # the check above rests on this: modulefinder follows sweeps -> pipeline.runs
+        # the check above rests on this: modulefinder follows scripts -> scripts and -> the package
         got = imported_files(os.path.join(WORKFLOW, "scripts", "bunker_size.py"))
         self.assertIn("workflow/pipeline/runs.py", got)
-        self.assertIn("workflow/scripts/sweeps.py", got)
+        self.assertIn("workflow/pipeline/sweeps.py", got)
+        self.assertIn("workflow/scripts/fidelity_design.py", got)
         self.assertIn("workflow/pipeline/tex.py", got)
 
 

@@ -5,9 +5,9 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
-import sweeps  # noqa: E402
-from pipeline.runs import Run, Runs  # noqa: E402  (workflow/, on the path from sweeps)
+sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow"))
+from pipeline import sweeps  # noqa: E402
+from pipeline.runs import Run, Runs  # noqa: E402
 
 
 def table(config):

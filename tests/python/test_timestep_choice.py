@@ -7,7 +7,7 @@ import unittest
 
 import numpy as np
 
-sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow", "scripts"))
+sys.path[:0] = [os.path.join(os.path.dirname(__file__), "..", "..", "workflow", d) for d in ("scripts", "")]
 import timestep_choice as tc  # noqa: E402
 import timestep_plan  # noqa: E402
 

@@ -2,6 +2,7 @@
 
     config   a profile's config: config/base.yaml under an overlay (ci, quick, full)
     runs     the run table: every simulation by its run directory, read by the one `simulate` rule
+    sweeps   the config's experiments (the paper's sweeps) and their runs
     deps     what a script imports from the workflow: the inputs its rule must list
     results  the runs' results: one run reader, CSV writing
     stats    the statistics every verdict uses: Student t intervals, Welch, TOST, Holm

@@ -9,7 +9,7 @@ import yaml
 
 # workflow/scripts/, found from this file (workflow/rules/common.smk), not from the Snakefile.
 sys.path.insert(0, os.path.normpath(os.path.join(workflow.current_basedir, "..", "scripts")))
-import sweeps  # noqa: E402  (workflow/scripts/sweeps.py)
+from pipeline import sweeps  # noqa: E402  (workflow/pipeline/sweeps.py)
 from pipeline.runs import RUNS, Run  # noqa: E402  (the run table that simulate.smk reads: workflow/pipeline/runs.py)
 from pipeline import deps  # noqa: E402
 import studies.helbing  # noqa: E402  (its runs' overrides: the movie of Helbing's room)

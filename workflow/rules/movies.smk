@@ -9,7 +9,7 @@
 #                                                                     workflow/scripts/movies_tex.py
 #
 # The movies: every variant of the table1 experiment in movies.table1 (its scene, its first exit
-# width, the config's defaults and the variant's set, as in workflow/scripts/sweeps.py, without its
+# width, the config's defaults and the variant's set, as in workflow/pipeline/sweeps.py, without its
 # force and snapshot times) and, with movies.helbing, Helbing's room at desired speed v0 (the helbing
 # block's scene and set, driving.g = v0 / tau). Config: the `movies:` block (config/schema.yaml);
 # MV, MOVIE_BUILD, EXITFLOW_RENDER and movie_runs() are in workflow/rules/common.smk.

@@ -24,7 +24,7 @@ import math
 import shlex
 
 
-import sweeps
+from pipeline import sweeps
 from pipeline.runs import Run, norm, scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 
 RUNS = "data/runs/fidelity"

@@ -15,7 +15,7 @@ that width): data/runs/numerics/timestep/<model>/W~<width>/spt~<steps>/seed~<see
 """
 
 
-import sweeps
+from pipeline import sweeps
 from pipeline.runs import Run, scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
 
 EXPLICIT_STEP = ("integration.steps_per_tc", "integration.dt")

@@ -37,7 +37,7 @@ import numpy as np
 import yaml
 from scipy import optimize, stats
 
-import sweeps  # workflow/scripts/: the sweeps' experiments
+from pipeline import sweeps  # the sweeps' experiments
 from pipeline.tex import esc, f, fd, finite, g, macro_name, num, read_csv, write
 
 BLOCK = "pedflow"

@@ -17,7 +17,7 @@ Claim C8 is judged by workflow/scripts/claims.py from data/social_verdict.json a
 
 from types import SimpleNamespace
 
-import sweeps  # workflow/scripts/: the sweeps' experiments (fig2a's values and runs)
+from pipeline import sweeps  # the sweeps' experiments (fig2a's values and runs)
 from studies import helbing
 from studies.social import aggregate, clogging, design, verdict
 

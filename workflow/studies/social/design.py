@@ -25,7 +25,7 @@ config's `defaults:` do not apply (their window is the paper experiments').
 
 import itertools
 
-import sweeps  # (workflow/scripts/: the sweeps' run directories, for fig2a's)
+from pipeline import sweeps  # the sweeps' run directories, for fig2a's
 from pipeline.runs import Run
 
 KINDS = ("steady", "evac")

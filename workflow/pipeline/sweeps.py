@@ -17,11 +17,7 @@ different experiments may be the same simulation (the original Fig. 2c's v0 = 6 
 again (RUNS.same).
 """
 
-import os
-import sys
-
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.runs import Run, fmt, set_args  # noqa: E402,F401  (fmt, set_args: used by the rules as sweeps.*)
+from pipeline.runs import Run, fmt, set_args  # noqa: F401  (fmt, set_args: used by the rules as sweeps.*)
 
 
 def experiment(config, name):
