@@ -37,24 +37,6 @@ void print_result(const std::string& scene, const exitflow::Params& p, const exi
   }
 }
 
-// `exitflow show --json`: the resolved parameters with units, defaults and allowed values, and what
-// the engine derives from them (provenance reads this instead of parsing params.hpp).
-nlohmann::json show_json(const std::string& scene, const exitflow::Params& p, const exitflow::World& w) {
-  const auto& ts = w.timestep();
-  nlohmann::json j;
-  j["scene"] = scene;
-  j["version"] = exitflow::version();
-  j["parameters"] = exitflow::describe_parameters(p);
-  j["derived"] = {{"particles", w.bodies().size()}, {"dt", w.dt()},
-                  {"dt_limit", ts.dt_limit},        {"t_c", ts.t_c},
-                  {"omega_max", ts.omega_max},      {"restitution", ts.restitution},
-                  {"m_pair", ts.m_pair},            {"contact_law", w.contact_law().name()},
-                  {"neighbour_extra_range", w.neighbours().extra_range()}};
-  if (std::find(p.forces.begin(), p.forces.end(), "social") != p.forces.end())
-    j["derived"]["social_truncation"] = std::exp(-p.social.range / p.social.B);
-  return j;
-}
-
 // SIGTERM (SLURM's time limit, kill) and SIGINT (Ctrl-C): finish the step, write a checkpoint, exit 75.
 void on_stop_signal(int) { exitflow::request_stop(); }
 
@@ -110,7 +92,7 @@ int main(int argc, char** argv) {
       exitflow::World w(p);
       const auto& ts = w.timestep();
       if (json) {
-        std::cout << show_json(scene, p, w).dump(2) << "\n";
+        std::cout << exitflow::show_json(scene, p, w).dump(2) << "\n";
         return 0;
       }
       std::cout << exitflow::to_yaml(p)

@@ -59,6 +59,22 @@ nlohmann::json flow_summary(const Params& p, const std::vector<ExitEvent>& exits
   return j;
 }
 
+nlohmann::json show_json(const std::string& scene, const Params& p, const World& w) {
+  const auto& ts = w.timestep();
+  nlohmann::json j;
+  j["scene"] = scene;
+  j["version"] = version();
+  j["parameters"] = describe_parameters(p);
+  j["derived"] = {{"particles", w.bodies().size()}, {"dt", w.dt()},
+                  {"dt_limit", ts.dt_limit},        {"t_c", ts.t_c},
+                  {"omega_max", ts.omega_max},      {"restitution", ts.restitution},
+                  {"m_pair", ts.m_pair},            {"contact_law", w.contact_law().name()},
+                  {"neighbour_extra_range", w.neighbours().extra_range()}};
+  if (std::find(p.forces.begin(), p.forces.end(), "social") != p.forces.end())
+    j["derived"]["social_truncation"] = std::exp(-p.social.range / p.social.B);
+  return j;
+}
+
 RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   const auto wall0 = std::chrono::steady_clock::now();
   const double open = engine.exit_open_time();
@@ -171,6 +187,7 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   if (r.status == RunStatus::interrupted) {  // no summary.json: not a result; the checkpoint continues it
     r.summary = {{"status", to_string(r.status)}, {"sim_time", engine.time()}, {"steps", engine.steps()},
                  {"checkpoint", engine.has_checkpoints() ? nlohmann::json(checkpoint_path(opt.out_dir)) : nullptr}};
+    r.exits = engine.exits();
     return r;
   }
 
@@ -200,6 +217,7 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   j["seed"] = p.seed;
   j["scene_sha256"] = sha256_hex(to_yaml(p));
   j["version"] = version();
+  r.exits = engine.exits();
   for (const auto& w : writers) w->finish(engine, r);  // summary.json last
   std::filesystem::remove(checkpoint_path(opt.out_dir));  // a finished run is its summary.json
   return r;

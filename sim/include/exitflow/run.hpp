@@ -31,6 +31,7 @@ struct RunResult {
   RunStatus status = RunStatus::ok;
   std::string error;         // the instability, when unstable
   nlohmann::json summary;    // summary.json, as written
+  std::vector<ExitEvent> exits;  // exits.csv's rows, as the engine counted them (the Python module reads them here)
 };
 
 // Runs `engine` for the scene `p` (built from it) and writes its outputs to opt.out_dir; with
@@ -45,6 +46,12 @@ RunResult run_scene(const Params& p, const RunOptions& opt);
 // time t: the window is [exit_open + transient, min(exit_open + transient + window, t)].
 nlohmann::json flow_summary(const Params& p, const std::vector<ExitEvent>& exits, double exit_open, double t,
                             bool has_exit, bool clogged, const std::vector<Clog>& clogs = {});
+
+class World;
+// What `exitflow show --json` prints: the scene's name, the version, every key of the resolved scene
+// (describe_parameters: value, default, unit, allowed values, meaning) and what the engine derives from
+// them (dt, t_c, restitution, ...). Here, not in main(), so that the Python module's show() is the same.
+nlohmann::json show_json(const std::string& scene, const Params& p, const World& w);
 
 // git describe of the build (set by CMake).
 const char* version();
