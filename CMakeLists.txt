@@ -37,6 +37,16 @@ add_custom_target(exitflow_version
 include(GNUInstallDirs)  # install destinations: bin/, lib/, include/ (README.md, "Using the engine from another project")
 add_subdirectory(sim)
 
+# The Python module `exitflow` (python/, docs/python.md): built when pybind11 and Python's headers are
+# found (python/CMakeLists.txt says so either way). Not under the sanitizers: a module built with
+# AddressSanitizer cannot be loaded by a Python built without it.
+option(EXITFLOW_PYTHON "Build the Python module (needs pybind11-dev, python3-dev)" ON)
+if(EXITFLOW_PYTHON AND EXITFLOW_SANITIZE)
+  message(STATUS "exitflow: the Python module is not built with EXITFLOW_SANITIZE")
+elseif(EXITFLOW_PYTHON)
+  add_subdirectory(python)
+endif()
+
 enable_testing()
 find_package(GTest REQUIRED)
 add_subdirectory(tests)
