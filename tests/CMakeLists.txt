@@ -16,6 +16,9 @@ add_subdirectory(install)
 # Tests of the workflow's Python scripts (clogging statistics).
 add_subdirectory(python)
 
+# Tests of the Python module `exitflow` (python/), when it is built.
+add_subdirectory(pymodule)
+
 # The ParaView frames read back with VTK's own reader and compared with the CSV frames of the same run
 # (tests/vtk_readback.py). Debian's python3-vtk9 belongs to the system Python, hence /usr/bin/python3;
 # without the vtk module the test is skipped (exit 77), never passed.

@@ -8,5 +8,6 @@ add_test(NAME install_consumer
                  -DCXX=${CMAKE_CXX_COMPILER} -DBUILD_TYPE=${CMAKE_BUILD_TYPE} -DGENERATOR=${CMAKE_GENERATOR}
                  -DBUILT=$<TARGET_FILE:exitflow>
                  -DHAVE_FIT=$<TARGET_EXISTS:exitflow-fit> -DHAVE_BOX2D=$<TARGET_EXISTS:exitflow-box2d>
+                 -DPYTHON=${EXITFLOW_PYTHON_EXECUTABLE} -DPYTHON_DIR=${EXITFLOW_PYTHON_DIR}
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_install.cmake)
 set_tests_properties(install_consumer PROPERTIES TIMEOUT 300)

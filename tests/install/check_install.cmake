@@ -2,7 +2,8 @@
 # checks what is there, runs the installed `exitflow --version`, then configures, builds and runs
 # consumer/, a project that finds the engine with find_package(exitflow) and links exitflow::core.
 # Run as cmake -DBUILD_DIR=.. -DSOURCE_DIR=.. -DWORK_DIR=.. -DCXX=.. -DBUILD_TYPE=.. -DGENERATOR=..
-#   -DBUILT=<build/exitflow> -DHAVE_FIT=0|1 -DHAVE_BOX2D=0|1 -P check_install.cmake
+#   -DBUILT=<build/exitflow> -DHAVE_FIT=0|1 -DHAVE_BOX2D=0|1 [-DPYTHON=<python3> -DPYTHON_DIR=<lib/python3.X/site-packages>]
+#   -P check_install.cmake          (PYTHON empty: the Python module was not built)
 cmake_minimum_required(VERSION 3.18)
 
 function(run_step what)
@@ -54,6 +55,17 @@ run_step("bin/exitflow --version" ${prefix}/bin/exitflow --version)
 string(STRIP "${step_out}" printed)
 if(NOT printed STREQUAL VERSION OR VERSION STREQUAL "")
   message(FATAL_ERROR "install_consumer: bin/exitflow --version printed '${printed}', expected '${VERSION}'")
+endif()
+
+# 3b. The Python module, where it was built: imported from the prefix alone, and this build's.
+if(PYTHON)
+  run_step("import exitflow from the prefix" ${CMAKE_COMMAND} -E env PYTHONPATH=${prefix}/${PYTHON_DIR}
+           ${PYTHON} -c "import exitflow as e\nprint(e.__version__, e.__file__)")  # (no ';': CMake's list separator)
+  string(STRIP "${step_out}" printed)
+  if(NOT printed MATCHES "^${VERSION} ${prefix}/${PYTHON_DIR}/exitflow[.]")
+    message(FATAL_ERROR "install_consumer: the installed module printed '${printed}', expected '${VERSION} "
+                        "${prefix}/${PYTHON_DIR}/exitflow.*'")
+  endif()
 endif()
 
 # 4. A project outside the tree: find_package(exitflow) from the prefix only, build, run.
