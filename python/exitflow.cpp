@@ -45,10 +45,6 @@ struct ShapeRow {
   int sides;
 };
 
-}  // namespace
-
-namespace {
-
 // The text `exitflow run --set key=TEXT` would be given for the Python value v (YAML): the same text,
 // so the same bits. Strings go as they are (YAML text, as on the command line: "helbing", ".inf").
 std::string yaml_text(py::handle v, const std::string& key) {
@@ -225,6 +221,7 @@ class PyWorld {
   }
   // To the step at or after time t, as the run loop reaches integration.t_end = t.
   void advance(double t) {
+    if (!std::isfinite(t)) throw py::value_error("advance: t must be a finite time (s)");
     const long last = static_cast<long>(std::ceil(t / w_.dt() - 1e-9));
     step(std::max(0L, last - w_.steps()));
   }

@@ -147,3 +147,7 @@ def test_tiny_world_steps(exitflow):
     assert w.steps == 10 and w.time == 10 * w.dt
     with pytest.raises(ValueError):
         w.step(-1)
+    with pytest.raises(ValueError):
+        w.advance(float("nan"))
+    w.advance(0.0)  # already there
+    assert w.steps == 10
