@@ -7,6 +7,8 @@ packages=(
   git cmake make ninja-build g++ pkg-config
   libeigen3-dev libyaml-cpp-dev libcli11-dev libfmt-dev nlohmann-json3-dev libssl-dev
   googletest libgtest-dev libbenchmark-dev libbox2d-dev libhwy-dev
+  # the Python module (python/) and its tests (tests/pymodule)
+  python3-dev pybind11-dev python3-pytest
   # workflow, figures, paper
   snakemake python3-yaml python3-numpy python3-scipy gnuplot-nox
   latexmk texlive-latex-base texlive-latex-recommended texlive-latex-extra texlive-fonts-recommended

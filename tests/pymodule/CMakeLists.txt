@@ -11,7 +11,7 @@ if(no_pytest)
                  "pytest or numpy (Debian: apt-get install python3-pytest python3-numpy)")
   return()
 endif()
-foreach(name run world errors threads leaks)
+foreach(name run world errors threads leaks docs)
   add_test(NAME pymodule_${name}
            COMMAND ${EXITFLOW_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider test_${name}.py
            WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR})
