@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "exitflow/scene.hpp"
+#include "exitflow/scene_error.hpp"
 
 namespace exitflow {
 namespace {

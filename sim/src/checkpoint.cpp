@@ -8,8 +8,8 @@
 
 #include <fmt/format.h>
 
-#include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
+#include "exitflow/version.hpp"
 
 namespace exitflow {
 

@@ -12,6 +12,7 @@
 
 #include "exitflow/contacts_simd.hpp"
 #include "exitflow/parallel.hpp"
+#include "exitflow/registries.hpp"
 
 #include "exitflow/laws/helbing.hpp"
 #include "exitflow/laws/spring_dashpot.hpp"
@@ -628,6 +629,7 @@ const Registry<ContactLawEntry>& contact_laws() {
   };
   return r;
 }
+const Names& contact_law_names() { return contact_laws(); }
 
 std::unique_ptr<ContactLaw> make_contact_law(const ContactParams& p) {
   return contact_laws().at(p.law, "contact law").make(p);

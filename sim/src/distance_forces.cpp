@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "exitflow/contacts_simd.hpp"
+#include "exitflow/registries.hpp"
 
 namespace exitflow {
 namespace {
@@ -48,6 +49,7 @@ const Registry<DistanceForceKind>& distance_forces() {
   };
   return r;
 }
+const Names& distance_force_names() { return distance_forces(); }
 
 DistanceForces::DistanceForces(const Params& p, const Bodies& b) : simd_(p.contact.simd) {
   for (const std::string& name : p.forces) {

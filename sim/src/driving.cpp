@@ -6,6 +6,7 @@
 
 #include "exitflow/parallel.hpp"
 #include "exitflow/random.hpp"
+#include "exitflow/registries.hpp"
 
 namespace exitflow {
 namespace {
@@ -92,5 +93,6 @@ const Registry<Model>& models() {
   };
   return r;
 }
+const Names& model_names() { return models(); }
 
 }  // namespace exitflow

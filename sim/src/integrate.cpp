@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "exitflow/parallel.hpp"
+#include "exitflow/registries.hpp"
 
 namespace exitflow {
 namespace {
@@ -331,5 +332,6 @@ const Registry<Scheme>& schemes() {
   };
   return r;
 }
+const Names& scheme_names() { return schemes(); }
 
 }  // namespace exitflow

@@ -9,6 +9,7 @@
 
 #include <fmt/format.h>
 
+#include "exitflow/registries.hpp"
 #include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
 
@@ -484,6 +485,7 @@ const Registry<FrameFormat>& frame_formats() {
   };
   return r;
 }
+const Names& frame_format_names() { return frame_formats(); }
 
 void begin_output(const Params& p, const std::string& dir) {
   std::filesystem::create_directories(dir);

@@ -15,12 +15,7 @@
 
 #include <fmt/format.h>
 
-#include "exitflow/bunker.hpp"
-#include "exitflow/contacts.hpp"
-#include "exitflow/distance_forces.hpp"
-#include "exitflow/driving.hpp"
-#include "exitflow/integrate.hpp"
-#include "exitflow/output.hpp"
+#include "exitflow/registries.hpp"
 
 namespace exitflow {
 
@@ -57,9 +52,6 @@ std::string describe(const Range& r, const std::string& unit) {
                      r.hi_open ? ")" : "]", unit.empty() ? "" : " " + unit);
 }
 
-std::vector<std::string> law_names() { return contact_laws().names(); }
-std::vector<std::string> distance_force_names() { return distance_forces().names(); }
-std::vector<std::string> frame_format_names() { return frame_formats().names(); }
 
 std::vector<Field> fields(Params& p) {
   const Range pos = open_lo(0, kInf), nonneg = closed(0, kInf);
@@ -72,9 +64,9 @@ std::vector<Field> fields(Params& p) {
   auto& m = p.measure;
   return {
       {"kind", "", &p.kind, {}, scene_kinds().names(), "what the scene is"},
-      {"model", "", &p.model, {}, models().names(), "what drives the particles"},
+      {"model", "", &p.model, {}, model_names().names(), "what drives the particles"},
       {"seed", "", &p.seed, closed(0, 18446744073709551615.0), {}, "random seed (filling, polydispersity, re-injection)"},
-      {"contact.law", "", &c.law, {}, law_names(), "contact law"},
+      {"contact.law", "", &c.law, {}, contact_law_names().names(), "contact law"},
       {"contact.k_n", "N/m", &c.k_n, pos, {}, "normal stiffness k_n, Eq. (5)"},
       {"contact.k_t", "N/m", &c.k_t, nonneg, {}, "tangential stiffness k_t, Eq. (5)"},
       {"contact.mu", "", &c.mu, closed(0, 10), {}, "Coulomb friction mu: |k_t xi| <= mu F_n"},
@@ -87,7 +79,7 @@ std::vector<Field> fields(Params& p) {
       {"contact.threads", "", &c.threads, closed(1, 256), {}, "OpenMP threads of the step's loops (results bit-identical for any value)"},
       {"contact.simd", "", &c.simd, {}, {}, "vector instructions for disk and stadium contacts, polygons' segment tests and stadia's forces at a distance (results bit-identical to false)"},
       {"contact.sort_every", "rebuilds (0: off)", &c.sort_every, closed(0, 1e9), {}, "renumber the bodies by cell at every this many list builds (performance; ids in outputs unchanged; not bit-identical to 0)"},
-      {"forces", "", &p.forces, {}, distance_force_names(), "forces at a distance that act (a list of names; [] = none)"},
+      {"forces", "", &p.forces, {}, distance_force_names().names(), "forces at a distance that act (a list of names; [] = none)"},
       {"social.A", "N", &p.social.A, nonneg, {}, "social repulsion strength A"},
       {"social.B", "m", &p.social.B, pos, {}, "social repulsion range B"},
       {"social.anisotropy", "", &p.social.anisotropy, closed(0, 1), {}, "lambda in [0, 1] (1: isotropic)"},
@@ -120,7 +112,7 @@ std::vector<Field> fields(Params& p) {
       {"bunker.reinject_height", "m (0: auto)", &b.reinject_height, closed(0, 1e6), {}, "bottom of the re-injection band (up to the ceiling); 0 = auto (above the fill)"},
       {"bunker.remove_depth", "m", &b.remove_depth, open_lo(0, 1e3), {}, "a particle below y = -remove_depth is removed and re-injected"},
       {"bunker.reinject", "", &b.reinject, {}, {}, "re-inject particles that left (steady discharge)"},
-      {"integration.scheme", "", &in.scheme, {}, schemes().names(), "time integration scheme"},
+      {"integration.scheme", "", &in.scheme, {}, scheme_names().names(), "time integration scheme"},
       {"integration.dt", "s (0: auto)", &in.dt, closed(0, 1), {}, "time step; 0 = auto: dt = t_c / steps_per_tc"},
       {"integration.steps_per_tc", "", &in.steps_per_tc, closed(1, 1e6), {}, "steps per contact duration t_c of the stiffest, lightest contact"},
       {"integration.t_end", "s (0: auto)", &in.t_end, closed(0, 1e7), {}, "simulated time limit; 0 = auto: settle + transient + window"},
@@ -135,7 +127,7 @@ std::vector<Field> fields(Params& p) {
       {"measure.snapshot_times", "s", &m.snapshot_times, nonneg, {}, "times at which snapshots (shapes + forces) are written"},
       {"measure.energy_interval", "s (0: off)", &m.energy_interval, nonneg, {}, "interval for energy.csv (kinetic + elastic); 0 = off"},
       {"measure.frame_interval", "s (0: off)", &m.frame_interval, nonneg, {}, "interval of the frames (ParaView, movies)"},
-      {"measure.frame_formats", "", &m.frame_formats, {}, frame_format_names(), "formats of the frames"},
+      {"measure.frame_formats", "", &m.frame_formats, {}, frame_format_names().names(), "formats of the frames"},
       {"measure.trajectory_rate", "1/s (0: off)", &m.trajectory_rate, closed(0, 1e4), {}, "frame rate of trajectories.txt (PeTrack text, for PedPy)"},
       {"measure.checkpoint_interval", "s (0: on a signal only)", &m.checkpoint_interval, nonneg, {}, "interval of checkpoint.bin (exitflow run --resume DIR)"},
   };
@@ -549,19 +541,18 @@ std::string to_yaml(const Params& const_p) {
 
 namespace {
 // "name: what it is; ..." for the keys whose values are registry names (registry.hpp).
-template <class T>
-std::string docs_of(const Registry<T>& r) {
+std::string docs_of(const Names& r) {
   std::string s;
-  for (const auto& e : r.entries()) s += (s.empty() ? "" : "; ") + e.name + ": " + e.doc;
+  for (const auto& e : r.named()) s += (s.empty() ? "" : "; ") + e.name + ": " + e.doc;
   return s;
 }
 std::string choice_docs(const std::string& key) {
   if (key == "kind") return docs_of(scene_kinds());
-  if (key == "model") return docs_of(models());
-  if (key == "contact.law") return docs_of(contact_laws());
-  if (key == "integration.scheme") return docs_of(schemes());
-  if (key == "forces") return docs_of(distance_forces());
-  if (key == "measure.frame_formats") return docs_of(frame_formats());
+  if (key == "model") return docs_of(model_names());
+  if (key == "contact.law") return docs_of(contact_law_names());
+  if (key == "integration.scheme") return docs_of(scheme_names());
+  if (key == "forces") return docs_of(distance_force_names());
+  if (key == "measure.frame_formats") return docs_of(frame_format_names());
   return "";
 }
 }  // namespace

@@ -8,7 +8,7 @@
 #include <fmt/format.h>
 
 #include "exitflow/parallel.hpp"
-#include "exitflow/scene.hpp"
+#include "exitflow/scene_error.hpp"
 
 namespace exitflow {
 namespace {

@@ -20,7 +20,7 @@
 #include "exitflow/bodies.hpp"
 #include "exitflow/params.hpp"
 #include "exitflow/random.hpp"
-#include "exitflow/registry.hpp"
+#include "exitflow/scene_kind.hpp"
 
 namespace exitflow {
 
@@ -36,14 +36,7 @@ struct Scene {
   double pitch = 0;           // m, lattice pitch s
 };
 
-// A scene kind of the registry: whether it has the container (walls and lattice filling) and an exit.
-struct SceneKind {
-  bool container;  // side walls, ceiling, floor, lattice filling of particles.count bodies
-  bool exit;       // the floor has the exit (lid, exit counting, re-injection)
-};
-const Registry<SceneKind>& scene_kinds();  // bunker, box, explicit (bunker.cpp)
-
-// Builds walls and bodies for p.kind; throws SceneError (scene.hpp) when the population cannot fit.
+// Builds walls and bodies for p.kind; throws SceneError (scene_error.hpp) when the population cannot fit.
 Scene build_scene(const Params& p, std::mt19937_64& rng);
 
 // Tries to place parked body i at a free spot of the re-injection band; returns true on success.

@@ -27,21 +27,13 @@
 
 #include "exitflow/bodies.hpp"
 #include "exitflow/contact_law.hpp"
+#include "exitflow/contact_record.hpp"
 #include "exitflow/neighbours.hpp"
 #include "exitflow/registry.hpp"
 
 namespace exitflow {
 
 enum ContactMode { kDisks = 0, kSegments = 1, kPolygons = 2 };
-
-struct ContactRecord {
-  int i, j;        // bodies; j < 0 is the wall -1 - j
-  double cx, cy;   // m, contact point
-  double nx, ny;   // unit normal from j to i
-  double fn, ft;   // N, normal (> 0 repels) and tangential force on i
-  double delta;    // m, overlap
-  double xi;       // m, tangential spring
-};
 
 struct OverlapViolation {
   bool found = false;

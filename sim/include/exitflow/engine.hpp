@@ -12,7 +12,7 @@
 
 #include "exitflow/bunker.hpp"
 #include "exitflow/checkpoint.hpp"
-#include "exitflow/contacts.hpp"
+#include "exitflow/contact_record.hpp"
 #include "exitflow/measure.hpp"
 
 namespace exitflow {

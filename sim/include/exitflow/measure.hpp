@@ -5,7 +5,8 @@
 #include <vector>
 
 #include "exitflow/bodies.hpp"
-#include "exitflow/contacts.hpp"
+#include "exitflow/contact_law.hpp"
+#include "exitflow/contact_record.hpp"
 
 namespace exitflow {
 

@@ -4,22 +4,15 @@
 // out-of-range values are errors naming the file, the key, the value and the allowed range.
 #pragma once
 
-#include <stdexcept>
 #include <string>
 #include <vector>
 
 #include <nlohmann/json.hpp>
 
 #include "exitflow/params.hpp"
+#include "exitflow/scene_error.hpp"
 
 namespace exitflow {
-
-class SceneError : public std::runtime_error {
- public:
-  SceneError(const std::string& file, const std::string& key, const std::string& value,
-             const std::string& rule);
-  SceneError(const std::string& file, const std::string& key, double value, const std::string& rule);
-};
 
 // `overrides` are "key.path=value" strings (value in YAML syntax); they win over the file.
 Params load_scene(const std::string& path, const std::vector<std::string>& overrides = {});
