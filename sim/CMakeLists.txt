@@ -3,7 +3,12 @@ add_library(exitflow_core
   src/geometry.cpp      # narrow phase: skeleton distances
   src/bodies.cpp        # shapes, masses, moments of inertia
   src/neighbours.cpp    # 1. neighbour search (cell grid + Verlet list with contact history)
-  src/contacts.cpp      # 2. contacts: narrow phase + contact law over the list
+  src/contact_laws.cpp  # the contact laws of contact.law (laws/*.hpp, contact_laws.hpp)
+  src/contacts.cpp      # 2. contacts: the narrow phase, law and path of the scene
+  src/contacts_scalar.cpp   # 2. contacts: the scalar path
+  src/contacts_vector.cpp   # 2. contacts: the vector path of disks and stadia
+  src/contacts_polygons.cpp # 2. contacts: the path of polygons
+  src/contacts_threads.cpp  # 2. contacts: the threaded step
   src/contacts_simd.cpp # 2. contacts: their vector kernels for disks and stadia (Highway, chosen at run time)
   src/distance_forces.cpp # 3. forces at a distance (social repulsion, ...)
   src/driving.cpp       # 4. driving forces, pedestrian torque

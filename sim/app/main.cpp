@@ -17,6 +17,7 @@
 
 #include "exitflow/bunker.hpp"
 #include "exitflow/checkpoint.hpp"
+#include "exitflow/contacts_simd.hpp"
 #include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
 #include "exitflow/world.hpp"
@@ -117,6 +118,9 @@ int main(int argc, char** argv) {
                 << fmt::format("# particles {}  dt {:.6g} s  dt_limit {:.6g} s  t_c {:.6g} s  restitution {:.4f} "
                                "(m_ij {:.4g} kg)\n",
                                w.bodies().size(), w.dt(), ts.dt_limit, ts.t_c, ts.restitution, ts.m_pair);
+      const std::string path = w.contact_path();
+      std::cout << fmt::format("# contacts: law {}, path {}{}\n", w.contact_law().name(), path,
+                               path == "scalar" ? "" : " (" + exitflow::simd::target() + ")");
       if (!p.forces.empty())
         std::cout << fmt::format("# forces at a distance: neighbour cut-off + {:.4g} m\n", w.neighbours().extra_range());
       if (std::find(p.forces.begin(), p.forces.end(), "social") != p.forces.end())

@@ -289,6 +289,7 @@ void World::describe(nlohmann::json& j) const {
   j["restitution"] = ts_.restitution;
   j["m_pair"] = ts_.m_pair;
   j["contact_law"] = contacts_.law().name();
+  j["contact_path"] = contacts_.path();
   j["neighbour_rebuilds"] = neighbours_.rebuilds();
   const StageTimes& st = times_;
   j["stage_seconds"] = {{"neighbours", st.neighbours}, {"contacts", st.contacts}, {"distance", st.distance},

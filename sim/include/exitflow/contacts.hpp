@@ -1,7 +1,8 @@
 // Stage 2, contacts: narrow phase (geometry.hpp) + contact law (contact_law.hpp, laws/) over the Verlet list.
 //
 // The loop is specialised once per scene, not branched per pair ("a scene pays only for what it
-// uses"): Law is the contact law (contact.law, contact_laws() below); Friction = false drops the tangential spring and its history; Mode picks the narrow phase:
+// uses"): Law is the contact law (contact.law, contact_laws.hpp); Friction = false drops the
+// tangential spring and its history; Mode picks the narrow phase:
 // kDisks (all skeletons are points: a centre distance), kSegments (disks and stadia: the segment-segment
 // test) or kPolygons (any sphero-polygon: closest_skeletons over vertex lists); Record = true (only on
 // steps where forces are written or energies measured) also writes one ContactRecord per touching pair.
@@ -20,6 +21,13 @@
 // terms in exactly the serial order: no order-dependent sums, results bit-identical to one thread.
 // With particles numbered in space (the bunker's fill) few entries cross; once re-injection has
 // scattered the numbering, more do, and phase 1 grows (the work is still split, not repeated).
+//
+// The paths, one file each (Contacts::path() names the scene's; summary.json and `exitflow show` say
+// it): contacts_scalar.cpp, one entry at a time; contacts_vector.cpp, pass 2 of disks and stadia by the
+// vector kernels (contacts_simd.hpp) with contact.simd; contacts_polygons.cpp, the polygons' segment
+// tests by the same kernels; contacts_threads.cpp, the threaded step over the scene's path. What one
+// entry costs in every path (pass 1's test, the narrow phase, the law, the scatter) is in
+// src/contacts_entry.hpp; the choice of law, mode and path in contacts.cpp.
 #pragma once
 
 #include <memory>
@@ -27,9 +35,9 @@
 
 #include "exitflow/bodies.hpp"
 #include "exitflow/contact_law.hpp"
+#include "exitflow/contact_laws.hpp"
 #include "exitflow/contact_record.hpp"
 #include "exitflow/neighbours.hpp"
-#include "exitflow/registry.hpp"
 
 namespace exitflow {
 
@@ -48,6 +56,9 @@ class Contacts {
   int threads() const { return threads_; }
   bool friction() const { return friction_; }
   const ContactLaw& law() const { return *law_; }
+  // The loops the scene's steps run: "scalar", "vector" (the vector kernels of disks and stadia) or
+  // "polygons" (the polygons' segment tests by vector); steps that record their contacts run "scalar".
+  const char* path() const { return passes_.path; }
 
   // Sets f and tq of every body to the sum of its contact forces and torques. `dt_xi` is the time
   // increment of the tangential springs (dt; 0 for an evaluation that must not advance them).
@@ -81,11 +92,14 @@ class Contacts {
                              int, OverlapViolation&, const Scratch&, double*, unsigned char*);
   using RowsPass = void (*)(const Setup&, Bodies&, const std::vector<Wall>&, PairList&, double, int, int,
                             OverlapViolation&, const Scratch&, int*, const double*, const unsigned char*);
-  // The loops specialised for the scene (contacts.cpp: kernel, cross_pass, rows_pass).
+  // The loops of the scene's path, specialised for its law, friction and narrow phase: the serial step
+  // (kernel; kernel_record, which records every contact, is always the scalar loop's) and the two
+  // phases of the threaded step (cross, rows).
   struct Passes {
     Kernel kernel, kernel_record;
     CrossPass cross;
     RowsPass rows;
+    const char* path;  // "scalar" (contacts_scalar.cpp), "vector" (contacts_vector.cpp) or "polygons"
   };
 
  private:
@@ -115,15 +129,5 @@ class Contacts {
   OverlapViolation violation_;
   Scratch scratch_;
 };
-
-// A contact law of the registry: its factory and the pair loops specialised for it.
-struct ContactLawEntry {
-  std::unique_ptr<ContactLaw> (*make)(const ContactParams& p);
-  void (*passes)(bool friction, int mode, Contacts::Passes& out);
-};
-// The laws `contact.law` names (contacts.cpp): spring_dashpot (default), ...
-const Registry<ContactLawEntry>& contact_laws();
-// The law of contact.law with the scene's parameters (its closed forms: time step, cross-check).
-std::unique_ptr<ContactLaw> make_contact_law(const ContactParams& p);
 
 }  // namespace exitflow

@@ -9,7 +9,7 @@
 namespace exitflow {
 
 const Names& model_names();           // models(), driving.cpp
-const Names& contact_law_names();     // contact_laws(), contacts.cpp
+const Names& contact_law_names();     // contact_laws(), contact_laws.cpp
 const Names& scheme_names();          // schemes(), integrate.cpp
 const Names& distance_force_names();  // distance_forces(), distance_forces.cpp
 const Names& frame_format_names();    // frame_formats(), output.cpp

@@ -81,6 +81,7 @@ class World final : public Engine {
   long neighbour_rebuilds() const { return neighbours_.rebuilds(); }
   const Neighbours& neighbours() const { return neighbours_; }
   const ContactLaw& contact_law() const { return contacts_.law(); }
+  const char* contact_path() const { return contacts_.path(); }  // Contacts::path(): scalar, vector, polygons
   // Kinetic + elastic energy of the current state (does not disturb the run).
   Energy energy() override;
   // The contacts of the current state (does not disturb the run).

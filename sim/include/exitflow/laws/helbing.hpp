@@ -21,6 +21,8 @@ namespace exitflow {
 
 class HelbingContact final : public ContactLaw {
  public:
+  static constexpr const char* kName = "helbing";
+  static constexpr const char* kDoc = "Helbing et al. (2000): body force k delta, sliding friction kappa delta v_t";
   double k, kappa;  // N/m (kg/s^2), kg/(m s)
 
   explicit HelbingContact(const ContactParams& p) : k(p.k_body), kappa(p.kappa) {}
@@ -33,7 +35,7 @@ class HelbingContact final : public ContactLaw {
     ft = -kappa * delta * vt;  // Helbing's friction does not depend on the Coulomb mu
   }
 
-  const char* name() const override { return "helbing"; }
+  const char* name() const override { return kName; }
   double energy(double delta, double) const override { return 0.5 * k * delta * delta; }
   double omega_normal(double inv_m) const override { return std::sqrt(k * inv_m); }
   double omega_tangential(double) const override { return 0.0; }

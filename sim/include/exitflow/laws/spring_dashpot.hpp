@@ -27,6 +27,8 @@ namespace exitflow {
 
 class SpringDashpot final : public ContactLaw {
  public:
+  static constexpr const char* kName = "spring_dashpot";
+  static constexpr const char* kDoc = "paper Eqs. (4)-(6): linear spring-dashpot, Cundall-Strack friction";
   double k_n, k_t, gamma_n, gamma_t;  // N/m, N/m, 1/s, 1/s
   bool clamp_normal;
 
@@ -53,7 +55,7 @@ class SpringDashpot final : public ContactLaw {
     }
   }
 
-  const char* name() const override { return "spring_dashpot"; }
+  const char* name() const override { return kName; }
   double energy(double delta, double xi) const override { return 0.5 * k_n * delta * delta + 0.5 * k_t * xi * xi; }
   double omega_normal(double inv_m) const override { return std::sqrt(k_n * inv_m); }
   double omega_tangential(double inv_m) const override { return std::sqrt(k_t * inv_m); }

@@ -1,0 +1,43 @@
+// The contact laws that `contact.law` names. A law is a header in laws/ (a ContactLaw,
+// contact_law.hpp) and one line in ContactLaws below: every path of the contacts (contacts.hpp), the
+// vector kernels included (contacts_simd.hpp), is compiled for each law of the list, and the registry
+// of names (contact_laws(), with Law::kName and Law::kDoc) is built from it.
+#pragma once
+
+#include <memory>
+
+#include "exitflow/contact_law.hpp"
+#include "exitflow/registry.hpp"
+
+#include "exitflow/laws/helbing.hpp"
+#include "exitflow/laws/spring_dashpot.hpp"
+
+namespace exitflow {
+
+template <class... Laws>
+struct LawList {};
+// The laws, in the order `exitflow show --json` lists their names.
+using ContactLaws = LawList<SpringDashpot, HelbingContact>;
+
+// f(static_cast<Law*>(nullptr)) for the law at `index` of the list (its index in contact_laws()): the
+// dispatch from the scene's law to the code compiled for its type.
+template <class F, class... Laws>
+void with_law(LawList<Laws...>, int index, F&& f) {
+  int k = 0;
+  ((k++ == index ? f(static_cast<Laws*>(nullptr)) : void()), ...);
+}
+template <class F>
+void with_law(int index, F&& f) {
+  with_law(ContactLaws{}, index, f);
+}
+
+// A law of the registry: its factory from the scene's parameters.
+struct ContactLawEntry {
+  std::unique_ptr<ContactLaw> (*make)(const ContactParams& p);
+};
+// The laws of ContactLaws by name, in its order (contact_laws.cpp).
+const Registry<ContactLawEntry>& contact_laws();
+// The law of contact.law with the scene's parameters (its closed forms: time step, cross-check).
+std::unique_ptr<ContactLaw> make_contact_law(const ContactParams& p);
+
+}  // namespace exitflow
