@@ -344,7 +344,7 @@ TEST(HelbingLaw, SlidingFrictionIsKappaDeltaVt) {
   const auto law = make_contact_law(cp);
   const auto& h = dynamic_cast<const HelbingContact&>(*law);
   double fn = 0, ft = 0, xi = 0;
-  h.force<true>(0.02, -0.3, 0.7, 40.0, 0.3, 1e-3, xi, fn, ft);
+  h.force<true>(Scalar(), 0.02, -0.3, 0.7, 40.0, 0.3, 1e-3, xi, fn, ft);
   EXPECT_DOUBLE_EQ(fn, 1.2e5 * 0.02);
   EXPECT_DOUBLE_EQ(ft, -2.4e5 * 0.02 * 0.7);  // opposes the sliding, whatever mu
   EXPECT_EQ(xi, 0.0);                         // no tangential spring

@@ -74,8 +74,10 @@ struct Forces {
 // runs the disks' wall entries by a kernel of their own (simd::wall_forces) and leaves the stadia's to
 // the scalar narrow phase, scattered in list order among the pairs; these check that the mix keeps the
 // bits. The mu_wall case has walls slippery enough that it differs from mu_wall = mu.
-Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1) {
+Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1,
+                      const std::string& law = "spring_dashpot") {
   ContactParams p;
+  p.law = law;
   p.mu = mu;
   p.mu_wall = mu_wall;
   p.clamp_normal = clamp;
@@ -169,44 +171,63 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
                         {"disks, clamped", false, false, 0.5, true}, {"disks, mu_wall", false, false, 0.3, false, 0.001},
                         {"stadia", true, false, 0.3, false},
                         {"stadia and disks", true, true, 0.3, false}, {"stadia, no friction", true, false, 0.0, true}};
-  for (const Case& k : cases) {
-    const Bodies b = pile(k.stadia, k.mixed, 11);
-    const Forces scalar = contact_forces(b, false, 1, k.mu, k.clamp, k.mu_wall);
-    // The pile touches: the comparison is not one of zeros.
-    int touching = 0;
-    for (double f : scalar.fx) touching += f != 0;
-    ASSERT_GT(touching, 200) << k.name;
-    if (k.mu_wall >= 0) {  // the walls' friction is felt: some wall contact slides at its own limit
-      EXPECT_FALSE(same_bits(contact_forces(b, false, 1, k.mu, k.clamp).fx, scalar.fx)) << k.name;
+  // Every law of the registry (contact_laws.hpp): each force is one template, compiled for the scalar
+  // loops and for the vector kernels.
+  for (const std::string& law : contact_laws().names())
+    for (const Case& k : cases) {
+      const Bodies b = pile(k.stadia, k.mixed, 11);
+      const Forces scalar = contact_forces(b, false, 1, k.mu, k.clamp, k.mu_wall, law);
+      // The pile touches: the comparison is not one of zeros.
+      int touching = 0;
+      for (double f : scalar.fx) touching += f != 0;
+      ASSERT_GT(touching, 200) << k.name << ", " << law;
+      if (k.mu_wall >= 0 && law == "spring_dashpot") {  // the walls' friction is felt: some wall contact slides
+        EXPECT_FALSE(same_bits(contact_forces(b, false, 1, k.mu, k.clamp, -1, law).fx, scalar.fx)) << k.name;
+      }
+      for (std::int64_t t : simd::targets()) {
+        simd::force_target(t);
+        const std::string what = std::string(k.name) + ", " + law + " on " + simd::target_name(t);
+        expect_same(contact_forces(b, true, 1, k.mu, k.clamp, k.mu_wall, law), scalar, what);
+        expect_same(contact_forces(b, true, 2, k.mu, k.clamp, k.mu_wall, law), scalar, what + ", 2 threads");
+      }
+      simd::force_target(0);
     }
-    for (std::int64_t t : simd::targets()) {
-      simd::force_target(t);
-      const std::string what = std::string(k.name) + " on " + simd::target_name(t);
-      expect_same(contact_forces(b, true, 1, k.mu, k.clamp, k.mu_wall), scalar, what);
-      expect_same(contact_forces(b, true, 2, k.mu, k.clamp, k.mu_wall), scalar, what + ", 2 threads");
+}
+
+// Every law takes the vector path where the scene's shapes have one (no law is left to the scalar
+// loops for being new), and with contact.simd = false none does.
+TEST(Simd, EveryLawHasTheVectorPath) {
+  const Bodies disks = pile(false, false, 3), stadia = pile(true, true, 3), polygons = polygon_pile(3);
+  for (const std::string& law : contact_laws().names())
+    for (bool simd : {true, false}) {
+      ContactParams p;
+      p.law = law;
+      p.simd = simd;
+      EXPECT_EQ(std::string(Contacts(p, 1e9, disks).path()), simd ? "vector" : "scalar") << law;
+      EXPECT_EQ(std::string(Contacts(p, 1e9, stadia).path()), simd ? "vector" : "scalar") << law;
+      EXPECT_EQ(std::string(Contacts(p, 1e9, polygons).path()), simd ? "polygons" : "scalar") << law;
     }
-    simd::force_target(0);
-  }
 }
 
 // Polygons: the segment tests of their edge pairs by the vector kernel (contacts.cpp,
 // rows_pass_polygons) give the scalar loop's forces, torques and springs, on every instruction set, on
 // one thread and two.
 TEST(Simd, PolygonsMatchTheScalarLoopBitForBitOnEveryInstructionSet) {
-  for (const double mu : {0.3, 0.0}) {
-    const Bodies b = polygon_pile(13);
-    const Forces scalar = contact_forces(b, false, 1, mu, false);
-    int touching = 0;
-    for (double f : scalar.fx) touching += f != 0;
-    ASSERT_GT(touching, 200) << "mu " << mu;
-    for (std::int64_t t : simd::targets()) {
-      simd::force_target(t);
-      const std::string what = std::string("polygons, mu ") + std::to_string(mu) + " on " + simd::target_name(t);
-      expect_same(contact_forces(b, true, 1, mu, false), scalar, what);
-      expect_same(contact_forces(b, true, 2, mu, false), scalar, what + ", 2 threads");
+  for (const std::string& law : contact_laws().names())
+    for (const double mu : {0.3, 0.0}) {
+      const Bodies b = polygon_pile(13);
+      const Forces scalar = contact_forces(b, false, 1, mu, false, -1, law);
+      int touching = 0;
+      for (double f : scalar.fx) touching += f != 0;
+      ASSERT_GT(touching, 200) << "mu " << mu << ", " << law;
+      for (std::int64_t t : simd::targets()) {
+        simd::force_target(t);
+        const std::string what = "polygons, mu " + std::to_string(mu) + ", " + law + " on " + simd::target_name(t);
+        expect_same(contact_forces(b, true, 1, mu, false, -1, law), scalar, what);
+        expect_same(contact_forces(b, true, 2, mu, false, -1, law), scalar, what + ", 2 threads");
+      }
+      simd::force_target(0);
     }
-    simd::force_target(0);
-  }
 }
 
 // The closest points of stadium pairs (the forces at a distance): every lane the kernels do not leave
@@ -264,10 +285,11 @@ TEST(Simd, ScenesKeepTheirTrajectories) {
                                           "bunker.exit_width=1.5", "bunker.settle_time=0.3"};
   for (const char* scene : {"scenes/granular_silo_aspect2.yaml", "scenes/pedestrian_room_aspect1.1.yaml",
                             "scenes/granular_silo_poly.yaml", "scenes/social_room.yaml",
-                            "scenes/granular_silo_squares.yaml"}) {
+                            "scenes/granular_silo_squares.yaml", "scenes/helbing_room.yaml"}) {
     std::uint64_t hash[2];
     for (int simd = 0; simd < 2; ++simd) {
       std::vector<std::string> sets = small;
+      if (std::string(scene) == "scenes/helbing_room.yaml") sets.push_back("particles.count=60");  // larger bodies
       sets.push_back(std::string("contact.simd=") + (simd ? "true" : "false"));
       World w(load_scene(scene, sets));
       for (int s = 0; s < 12000; ++s) w.step();

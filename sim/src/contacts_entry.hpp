@@ -55,7 +55,7 @@ inline PairForce law(const Law& L, const Bodies& b, int i, int j, bool wall, Vec
   const double vn = vrx * n.x + vry * n.y;
   const double vt = -vrx * n.y + vry * n.x;  // t = (-n_y, n_x)
   double fn, ft, xi_dummy = 0;
-  L.template force<Friction>(delta, vn, vt, m_ij, mu, dt_xi, Friction ? *xi : xi_dummy, fn, ft);
+  L.template force<Friction>(Scalar(), delta, vn, vt, m_ij, mu, dt_xi, Friction ? *xi : xi_dummy, fn, ft);
   const double Fx = fn * n.x - ft * n.y, Fy = fn * n.y + ft * n.x;
   if constexpr (Record)
     rec->push_back({i, j, c.x, c.y, n.x, n.y, fn, ft, delta, Friction ? *xi : 0.0});

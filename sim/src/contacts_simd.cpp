@@ -8,7 +8,9 @@
 #include <hwy/highway.h>
 
 #include <algorithm>
+#include <type_traits>
 
+#include "exitflow/contact_laws.hpp"
 #include "exitflow/contacts_simd.hpp"
 
 HWY_BEFORE_NAMESPACE();
@@ -21,6 +23,36 @@ template <class D, class V>
 HWY_INLINE V Max0(D d, V v) { return hn::IfThenElse(hn::Lt(hn::Zero(d), v), v, hn::Zero(d)); }
 template <class D, class V>
 HWY_INLINE V Min1(D d, V v) { return hn::IfThenElse(hn::Lt(v, hn::Set(d, 1.0)), v, hn::Set(d, 1.0)); }
+
+// What a law's force (law_math.hpp, laws/*.hpp) computes with here: the pairs' values, one per lane,
+// wrapped so that their operators and functions are plain inline functions compiled for this
+// instruction set. The law's template is not (its header is compiled once): Highway's own operators,
+// always inlined, cannot be called from it, these can, and the force, always inlined into LawForce,
+// then has them inlined too. In a namespace of their own, so that the law's calls find these alone.
+using DF = hn::ScalableTag<double>;
+namespace lanes {
+struct Lanes {
+  hn::Vec<DF> v;
+};
+struct LanesMask {
+  hn::Mask<DF> m;
+};
+struct LanesTag {};  // the law's d
+inline Lanes Set(LanesTag, double x) { return {hn::Set(DF(), x)}; }
+inline Lanes operator+(Lanes a, Lanes b) { return {hn::Add(a.v, b.v)}; }
+inline Lanes operator-(Lanes a, Lanes b) { return {hn::Sub(a.v, b.v)}; }
+inline Lanes operator*(Lanes a, Lanes b) { return {hn::Mul(a.v, b.v)}; }
+inline Lanes operator/(Lanes a, Lanes b) { return {hn::Div(a.v, b.v)}; }
+inline LanesMask operator<(Lanes a, Lanes b) { return {hn::Lt(a.v, b.v)}; }
+inline LanesMask operator>(Lanes a, Lanes b) { return {hn::Gt(a.v, b.v)}; }
+inline Lanes Neg(Lanes a) { return {hn::Neg(a.v)}; }
+inline Lanes Abs(Lanes a) { return {hn::Abs(a.v)}; }
+inline Lanes Sqrt(Lanes a) { return {hn::Sqrt(a.v)}; }
+inline Lanes CopySign(Lanes magnitude, Lanes sign) { return {hn::CopySign(magnitude.v, sign.v)}; }
+inline Lanes IfThenElse(LanesMask m, Lanes yes, Lanes no) { return {hn::IfThenElse(m.m, yes.v, no.v)}; }
+}  // namespace lanes
+using lanes::Lanes;
+using lanes::LanesTag;
 
 // All-false and all-true masks (Highway 1.0 has no MaskFalse).
 template <class D>
@@ -116,34 +148,20 @@ struct Force {
   hn::Vec<D> x, y;
 };
 
-// The end of law() in contacts.cpp for the entries k (reduced masses m), from the contact velocity
-// (vrx, vry) of i relative to j: its normal and tangential parts, SpringDashpot::force and the force
+// The end of law() (contacts_entry.hpp) for the entries k (reduced masses m), from the contact velocity
+// (vrx, vry) of i relative to j: its normal and tangential parts, the law's force and the force
 // vector, in their order. Stores delta, the force and the torque on i (lever arm (cax, cay)) into
 // out[q cap, q cap + N) for q = 0..3, and with friction the spring after the step for q = 5.
-template <bool Friction, class D, class VI>
-HWY_INLINE Force<D> LawForce(D d, const LawConstants& L, hn::Vec<D> m, const double* xi_in, VI k, hn::Vec<D> delta,
-                             hn::Vec<D> vrx, hn::Vec<D> vry, hn::Vec<D> nx, hn::Vec<D> ny, hn::Vec<D> cax,
-                             hn::Vec<D> cay, double* out, int cap) {
+template <class Law, bool Friction, class D, class VI>
+HWY_INLINE Force<D> LawForce(D d, const Law& law, const LawCall& L, hn::Vec<D> m, const double* xi_in, VI k,
+                             hn::Vec<D> delta, hn::Vec<D> vrx, hn::Vec<D> vry, hn::Vec<D> nx, hn::Vec<D> ny,
+                             hn::Vec<D> cax, hn::Vec<D> cay, double* out, int cap) {
   const auto vn = hn::Add(hn::Mul(vrx, nx), hn::Mul(vry, ny));
   const auto vt = hn::Add(hn::Mul(hn::Neg(vrx), ny), hn::Mul(vry, nx));
-  auto fn = hn::Sub(hn::Mul(hn::Set(d, L.k_n), delta), hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_n)), vn));
-  const auto fcap = Max0(d, fn);
-  if (L.clamp_normal) fn = fcap;
-  hn::Vec<D> ft;
-  if constexpr (Friction) {
-    auto xi = hn::Add(hn::GatherIndex(d, xi_in, k), hn::Mul(vt, hn::Set(d, L.dt_xi)));
-    auto fe = hn::Mul(hn::Set(d, -L.k_t), xi);
-    const auto limit = hn::Mul(hn::Set(d, L.mu), fcap);
-    const auto slip = hn::Gt(hn::Abs(fe), limit);
-    const auto capped = hn::CopySign(limit, fe);
-    xi = hn::IfThenElse(slip, hn::Div(hn::Neg(capped), hn::Set(d, L.k_t)), xi);
-    fe = hn::IfThenElse(slip, capped, fe);
-    ft = hn::Sub(fe, hn::Mul(hn::Mul(m, hn::Set(d, L.gamma_t)), vt));
-    hn::StoreU(xi, d, out + 5 * cap);
-  } else {
-    ft = hn::Mul(hn::Mul(hn::Neg(m), hn::Set(d, L.gamma_t)), vt);
-  }
-  const Force<D> f{hn::Sub(hn::Mul(fn, nx), hn::Mul(ft, ny)), hn::Add(hn::Mul(fn, ny), hn::Mul(ft, nx))};
+  Lanes fn, ft, xi{Friction ? hn::GatherIndex(d, xi_in, k) : hn::Zero(d)};
+  law.template force<Friction>(LanesTag(), Lanes{delta}, Lanes{vn}, Lanes{vt}, Lanes{m}, L.mu, L.dt_xi, xi, fn, ft);
+  if constexpr (Friction) hn::StoreU(xi.v, d, out + 5 * cap);
+  const Force<D> f{hn::Sub(hn::Mul(fn.v, nx), hn::Mul(ft.v, ny)), hn::Add(hn::Mul(fn.v, ny), hn::Mul(ft.v, nx))};
   hn::StoreU(delta, d, out);
   hn::StoreU(f.x, d, out + cap);
   hn::StoreU(f.y, d, out + 2 * cap);
@@ -151,10 +169,10 @@ HWY_INLINE Force<D> LawForce(D d, const LawConstants& L, hn::Vec<D> m, const dou
   return f;
 }
 
-// N entries ks[0, N): the rest of narrow_phase and law() in contacts.cpp and SpringDashpot::force, in
+// N entries ks[0, N): the rest of narrow_phase and law() (contacts_entry.hpp) and the law's force, in
 // their order, into the N-lane slots out[q cap, q cap + N), q = 0..6 (contacts_simd.hpp).
-template <bool Friction, bool Segs, class D>
-HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const double* xi_in, const int* ks,
+template <class Law, bool Friction, bool Segs, class D>
+HWY_INLINE void Pairs(D d, const Law& law, const LawCall& L, const PairArrays& a, const double* xi_in, const int* ks,
                       double* out, int cap) {
   const hn::RebindToSigned<D> di;
   const hn::Rebind<int32_t, D> d32;
@@ -189,17 +207,19 @@ HWY_INLINE void Pairs(D d, const LawConstants& L, const PairArrays& a, const dou
   vrx = hn::Sub(vrx, hn::Sub(hn::GatherIndex(d, a.vx, j), hn::Mul(wb, cby)));
   vry = hn::Sub(vry, hn::Add(hn::GatherIndex(d, a.vy, j), hn::Mul(wb, cbx)));
   const Force<D> f =
-      LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay, out, cap);
+      LawForce<Law, Friction>(d, law, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay,
+                              out, cap);
   hn::StoreU(hn::Sub(hn::Mul(cbx, f.y), hn::Mul(cby, f.x)), d, out + 4 * cap);
   if constexpr (Segs) hn::StoreU(hn::IfThenElseZero(sk.scalar, hn::Set(d, 1.0)), d, out + 6 * cap);
 }
 
 // N disk-wall entries ks[0, N) of enabled walls (wd: kWallFields per wall): closest_point_segment of
-// the centre, touch() and law() with the wall at rest, in their order (contacts.cpp), into out[q cap,
-// q cap + N) for q = 0 (delta), 1, 2 (force on i), 3 (torque on i), 5 (the spring, with friction).
-template <bool Friction, class D>
-HWY_INLINE void WallPairs(D d, const LawConstants& L, const PairArrays& a, const double* wd, const double* xi_in,
-                          const int* ks, double* out, int cap) {
+// the centre, touch() and law() with the wall at rest, in their order (contacts_entry.hpp), into
+// out[q cap, q cap + N) for q = 0 (delta), 1, 2 (force on i), 3 (torque on i), 5 (the spring, with
+// friction).
+template <class Law, bool Friction, class D>
+HWY_INLINE void WallPairs(D d, const Law& law, const LawCall& L, const PairArrays& a, const double* wd,
+                          const double* xi_in, const int* ks, double* out, int cap) {
   const hn::RebindToSigned<D> di;
   const hn::Rebind<int32_t, D> d32;
   static_assert(kWallFields == 8);
@@ -229,7 +249,8 @@ HWY_INLINE void WallPairs(D d, const LawConstants& L, const PairArrays& a, const
   const auto wa = hn::GatherIndex(d, a.w, i);
   const auto vrx = hn::Sub(hn::GatherIndex(d, a.vx, i), hn::Mul(wa, cay));
   const auto vry = hn::Add(hn::GatherIndex(d, a.vy, i), hn::Mul(wa, cax));
-  LawForce<Friction>(d, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay, out, cap);
+  LawForce<Law, Friction>(d, law, L, hn::GatherIndex(d, a.m_ij, k), xi_in, k, delta, vrx, vry, nx, ny, cax, cay, out,
+                          cap);
 }
 
 // kernel(ks, out, cap) over the entries cand[0, n), N at a time; the last n mod N as a full vector padded
@@ -249,34 +270,47 @@ HWY_INLINE void ByVectors(D d, const int* cand, int n, double* out, int cap, con
     for (int l = 0; c + l < n; ++l) out[q * cap + c + l] = tail[q * N + l];
 }
 
-template <bool Friction, bool Segs>
-void ForcesT(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
-             int cap) {
-  const hn::ScalableTag<double> d;
+template <class Law, bool Friction, bool Segs>
+void ForcesT(const Law& law, const LawCall& L, const PairArrays& a, const double* xi, const int* cand, int n,
+             double* out, int cap) {
+  const DF d;
   ByVectors<kOutputs>(d, cand, n, out, cap,
-                      [&](const int* ks, double* o, int c) { Pairs<Friction, Segs>(d, L, a, xi, ks, o, c); });
+                      [&](const int* ks, double* o, int c) { Pairs<Law, Friction, Segs>(d, law, L, a, xi, ks, o, c); });
 }
 
-void Forces(const LawConstants& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
-            int cap) {
-  if (a.axis) {
-    if (L.friction) ForcesT<true, true>(L, a, xi, cand, n, out, cap);
-    else ForcesT<false, true>(L, a, xi, cand, n, out, cap);
-  } else {
-    if (L.friction) ForcesT<true, false>(L, a, xi, cand, n, out, cap);
-    else ForcesT<false, false>(L, a, xi, cand, n, out, cap);
-  }
+template <class Law, bool Friction>
+void WallsT(const Law& law, const LawCall& L, const PairArrays& a, const double* wd, const double* xi, const int* cand,
+            int n, double* out, int cap) {
+  const DF d;
+  ByVectors<kOutputs>(d, cand, n, out, cap,
+                      [&](const int* ks, double* o, int c) { WallPairs<Law, Friction>(d, law, L, a, wd, xi, ks, o, c); });
 }
 
-void Walls(const LawConstants& L, const PairArrays& a, const double* wd, const double* xi, const int* cand, int n,
+// f(law, friction): the law of L as its type (with_law, contact_laws.hpp), a local copy (its constants
+// then stay in registers: the kernels' stores cannot alias it), and the friction as a constant.
+template <class F>
+void ByLaw(const LawCall& L, F&& f) {
+  with_law(L.index, [&](auto* tag) {
+    using Law = std::remove_pointer_t<decltype(tag)>;
+    const Law law = *static_cast<const Law*>(L.law);
+    if (L.friction) f(law, std::true_type{});
+    else f(law, std::false_type{});
+  });
+}
+
+void Forces(const LawCall& L, const PairArrays& a, const double* xi, const int* cand, int n, double* out, int cap) {
+  ByLaw(L, [&](const auto& law, auto friction) {
+    using Law = std::decay_t<decltype(law)>;
+    if (a.axis) ForcesT<Law, decltype(friction)::value, true>(law, L, a, xi, cand, n, out, cap);
+    else ForcesT<Law, decltype(friction)::value, false>(law, L, a, xi, cand, n, out, cap);
+  });
+}
+
+void Walls(const LawCall& L, const PairArrays& a, const double* wd, const double* xi, const int* cand, int n,
            double* out, int cap) {
-  const hn::ScalableTag<double> d;
-  if (L.friction)
-    ByVectors<kOutputs>(d, cand, n, out, cap,
-                        [&](const int* ks, double* o, int c) { WallPairs<true>(d, L, a, wd, xi, ks, o, c); });
-  else
-    ByVectors<kOutputs>(d, cand, n, out, cap,
-                        [&](const int* ks, double* o, int c) { WallPairs<false>(d, L, a, wd, xi, ks, o, c); });
+  ByLaw(L, [&](const auto& law, auto friction) {
+    WallsT<std::decay_t<decltype(law)>, decltype(friction)::value>(law, L, a, wd, xi, cand, n, out, cap);
+  });
 }
 
 // Entries ks[0, N): closest_segment_segment of the skeletons of bodies li[k] and lj[k], their vertices
@@ -320,12 +354,12 @@ HWY_EXPORT(Forces);
 HWY_EXPORT(Segs);
 HWY_EXPORT(Walls);
 
-void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+void pair_forces(const LawCall& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap) {
   HWY_DYNAMIC_DISPATCH(Forces)(law, a, xi, cand, n, out, cap);
 }
 
-void wall_forces(const LawConstants& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
+void wall_forces(const LawCall& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
                  int n, double* out, int cap) {
   HWY_DYNAMIC_DISPATCH(Walls)(law, a, walls, xi, cand, n, out, cap);
 }

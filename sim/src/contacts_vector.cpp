@@ -21,9 +21,9 @@ inline simd::PairArrays pair_arrays(const Bodies& b, const PairList& list, const
   return {b.x.data(), b.y.data(), b.vx.data(), b.vy.data(), b.w.data(), b.r.data(),
           Mode == kSegments ? &sc.axis[0].x : nullptr, list.i.data(), list.j.data(), list.m_ij.data()};
 }
-template <bool Friction>
-inline simd::LawConstants law_constants(const SpringDashpot& law, double mu, double dt_xi) {
-  return {law.k_n, law.k_t, law.gamma_n, law.gamma_t, mu, dt_xi, law.clamp_normal, Friction};
+template <bool Friction, class Law>
+inline simd::LawCall law_call(const Law& law, double mu, double dt_xi) {
+  return {law_index<Law>, &law, mu, dt_xi, Friction};
 }
 
 // Entry k's lane of the kernels' output (`out[q * cap]` is its value q, contacts_simd.hpp), of
@@ -47,8 +47,8 @@ template <bool Friction, bool Wall>
 }
 
 // Entry k of rows [r0, r1) after the kernels, its lane at `out`: scattered at once.
-template <bool Friction, int Mode>
-inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
+template <class Law, bool Friction, int Mode>
+inline void scatter_vector(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
                            PairList& list, double dt_xi, int r1, OverlapViolation& viol, const Contacts::Scratch& sc,
                            int k, const double* out, int cap, const double* stored, const unsigned char* touched) {
   const int i = list.i[k], j = list.j[k];
@@ -60,7 +60,7 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
   if (Mode == kDisks && j < 0) {  // simd::wall_forces' lane
     if (!walls[-1 - j].enabled || !lane_force<Friction, true>(s, b, list, k, i, j, out, cap, viol, f)) return;
   } else if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
-    if (!narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
+    if (!narrow_phase<Law, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
       return;
   } else if (!lane_force<Friction, false>(s, b, list, k, i, j, out, cap, viol, f)) {
     return;
@@ -72,14 +72,14 @@ inline void scatter_vector(const Contacts::Setup& s, const SpringDashpot& law, B
 // kept entries, pass 2's arithmetic into `block` and the scatter in list order, with the walls and the
 // lanes the kernels leave out run by the scalar narrow_phase. Each pair's numbers are the scalar
 // narrow_phase's, bit for bit.
-template <bool Friction, int Mode>
-void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies& b, const std::vector<Wall>& walls,
+template <class Law, bool Friction, int Mode>
+void rows_pass_vector(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
                       PairList& list, double dt_xi, int r0, int r1, OverlapViolation& viol,
                       const Contacts::Scratch& sc, int* cand, const double* stored, const unsigned char* touched) {
   const int kept = broad_phase<Friction, Mode>(b, list, sc, list.start[r0], list.start[r1], cand);
   const simd::PairArrays a = pair_arrays<Mode>(b, list, sc);
-  const simd::LawConstants L = law_constants<Friction>(law, s.mu, dt_xi);
-  const simd::LawConstants Lw = law_constants<Friction>(law, s.mu_wall, dt_xi);  // kDisks: the walls' kernel
+  const simd::LawCall L = law_call<Friction>(law, s.mu, dt_xi);
+  const simd::LawCall Lw = law_call<Friction>(law, s.mu_wall, dt_xi);  // kDisks: the walls' kernel
   alignas(64) double block[simd::kOutputs * kBlock];
   alignas(64) double wall_block[Mode == kDisks ? simd::kOutputs * kBlock : 1];
   int wall_cand[Mode == kDisks ? kBlock : 1], wall_slot[Mode == kDisks ? kBlock : 1];
@@ -102,11 +102,11 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
                                 wall_block, cap);
       for (int c = 0; c < nb; ++c) {
         const double* o = wall_slot[c] >= 0 ? wall_block + wall_slot[c] : block + c;
-        scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc, cand[c0 + c], o, cap, stored,
+        scatter_vector<Law, Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc, cand[c0 + c], o, cap, stored,
                                        touched);
       }
     } else {
-      for (int c = 0; c < nb; ++c) scatter_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
+      for (int c = 0; c < nb; ++c) scatter_vector<Law, Friction, Mode>(s, law, b, walls, list, dt_xi, r1, viol, sc,
                                                                    cand[c0 + c], block + c, cap, stored, touched);
     }
   }
@@ -115,12 +115,12 @@ void rows_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, Bodies
 // The threaded step's first phase (cross_pass, contacts_scalar.cpp) with the vector kernels: pass 1 over a block of the entries, the kernel over the
 // kept ones, then per entry what scatter_vector does, stored instead of scattered. 4 001 cross entries
 // of 200 152 at 10^5 disks on two threads took 8 % of the contacts' time by the scalar loop.
-template <bool Friction, int Mode>
-void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const Bodies& b,
+template <class Law, bool Friction, int Mode>
+void cross_pass_vector(const Contacts::Setup& s, const Law& law, const Bodies& b,
                        const std::vector<Wall>& walls, PairList& list, double dt_xi, const int* ks, int nk,
                        OverlapViolation& viol, const Contacts::Scratch& sc, double* out, unsigned char* touched) {
   const simd::PairArrays a = pair_arrays<Mode>(b, list, sc);
-  const simd::LawConstants L = law_constants<Friction>(law, s.mu, dt_xi);
+  const simd::LawCall L = law_call<Friction>(law, s.mu, dt_xi);
   alignas(64) double block[simd::kOutputs * kBlock];
   constexpr int cap = kBlock;
   int cand[kBlock];
@@ -141,7 +141,7 @@ void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const
       const int k = cand[c], i = list.i[k], j = list.j[k];
       PairForce f;
       const bool touch = j < 0 || (Mode == kSegments && block[6 * cap + c] != 0)
-                             ? narrow_phase<SpringDashpot, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi,
+                             ? narrow_phase<Law, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi,
                                                                                   nullptr, viol, sc, f)
                              : lane_force<Friction, false>(s, b, list, k, i, j, block + c, cap, viol, f);
       touched[k] = touch;
@@ -152,35 +152,35 @@ void cross_pass_vector(const Contacts::Setup& s, const SpringDashpot& law, const
 }
 
 // The passes of Contacts::Passes, with local copies of the constants (as rows_pass, contacts_scalar.cpp).
-template <bool Friction, int Mode>
+template <class Law, bool Friction, int Mode>
 void rows_vector(const Contacts::Setup& setup, Bodies& b, const std::vector<Wall>& walls, PairList& list, double dt_xi,
                  int r0, int r1, OverlapViolation& viol, const Contacts::Scratch& sc, int* cand, const double* stored,
                  const unsigned char* touched) {
   const Contacts::Setup s = setup;
-  const SpringDashpot law = *static_cast<const SpringDashpot*>(s.law);
-  rows_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
+  const Law law = *static_cast<const Law*>(s.law);
+  rows_pass_vector<Law, Friction, Mode>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
 }
-template <bool Friction, int Mode>
+template <class Law, bool Friction, int Mode>
 void cross_vector(const Contacts::Setup& setup, const Bodies& b, const std::vector<Wall>& walls, PairList& list,
                   double dt_xi, const int* ks, int nk, OverlapViolation& viol, const Contacts::Scratch& sc,
                   double* out, unsigned char* touched) {
   const Contacts::Setup s = setup;
-  const SpringDashpot law = *static_cast<const SpringDashpot*>(s.law);
-  cross_pass_vector<Friction, Mode>(s, law, b, walls, list, dt_xi, ks, nk, viol, sc, out, touched);
+  const Law law = *static_cast<const Law*>(s.law);
+  cross_pass_vector<Law, Friction, Mode>(s, law, b, walls, list, dt_xi, ks, nk, viol, sc, out, touched);
 }
 
 }  // namespace
 
-// The vector kernels cover disks and stadia with the default law; other laws keep the scalar path.
+// Disks and stadia, every law of ContactLaws (polygons: contacts_polygons.cpp).
 void vector_passes(int law, bool friction, int mode, Contacts::Passes& out) {
   specialise(law, friction, mode, [&](auto* tag, auto fr, auto md) {
     using Law = std::remove_pointer_t<decltype(tag)>;
     constexpr bool F = decltype(fr)::value;
     constexpr int M = decltype(md)::value;
-    if constexpr (M != kPolygons && std::is_same_v<Law, SpringDashpot>) {
-      out.kernel = serial<rows_vector<F, M>, M>;
-      out.cross = cross_vector<F, M>;
-      out.rows = rows_vector<F, M>;
+    if constexpr (M != kPolygons) {
+      out.kernel = serial<rows_vector<Law, F, M>, M>;
+      out.cross = cross_vector<Law, F, M>;
+      out.rows = rows_vector<Law, F, M>;
       out.path = "vector";
     }
   });

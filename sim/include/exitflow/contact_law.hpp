@@ -2,22 +2,26 @@
 // the energy stored in a contact, and the closed forms of an isolated contact (natural frequency,
 // contact duration, restitution for a reduced mass, with and without the normal clamp). The time step
 // (world.cpp), the energy output (measure.cpp), the Box2D cross-check and the simple cases read the
-// closed forms from it, through this interface; the pair loop (contacts.cpp) is templated on the
-// concrete law and calls its force() directly, so the interface costs nothing per pair.
+// closed forms from it, through this interface; the pair loops (contacts_*.cpp) and the vector
+// kernels (contacts_simd.cpp) are templated on the concrete law and call its force() directly, so the
+// interface costs nothing per pair.
 //
-// The laws: laws/*.hpp, listed in contact_laws() (contacts.cpp) under the name `contact.law` takes.
-// Adding a law = one header in laws/ (a final class deriving from ContactLaw with a force<Friction>()
-// of the signature below), one line in contact_laws(), and tests of its closed forms against a
-// simulated collision (tests/test_dynamics.cpp, Collision.*).
+// The laws: laws/*.hpp, listed in ContactLaws (contact_laws.hpp) under the name `contact.law` takes
+// (Law::kName). Adding a law = one header in laws/ (a final class deriving from ContactLaw with kName,
+// kDoc and a force() of the signature below), its line in contact_laws.hpp, and tests of its closed
+// forms against a simulated collision (tests/test_dynamics.cpp).
 //
-// The force, called for every touching pair of every step:
-//   template <bool Friction>
-//   void force(double delta, double vn, double vt, double m_ij, double mu, double dt, double& xi,
-//              double& fn, double& ft) const;
-// delta: overlap (m, > 0); vn, vt: normal and tangential contact velocity of A relative to B (m/s);
-// m_ij: reduced mass (kg); mu: Coulomb coefficient of the pair; dt: increment of the tangential
-// spring xi (m, kept per contact; 0: evaluate without advancing it); out: fn (N, along n from B to A,
-// > 0 repels) and ft (N, along t = (-n_y, n_x)). Friction = false: the scene has no friction (xi unused).
+// The force, called for every touching pair of every step, written once for every path over the value
+// type V (law_math.hpp: a double, or a vector of doubles with one pair per lane):
+//   template <bool Friction, class D, class V>
+//   [[gnu::always_inline]] inline void force(D d, V delta, V vn, V vt, V m_ij, double mu, double dt,
+//                                            V& xi, V& fn, V& ft) const;
+// d: the tag of V (Set(d, x): the constant x); delta: overlap (m, > 0); vn, vt: normal and tangential
+// contact velocity of A relative to B (m/s); m_ij: reduced mass (kg); mu: Coulomb coefficient of the
+// pair; dt: increment of the tangential spring xi (m, kept per contact; 0: evaluate without advancing
+// it); out: fn (N, along n from B to A, > 0 repels) and ft (N, along t = (-n_y, n_x)).
+// Friction = false: the scene has no friction (xi unused). Branches on V are IfThenElse, so that every
+// lane takes its own (each path gets the same bits: tests/test_simd.cpp).
 #pragma once
 
 #include <memory>

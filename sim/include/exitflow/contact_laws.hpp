@@ -5,6 +5,7 @@
 #pragma once
 
 #include <memory>
+#include <type_traits>
 
 #include "exitflow/contact_law.hpp"
 #include "exitflow/registry.hpp"
@@ -30,6 +31,15 @@ template <class F>
 void with_law(int index, F&& f) {
   with_law(ContactLaws{}, index, f);
 }
+// The index of Law in the list (-1 if it is not there).
+template <class Law, class... Laws>
+constexpr int index_of(LawList<Laws...>) {
+  int k = 0, found = -1;
+  ((std::is_same_v<Law, Laws> ? (found = k++) : k++), ...);
+  return found;
+}
+template <class Law>
+constexpr int law_index = index_of<Law>(ContactLaws{});
 
 // A law of the registry: its factory from the scene's parameters.
 struct ContactLawEntry {

@@ -1,6 +1,8 @@
-// Vector kernels of pass 2 of the contacts (contacts.cpp) for disks and stadia with the
-// spring_dashpot law: the narrow phase and the law over the entries pass 1 kept; and the closest
-// points of stadium pairs for the forces at a distance (distance_forces.cpp). One binary runs on
+// Vector kernels of pass 2 of the contacts (contacts_vector.cpp) for disks and stadia, with any law
+// of ContactLaws (contact_laws.hpp: each law's force, written once over the value type, is compiled
+// here for vectors): the narrow phase and the law over the entries pass 1 kept; the segment tests of
+// polygons' edge pairs (contacts_polygons.cpp); and the closest points of stadium pairs for the forces
+// at a distance (distance_forces.cpp). One binary runs on
 // any x86-64: Google Highway compiles contacts_simd.cpp once per instruction set (SSE4, AVX2, AVX-512,
 // ...) and calls the best the CPU has, chosen at run time.
 //
@@ -17,6 +19,7 @@
 #include <string>
 #include <vector>
 
+#include "exitflow/contact_law.hpp"
 #include "exitflow/geometry.hpp"
 
 namespace exitflow::simd {
@@ -29,10 +32,14 @@ struct PairArrays {
   const double* m_ij;  // reduced mass per entry
 };
 
-// The spring_dashpot law (laws/spring_dashpot.hpp) with the constants of the pairs between bodies.
-struct LawConstants {
-  double k_n, k_t, gamma_n, gamma_t, mu, dt_xi;
-  bool clamp_normal, friction;
+// The law of the pairs of one call: the law, of the type at `index` in ContactLaws (contact_laws.hpp),
+// the Coulomb mu of these pairs (the bodies', or the walls' for wall_forces), the springs' time
+// increment, and whether the scene keeps springs (friction).
+struct LawCall {
+  int index;
+  const ContactLaw* law;
+  double mu, dt_xi;
+  bool friction;
 };
 
 // Pass 2's arithmetic for the kept entries cand[0, n), each as a pair of two bodies (wall entries give
@@ -42,7 +49,7 @@ struct LawConstants {
 //   5: with friction, the tangential spring xi after the step (list.xi itself is only read);
 //   6: stadia only, 1 where the lane is left to the scalar narrow phase (its other values are void).
 constexpr int kOutputs = 7;
-void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
+void pair_forces(const LawCall& law, const PairArrays& a, const double* xi, const int* cand, int n, double* out,
                  int cap);
 
 // The disk-wall entries cand[0, n) of enabled walls (list.j = -1 - w): closest_point_segment of the
@@ -52,7 +59,7 @@ void pair_forces(const LawConstants& law, const PairArrays& a, const double* xi,
 // delta (<= 0: not touching); 1, 2: the force on i; 3: the torque on i; 5: with friction, the spring
 // after the step.
 constexpr int kWallFields = 8;
-void wall_forces(const LawConstants& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
+void wall_forces(const LawCall& law, const PairArrays& a, const double* walls, const double* xi, const int* cand,
                  int n, double* out, int cap);
 
 // The closest points of two stadia's skeletons for the forces at a distance (distance_forces.cpp):

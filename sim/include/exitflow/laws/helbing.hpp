@@ -16,6 +16,7 @@
 #include <cmath>
 
 #include "exitflow/contact_law.hpp"
+#include "exitflow/law_math.hpp"
 
 namespace exitflow {
 
@@ -27,12 +28,13 @@ class HelbingContact final : public ContactLaw {
 
   explicit HelbingContact(const ContactParams& p) : k(p.k_body), kappa(p.kappa) {}
 
-  template <bool Friction>
-  void force(double delta, double vn, double vt, double m_ij, double mu, double dt, double& xi, double& fn,
-             double& ft) const {
+  // The force (contact_law.hpp) on every path: V is a double or a vector of them (law_math.hpp).
+  template <bool Friction, class D, class V>
+  [[gnu::always_inline]] inline void force(D d, V delta, V vn, V vt, V m_ij, double mu, double dt, V& xi, V& fn,
+                                           V& ft) const {
     (void)vn, (void)m_ij, (void)mu, (void)dt, (void)xi;
-    fn = k * delta;
-    ft = -kappa * delta * vt;  // Helbing's friction does not depend on the Coulomb mu
+    fn = Set(d, k) * delta;
+    ft = Set(d, -kappa) * delta * vt;  // Helbing's friction does not depend on the Coulomb mu
   }
 
   const char* name() const override { return kName; }

@@ -18,10 +18,10 @@
 // Tested against simulated collisions in tests/test_dynamics.cpp (Collision.*).
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
 #include "exitflow/contact_law.hpp"
+#include "exitflow/law_math.hpp"
 
 namespace exitflow {
 
@@ -35,23 +35,24 @@ class SpringDashpot final : public ContactLaw {
   explicit SpringDashpot(const ContactParams& p)
       : k_n(p.k_n), k_t(p.k_t), gamma_n(p.gamma_n), gamma_t(p.gamma_t), clamp_normal(p.clamp_normal) {}
 
-  template <bool Friction>
-  void force(double delta, double vn, double vt, double m_ij, double mu, double dt, double& xi, double& fn,
-             double& ft) const {
-    fn = k_n * delta - m_ij * gamma_n * vn;
-    const double fcap = std::max(0.0, fn);
+  // The force (contact_law.hpp) on every path: V is a double or a vector of them (law_math.hpp).
+  template <bool Friction, class D, class V>
+  [[gnu::always_inline]] inline void force(D d, V delta, V vn, V vt, V m_ij, double mu, double dt, V& xi, V& fn,
+                                           V& ft) const {
+    fn = Set(d, k_n) * delta - m_ij * Set(d, gamma_n) * vn;
+    const V fcap = Max0(d, fn);
     if (clamp_normal) fn = fcap;
     if constexpr (Friction) {
-      xi += vt * dt;
-      double fe = -k_t * xi;
-      const double limit = mu * fcap;
-      if (std::abs(fe) > limit) {
-        fe = std::copysign(limit, fe);
-        xi = -fe / k_t;
-      }
-      ft = fe - m_ij * gamma_t * vt;
+      xi = xi + vt * Set(d, dt);
+      V fe = Set(d, -k_t) * xi;
+      const V limit = Set(d, mu) * fcap;
+      const auto slip = Abs(fe) > limit;  // sliding: the spring is cut back to the Coulomb limit
+      const V capped = CopySign(limit, fe);
+      xi = IfThenElse(slip, Neg(capped) / Set(d, k_t), xi);
+      fe = IfThenElse(slip, capped, fe);
+      ft = fe - m_ij * Set(d, gamma_t) * vt;
     } else {
-      ft = -m_ij * gamma_t * vt;
+      ft = Neg(m_ij) * Set(d, gamma_t) * vt;
     }
   }
 
