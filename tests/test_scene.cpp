@@ -115,7 +115,7 @@ TEST(SceneValidation, NamesComeFromTheRegistries) {
 // exitflow show --json: every key once, with a meaning, a default and what is allowed.
 TEST(SceneFiles, EveryKeyIsDescribed) {
   Params p;
-  p.contact.k_n = 2e6;
+  p.contact.coefficients["k_n"] = 2e6;
   const nlohmann::json d = describe_parameters(p);
   std::set<std::string> keys;
   for (const auto& e : d) {

@@ -18,7 +18,23 @@ Registry<ContactLawEntry> registry(LawList<Laws...>) {
   return Registry<ContactLawEntry>(std::vector<Registry<ContactLawEntry>::Entry>{{Laws::kName, {make<Laws>}, Laws::kDoc}...});
 }
 
+template <class... Laws>
+void add_keys(LawList<Laws...>, std::map<std::string, double>& values, KeyTable& t) {
+  const auto one = [&](auto coefficients) {
+    KeyTable own;
+    coefficients.keys(own);
+    for (Key k : own.keys) {
+      double& v = values.try_emplace(k.key, *std::get<double*>(k.ptr)).first->second;
+      k.ptr = &v;
+      t.add(k);
+    }
+  };
+  (one(typename Laws::Coefficients{}), ...);
+}
+
 }  // namespace
+
+void add_law_keys(std::map<std::string, double>& values, KeyTable& t) { add_keys(ContactLaws{}, values, t); }
 
 const Registry<ContactLawEntry>& contact_laws() {
   static const Registry<ContactLawEntry> r = registry(ContactLaws{});

@@ -58,7 +58,7 @@ void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::S
 
 Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
     : law_(make_contact_law(p)), setup_{law_.get(), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2, p.simd} {
-  friction_ = p.k_t > 0 && (setup_.mu > 0 || setup_.mu_wall > 0);
+  friction_ = law_->tangential_spring() && (setup_.mu > 0 || setup_.mu_wall > 0);
   threads_ = std::max(1, p.threads);
   share_.resize(threads_ + 1);  // equal shares until the threads' times are measured (rebalance)
   for (int t = 0; t <= threads_; ++t) share_[t] = static_cast<double>(t) / threads_;

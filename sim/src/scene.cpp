@@ -1,4 +1,5 @@
-// Scene files: one table of every key (name, unit, range) drives parsing, validation and writing.
+// Scene files: the keys of params.hpp and of the contact laws (keys.hpp: name, unit, range, meaning)
+// drive parsing, validation, writing and describing.
 #include "exitflow/scene.hpp"
 
 #include <openssl/evp.h>
@@ -9,38 +10,17 @@
 #include <cmath>
 #include <cstdlib>
 #include <fstream>
-#include <limits>
 #include <sstream>
 #include <variant>
 
 #include <fmt/format.h>
 
+#include "exitflow/contact_laws.hpp"
 #include "exitflow/registries.hpp"
 
 namespace exitflow {
 
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
-
-// An infinite end is open (the value must be finite) unless a field says otherwise: `.inf` for a
-// stiffness or a position would be accepted and then make the run NaN.
-struct Range {
-  double lo = -kInf, hi = kInf;
-  bool lo_open = true, hi_open = true;
-};
-
-struct Field {
-  std::string key;  // "section.name" or "name"
-  std::string unit;
-  std::variant<double*, int*, bool*, std::string*, std::uint64_t*, std::vector<double>*, std::vector<std::string>*> ptr;
-  Range range;
-  std::vector<std::string> choices;
-  std::string doc;  // what the key means (params.hpp says the same beside the member)
-};
-
-Range closed(double lo, double hi) { return {lo, hi, std::isinf(lo), std::isinf(hi)}; }
-Range open_lo(double lo, double hi) { return {lo, hi, true, std::isinf(hi)}; }
 
 std::string fmt_num(double v) {
   if (std::isinf(v)) return v > 0 ? "inf" : "-inf";
@@ -52,119 +32,30 @@ std::string describe(const Range& r, const std::string& unit) {
                      r.hi_open ? ")" : "]", unit.empty() ? "" : " " + unit);
 }
 
-
-std::vector<Field> fields(Params& p) {
-  const Range pos = open_lo(0, kInf), nonneg = closed(0, kInf);
-  auto& c = p.contact;
-  auto& d = p.driving;
-  auto& ped = p.pedestrian;
-  auto& pp = p.particles;
-  auto& b = p.bunker;
-  auto& in = p.integration;
-  auto& m = p.measure;
-  return {
-      {"kind", "", &p.kind, {}, scene_kinds().names(), "what the scene is"},
-      {"model", "", &p.model, {}, model_names().names(), "what drives the particles"},
-      {"seed", "", &p.seed, closed(0, 18446744073709551615.0), {}, "random seed (filling, polydispersity, re-injection)"},
-      {"contact.law", "", &c.law, {}, contact_law_names().names(), "contact law"},
-      {"contact.k_n", "N/m", &c.k_n, pos, {}, "normal stiffness k_n, Eq. (5)"},
-      {"contact.k_t", "N/m", &c.k_t, nonneg, {}, "tangential stiffness k_t, Eq. (5)"},
-      {"contact.mu", "", &c.mu, closed(0, 10), {}, "Coulomb friction mu: |k_t xi| <= mu F_n"},
-      {"contact.mu_wall", "(< 0: same as mu)", &c.mu_wall, closed(-1, 10), {}, "friction against walls; < 0 means \"same as mu\""},
-      {"contact.gamma_n", "1/s", &c.gamma_n, nonneg, {}, "normal viscous coefficient gamma_n, Eq. (6)"},
-      {"contact.gamma_t", "1/s", &c.gamma_t, nonneg, {}, "tangential viscous coefficient gamma_t, Eq. (6)"},
-      {"contact.clamp_normal", "", &c.clamp_normal, {}, {}, "true: F_n = max(0, F_n) in the force itself (the friction cap always clamps)"},
-      {"contact.k_body", "N/m (law: helbing)", &c.k_body, pos, {}, "body force k delta"},
-      {"contact.kappa", "kg/(m s) (law: helbing)", &c.kappa, nonneg, {}, "sliding friction kappa delta v_t"},
-      {"contact.threads", "", &c.threads, closed(1, 256), {}, "OpenMP threads of the step's loops (results bit-identical for any value)"},
-      {"contact.simd", "", &c.simd, {}, {}, "vector instructions for disk and stadium contacts, polygons' segment tests and stadia's forces at a distance (results bit-identical to false)"},
-      {"contact.sort_every", "rebuilds (0: off)", &c.sort_every, closed(0, 1e9), {}, "renumber the bodies by cell at every this many list builds (performance; ids in outputs unchanged; not bit-identical to 0)"},
-      {"forces", "", &p.forces, {}, distance_force_names().names(), "forces at a distance that act (a list of names; [] = none)"},
-      {"social.A", "N", &p.social.A, nonneg, {}, "social repulsion strength A"},
-      {"social.B", "m", &p.social.B, pos, {}, "social repulsion range B"},
-      {"social.anisotropy", "", &p.social.anisotropy, closed(0, 1), {}, "lambda in [0, 1] (1: isotropic)"},
-      {"social.range", "m (>= 3 social.B)", &p.social.range, pos, {}, "cut-off gap (10 B: truncation exp(-10) = 4.5e-5 of A)"},
-      {"social.walls", "", &p.social.walls, {}, {}, "walls repel too"},
-      {"driving.g", "m/s^2", &d.g, closed(0, 1e3), {}, "desired acceleration / gravity g = v0/tau"},
-      {"driving.v0", "m/s", &d.v0, {0, kInf, true, false}, {}, "desired / terminal speed v0 (.inf: no drag)"},
-      {"driving.noise", "N (0: off)", &d.noise, closed(0, 1e9), {}, "amplitude sigma (0: off)"},
-      {"driving.noise_time", "s", &d.noise_time, open_lo(0, 1e6), {}, "the time over which sigma is the root-mean-square force"},
-      {"pedestrian.omega_rot", "1/s", &ped.omega_rot, closed(0, 1e3), {}, "natural angular frequency of the orientation spring"},
-      {"pedestrian.zeta", "", &ped.zeta, closed(0, 100), {}, "damping ratio of the orientation spring (1 = critical)"},
-      {"pedestrian.target_depth", "m", &ped.target_depth, closed(0, 1e3), {}, "target of e: this far behind the nearest point of the exit opening"},
-      {"particles.count", "", &pp.count, closed(1, 1e8), {}, "number of particles N in the bunker"},
-      {"particles.diameter", "m", &pp.diameter, open_lo(0, 100), {}, "diameter d of the equal-area disk (monodisperse)"},
-      {"particles.diameter_min", "m", &pp.diameter_min, closed(0, 100), {}, "polydisperse lower bound; 0 = monodisperse"},
-      {"particles.diameter_max", "m", &pp.diameter_max, closed(0, 100), {}, "polydisperse upper bound (equal-area diameters, uniform)"},
-      {"particles.aspect_ratio", "", &pp.aspect_ratio, closed(1, 20), {}, "alpha = (L + 2r) / (2r) for a stadium of skeleton length L"},
-      {"particles.sides", "(0: disk/stadium)", &pp.sides, closed(0, 64), {}, "0: disk or stadium (aspect_ratio); >= 3: regular sphero-polygon"},
-      {"particles.rounding", "(r / bounding radius)", &pp.rounding, open_lo(0, 1), {}, "polygons: sweeping radius / bounding radius, r / (h + r), in (0, 1]"},
-      {"particles.size_rule", "", &pp.size_rule, {}, {"equal_area", "equal_width"}, "equal_area: area of a disk of diameter d; equal_width: 2r = d"},
-      {"particles.density", "kg/m^2", &pp.density, pos, {}, "surface density rho, m = rho A"},
-      {"particles.mass", "kg (0: density * area)", &pp.mass, closed(0, 1e9), {}, "every particle's mass whatever its size (0: m = rho A); Helbing's 80 kg"},
-      {"particles.fixed_rotation", "", &pp.fixed_rotation, {}, {}, "true: the particles do not rotate (Helbing's point-like pedestrians)"},
-      {"particles.initial_speed", "m/s", &pp.initial_speed, closed(0, 1e4), {}, "random initial speed (random direction); used by kind: box"},
-      {"bunker.width", "m", &b.width, open_lo(0, 1e6), {}, "inner width W"},
-      {"bunker.height", "m", &b.height, open_lo(0, 1e6), {}, "height of the side walls"},
-      {"bunker.exit_width", "m", &b.exit_width, closed(0, 1e6), {}, "exit width D"},
-      {"bunker.hopper_angle", "deg", &b.hopper_angle, {0, 80, false, true}, {}, "floor inclination (0 = flat floor)"},
-      {"bunker.settle_time", "s", &b.settle_time, closed(0, 1e6), {}, "exit closed by a lid while the initial filling settles"},
-      {"bunker.reinject_height", "m (0: auto)", &b.reinject_height, closed(0, 1e6), {}, "bottom of the re-injection band (up to the ceiling); 0 = auto (above the fill)"},
-      {"bunker.remove_depth", "m", &b.remove_depth, open_lo(0, 1e3), {}, "a particle below y = -remove_depth is removed and re-injected"},
-      {"bunker.reinject", "", &b.reinject, {}, {}, "re-inject particles that left (steady discharge)"},
-      {"integration.scheme", "", &in.scheme, {}, scheme_names().names(), "time integration scheme"},
-      {"integration.dt", "s (0: auto)", &in.dt, closed(0, 1), {}, "time step; 0 = auto: dt = t_c / steps_per_tc"},
-      {"integration.steps_per_tc", "", &in.steps_per_tc, closed(1, 1e6), {}, "steps per contact duration t_c of the stiffest, lightest contact"},
-      {"integration.t_end", "s (0: auto)", &in.t_end, closed(0, 1e7), {}, "simulated time limit; 0 = auto: settle + transient + window"},
-      {"measure.transient", "s", &m.transient, closed(0, 1e7), {}, "after the exit opens, ignored before measuring Q"},
-      {"measure.window", "s", &m.window, open_lo(0, 1e7), {}, "measurement window for the flow rate Q"},
-      {"measure.blocks", "", &m.blocks, closed(1, 1000), {}, "number of blocks for the block-average standard error of Q"},
-      {"measure.clog_time", "s", &m.clog_time, open_lo(0, 1e7), {}, "no exit for this long (exit open) = clogged; the run stops"},
-      {"measure.clog_break", "s (0: off)", &m.clog_break, closed(0, 1e7), {}, "clog breaker: no exit for this long = a clog, broken by removing the bodies at the exit; 0 = off (a clog stops the run)"},
-      {"measure.clog_break_radius", "m (0: auto)", &m.clog_break_radius, closed(0, 1e6), {}, "the break removes the bodies whose centres lie this close to the exit centre; 0 = auto: exit_width/2 + the largest bounding diameter"},
-      {"measure.max_overlap", "(fraction of the smaller radius)", &m.max_overlap, open_lo(0, 1), {}, "an overlap beyond this fraction of the smaller radius stops the run"},
-      {"measure.force_times", "s", &m.force_times, nonneg, {}, "times at which contact forces are written"},
-      {"measure.snapshot_times", "s", &m.snapshot_times, nonneg, {}, "times at which snapshots (shapes + forces) are written"},
-      {"measure.energy_interval", "s (0: off)", &m.energy_interval, nonneg, {}, "interval for energy.csv (kinetic + elastic); 0 = off"},
-      {"measure.frame_interval", "s (0: off)", &m.frame_interval, nonneg, {}, "interval of the frames (ParaView, movies)"},
-      {"measure.frame_formats", "", &m.frame_formats, {}, frame_format_names().names(), "formats of the frames"},
-      {"measure.trajectory_rate", "1/s (0: off)", &m.trajectory_rate, closed(0, 1e4), {}, "frame rate of trajectories.txt (PeTrack text, for PedPy)"},
-      {"measure.checkpoint_interval", "s (0: on a signal only)", &m.checkpoint_interval, nonneg, {}, "interval of checkpoint.bin (exitflow run --resume DIR)"},
-  };
+const Names& names_of(Registered r) {
+  switch (r) {
+    case Registered::scene_kind: return scene_kinds();
+    case Registered::model: return model_names();
+    case Registered::contact_law: return contact_law_names();
+    case Registered::scheme: return scheme_names();
+    case Registered::distance_force: return distance_force_names();
+    case Registered::frame_format: return frame_format_names();
+    case Registered::none: break;
+  }
+  static const Names none;
+  return none;
 }
 
-struct ListField {
-  std::string key, unit;
-  Range range;
-};
-// Keys of one entry of `bodies:` and `walls:` (type double unless noted).
-const std::vector<ListField> kBodyKeys = {
-    {"x", "m", {}}, {"y", "m", {}}, {"theta", "rad", {}}, {"vx", "m/s", {}}, {"vy", "m/s", {}},
-    {"omega", "rad/s", {}}, {"diameter", "m", open_lo(0, 100)}, {"aspect_ratio", "", closed(1, 20)},
-    {"sides", "(0: disk/stadium)", closed(0, 64)}, {"rounding", "(r / bounding radius)", open_lo(0, 1)},
-    {"fixed_rotation", "(bool)", {}}};
-const std::vector<ListField> kWallKeys = {
-    {"x1", "m", {}}, {"y1", "m", {}}, {"x2", "m", {}}, {"y2", "m", {}}, {"radius", "m", closed(0, 100)}};
-
-double* body_slot(BodyParams& b, const std::string& k) {
-  if (k == "x") return &b.x;
-  if (k == "y") return &b.y;
-  if (k == "theta") return &b.theta;
-  if (k == "vx") return &b.vx;
-  if (k == "vy") return &b.vy;
-  if (k == "omega") return &b.omega;
-  if (k == "diameter") return &b.diameter;
-  if (k == "aspect_ratio") return &b.aspect_ratio;
-  if (k == "rounding") return &b.rounding;
-  return nullptr;
-}
-double* wall_slot(WallParams& w, const std::string& k) {
-  if (k == "x1") return &w.x1;
-  if (k == "y1") return &w.y1;
-  if (k == "x2") return &w.x2;
-  if (k == "y2") return &w.y2;
-  if (k == "radius") return &w.radius;
-  return nullptr;
+// The keys of `item` (Params, BodyParams, WallParams: params.hpp; the contact laws' keys, laws/*.hpp),
+// bound to its members, with the names of the registries as their choices.
+template <class T>
+std::vector<Key> fields(T& item) {
+  KeyTable t;
+  t.law_keys = add_law_keys;
+  item.keys(t);
+  for (Key& k : t.keys)
+    if (k.names != Registered::none) k.choices = names_of(k.names).names();
+  return t.keys;
 }
 
 std::string scalar_text(const YAML::Node& n) {
@@ -215,7 +106,7 @@ class Reader {
                      (r.hi_open && v == r.hi);
     if (bad) throw SceneError(file_, key, v, "must be in " + describe(r, unit));
   }
-  void read(const Field& f, const YAML::Node& n) const {
+  void read(const Key& f, const YAML::Node& n) const {
     const std::string& key = f.key;
     std::visit(
         [&](auto* ptr) {
@@ -277,44 +168,25 @@ class Reader {
         },
         f.ptr);
   }
-  template <class T, class Slot>
-  void read_list(const YAML::Node& n, const std::string& key, const std::vector<ListField>& keys,
-                 std::vector<T>& out, Slot slot) const {
+  // A list of maps (`bodies:`, `walls:`), each entry's keys those of T (params.hpp).
+  template <class T>
+  void read_list(const YAML::Node& n, const std::string& key, std::vector<T>& out) const {
     if (!n.IsSequence()) throw SceneError(file_, key, scalar_text(n), "must be a list of maps");
-    std::vector<std::string> allowed;
-    for (const auto& k : keys) allowed.push_back(k.key);
     out.clear();
     for (size_t i = 0; i < n.size(); ++i) {
       T item;
+      const std::vector<Key> keys = fields(item);
+      std::vector<std::string> allowed;
+      for (const Key& k : keys) allowed.push_back(k.key);
       const std::string base = fmt::format("{}[{}]", key, i);
       if (!n[i].IsMap()) throw SceneError(file_, base, scalar_text(n[i]), "must be a map");
-      for (const auto& entry : entries(n[i], base)) {
-        const std::string& k = entry.first;
-        const YAML::Node& value = entry.second;
-        const std::string full = base + "." + k;
-        const ListField* lf = nullptr;
-        for (const auto& c : keys) lf = c.key == k ? &c : lf;
-        if (!lf) throw SceneError(file_, full, scalar_text(value), "unknown key; allowed: " + join(allowed));
-        if constexpr (std::is_same_v<T, BodyParams>) {
-          if (k == "sides") {
-            const double v = number(value, full);
-            check(v, lf->range, full, lf->unit);
-            if (v != std::floor(v)) throw SceneError(file_, full, value.Scalar(), "must be a whole number");
-            item.sides = static_cast<int>(v);
-            continue;
-          }
-          if (k == "fixed_rotation") {
-            try {
-              item.fixed_rotation = value.as<bool>();
-            } catch (const YAML::Exception&) {
-              throw SceneError(file_, full, scalar_text(value), "must be true or false");
-            }
-            continue;
-          }
-        }
-        double* dst = slot(item, k);
-        *dst = number(value, full);
-        check(*dst, lf->range, full, lf->unit);
+      for (const auto& [name, value] : entries(n[i], base)) {
+        const Key* f = nullptr;
+        for (const Key& k : keys) f = k.key == name ? &k : f;
+        if (!f) throw SceneError(file_, base + "." + name, scalar_text(value), "unknown key; allowed: " + join(allowed));
+        Key full = *f;
+        full.key = base + "." + name;
+        read(full, value);
       }
       out.push_back(item);
     }
@@ -393,7 +265,7 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   Params p;
   p.source = where;
   const Reader reader(where);
-  std::vector<Field> table = fields(p);
+  const std::vector<Key> table = fields(p);
   std::vector<std::string> sections, top;
   for (const auto& f : table) {
     const auto dot = f.key.find('.');
@@ -404,14 +276,14 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   sections.push_back("walls");
   for (const auto& [key, value] : reader.entries(root, "")) {
     if (key == "bodies") {
-      reader.read_list(value, key, kBodyKeys, p.bodies, body_slot);
+      reader.read_list(value, key, p.bodies);
       continue;
     }
     if (key == "walls") {
-      reader.read_list(value, key, kWallKeys, p.walls, wall_slot);
+      reader.read_list(value, key, p.walls);
       continue;
     }
-    const Field* direct = nullptr;
+    const Key* direct = nullptr;
     for (const auto& f : table) direct = f.key == key ? &f : direct;
     if (direct) {
       reader.read(*direct, value);
@@ -425,7 +297,7 @@ Params parse_scene(const std::string& text, const std::string& source, const std
       if (f.key.rfind(key + ".", 0) == 0) allowed.push_back(f.key.substr(key.size() + 1));
     for (const auto& [name, sub] : reader.entries(value, key)) {
       const std::string full = key + "." + name;
-      const Field* f = nullptr;
+      const Key* f = nullptr;
       for (const auto& c : table) f = c.key == full ? &c : f;
       if (!f) throw SceneError(where, full, scalar_text(sub), "unknown key; allowed in '" + key + "': " + join(allowed));
       reader.read(*f, sub);
@@ -491,51 +363,59 @@ void validate(const Params& p) {
     throw SceneError(f, "bodies", "[]", "kind: explicit needs at least one body");
 }
 
+namespace {
+void emit(YAML::Emitter& e, const Key& k) {
+  std::visit(
+      [&](auto* ptr) {
+        using T = std::remove_pointer_t<decltype(ptr)>;
+        if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+          e << YAML::Flow << YAML::BeginSeq;
+          for (const auto& v : *ptr) e << v;
+          e << YAML::EndSeq;
+        } else {
+          e << *ptr;
+        }
+      },
+      k.ptr);
+}
+// A list of maps (`bodies:`, `walls:`), one flow map per entry.
+template <class T>
+void emit_list(YAML::Emitter& e, const std::string& name, std::vector<T> items) {
+  e << YAML::Key << name << YAML::Value << YAML::BeginSeq;
+  for (T& item : items) {
+    e << YAML::Flow << YAML::BeginMap;
+    for (const Key& k : fields(item)) {
+      e << YAML::Key << k.key << YAML::Value;
+      emit(e, k);
+    }
+    e << YAML::EndMap;
+  }
+  e << YAML::EndSeq;
+}
+}  // namespace
+
 std::string to_yaml(const Params& const_p) {
   Params p = const_p;
   YAML::Emitter e;
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   std::string open;
-  for (const Field& fd : fields(p)) {
-    const auto dot = fd.key.find('.');
-    const std::string section = dot == std::string::npos ? "" : fd.key.substr(0, dot);
-    const std::string name = dot == std::string::npos ? fd.key : fd.key.substr(dot + 1);
+  for (const Key& k : fields(p)) {
+    const auto dot = k.key.find('.');
+    const std::string section = dot == std::string::npos ? "" : k.key.substr(0, dot);
+    const std::string name = dot == std::string::npos ? k.key : k.key.substr(dot + 1);
     if (section != open) {
       if (!open.empty()) e << YAML::EndMap;
       if (!section.empty()) e << YAML::Key << section << YAML::Value << YAML::BeginMap;
       open = section;
     }
     e << YAML::Key << name << YAML::Value;
-    std::visit(
-        [&](auto* ptr) {
-          using T = std::remove_pointer_t<decltype(ptr)>;
-          if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
-            e << YAML::Flow << YAML::BeginSeq;
-            for (const auto& v : *ptr) e << v;
-            e << YAML::EndSeq;
-          } else {
-            e << *ptr;
-          }
-        },
-        fd.ptr);
+    emit(e, k);
   }
   if (!open.empty()) e << YAML::EndMap;
-  e << YAML::Key << "bodies" << YAML::Value << YAML::BeginSeq;
-  for (const auto& bd : p.bodies)
-    e << YAML::Flow << YAML::BeginMap << YAML::Key << "x" << YAML::Value << bd.x << YAML::Key << "y" << YAML::Value
-      << bd.y << YAML::Key << "theta" << YAML::Value << bd.theta << YAML::Key << "vx" << YAML::Value << bd.vx
-      << YAML::Key << "vy" << YAML::Value << bd.vy << YAML::Key << "omega" << YAML::Value << bd.omega << YAML::Key
-      << "diameter" << YAML::Value << bd.diameter << YAML::Key << "aspect_ratio" << YAML::Value << bd.aspect_ratio
-      << YAML::Key << "sides" << YAML::Value << bd.sides << YAML::Key << "rounding" << YAML::Value << bd.rounding
-      << YAML::Key << "fixed_rotation" << YAML::Value << bd.fixed_rotation << YAML::EndMap;
-  e << YAML::EndSeq;
-  e << YAML::Key << "walls" << YAML::Value << YAML::BeginSeq;
-  for (const auto& w : p.walls)
-    e << YAML::Flow << YAML::BeginMap << YAML::Key << "x1" << YAML::Value << w.x1 << YAML::Key << "y1"
-      << YAML::Value << w.y1 << YAML::Key << "x2" << YAML::Value << w.x2 << YAML::Key << "y2" << YAML::Value
-      << w.y2 << YAML::Key << "radius" << YAML::Value << w.radius << YAML::EndMap;
-  e << YAML::EndSeq << YAML::EndMap;
+  emit_list(e, "bodies", p.bodies);
+  emit_list(e, "walls", p.walls);
+  e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }
 
@@ -546,21 +426,13 @@ std::string docs_of(const Names& r) {
   for (const auto& e : r.named()) s += (s.empty() ? "" : "; ") + e.name + ": " + e.doc;
   return s;
 }
-std::string choice_docs(const std::string& key) {
-  if (key == "kind") return docs_of(scene_kinds());
-  if (key == "model") return docs_of(model_names());
-  if (key == "contact.law") return docs_of(contact_law_names());
-  if (key == "integration.scheme") return docs_of(scheme_names());
-  if (key == "forces") return docs_of(distance_force_names());
-  if (key == "measure.frame_formats") return docs_of(frame_format_names());
-  return "";
-}
+
 }  // namespace
 
 nlohmann::json describe_parameters(const Params& const_p) {
   Params p = const_p, d;
-  const std::vector<Field> now = fields(p), defaults = fields(d);
-  const auto value = [](const Field& f) {
+  const std::vector<Key> now = fields(p), defaults = fields(d);
+  const auto value = [](const Key& f) {
     return std::visit(
         [](auto* ptr) {
           using T = std::remove_pointer_t<decltype(ptr)>;
@@ -574,7 +446,7 @@ nlohmann::json describe_parameters(const Params& const_p) {
   };
   nlohmann::json out = nlohmann::json::array();
   for (size_t k = 0; k < now.size(); ++k) {
-    const Field& f = now[k];
+    const Key& f = now[k];
     nlohmann::json j;
     j["key"] = f.key;
     j["value"] = value(f);
@@ -588,7 +460,7 @@ nlohmann::json describe_parameters(const Params& const_p) {
                    : numeric          ? describe(f.range, f.unit)
                    : std::holds_alternative<bool*>(f.ptr) ? std::string("true or false")
                                                            : std::string();
-    const std::string names = choice_docs(f.key);
+    const std::string names = f.names == Registered::none ? "" : docs_of(names_of(f.names));
     j["doc"] = names.empty() ? f.doc : f.doc + " (" + names + ")";
     out.push_back(j);
   }

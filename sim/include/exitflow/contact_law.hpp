@@ -24,9 +24,12 @@
 // lane takes its own (each path gets the same bits: tests/test_simd.cpp).
 #pragma once
 
+#include <map>
 #include <memory>
 #include <string>
+#include <variant>
 
+#include "exitflow/keys.hpp"
 #include "exitflow/params.hpp"
 
 namespace exitflow {
@@ -43,6 +46,9 @@ class ContactLaw {
  public:
   virtual ~ContactLaw() = default;
   virtual const char* name() const = 0;
+  // Whether the force keeps a tangential spring per contact (its xi): the contacts then carry the
+  // springs from step to step where the scene has friction (Contacts::friction()).
+  virtual bool tangential_spring() const = 0;
   // J, energy stored in one contact of overlap delta (m) and tangential spring xi (m).
   virtual double energy(double delta, double xi) const = 0;
   // 1/s, natural frequency of the normal / tangential spring for an inverse effective mass inv_m (1/kg).
@@ -61,5 +67,20 @@ class ContactLaw {
   virtual bool clamped() const = 0;
   Collision collision(double m_ij) const { return collision(m_ij, clamped()); }
 };
+
+// A law's coefficients as the scene sets them: its struct of keys (laws/*.hpp: the members with their
+// defaults, and keys(KeyTable&) with unit, range and meaning, numbers only) with the values of
+// p.coefficients for the keys the scene gives.
+template <class Coefficients>
+Coefficients coefficients(const ContactParams& p) {
+  Coefficients c;
+  KeyTable t;
+  c.keys(t);
+  for (const Key& k : t.keys) {
+    const auto it = p.coefficients.find(k.key);
+    if (it != p.coefficients.end()) *std::get<double*>(k.ptr) = it->second;
+  }
+  return c;
+}
 
 }  // namespace exitflow

@@ -4,10 +4,13 @@
 // of names (contact_laws(), with Law::kName and Law::kDoc) is built from it.
 #pragma once
 
+#include <map>
 #include <memory>
+#include <string>
 #include <type_traits>
 
 #include "exitflow/contact_law.hpp"
+#include "exitflow/keys.hpp"
 #include "exitflow/registry.hpp"
 
 #include "exitflow/laws/helbing.hpp"
@@ -49,5 +52,8 @@ struct ContactLawEntry {
 const Registry<ContactLawEntry>& contact_laws();
 // The law of contact.law with the scene's parameters (its closed forms: time step, cross-check).
 std::unique_ptr<ContactLaw> make_contact_law(const ContactParams& p);
+// The keys of every law (Law::Coefficients, in the order of the list), bound to `values`, where each
+// is put with its default if the scene did not set it: the scene reader's part of contact.* (keys.hpp).
+void add_law_keys(std::map<std::string, double>& values, KeyTable& t);
 
 }  // namespace exitflow

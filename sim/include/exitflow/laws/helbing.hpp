@@ -20,13 +20,26 @@
 
 namespace exitflow {
 
+// Its keys (contact.k_body, contact.kappa), with their defaults: Helbing, Farkas & Vicsek's values.
+struct HelbingCoefficients {
+  double k_body = 1.2e5;
+  double kappa = 2.4e5;
+
+  void keys(KeyTable& t) {
+    t.add({"k_body", "N/m (law: helbing)", &k_body, positive(), {}, "body force k delta"});
+    t.add({"kappa", "kg/(m s) (law: helbing)", &kappa, nonnegative(), {}, "sliding friction kappa delta v_t"});
+  }
+};
+
 class HelbingContact final : public ContactLaw {
  public:
+  using Coefficients = HelbingCoefficients;
   static constexpr const char* kName = "helbing";
   static constexpr const char* kDoc = "Helbing et al. (2000): body force k delta, sliding friction kappa delta v_t";
   double k, kappa;  // N/m (kg/s^2), kg/(m s)
 
-  explicit HelbingContact(const ContactParams& p) : k(p.k_body), kappa(p.kappa) {}
+  explicit HelbingContact(const ContactParams& p) : HelbingContact(coefficients<Coefficients>(p)) {}
+  explicit HelbingContact(const Coefficients& c) : k(c.k_body), kappa(c.kappa) {}
 
   // The force (contact_law.hpp) on every path: V is a double or a vector of them (law_math.hpp).
   template <bool Friction, class D, class V>
@@ -38,6 +51,7 @@ class HelbingContact final : public ContactLaw {
   }
 
   const char* name() const override { return kName; }
+  bool tangential_spring() const override { return false; }  // a dashpot: no spring to keep
   double energy(double delta, double) const override { return 0.5 * k * delta * delta; }
   double omega_normal(double inv_m) const override { return std::sqrt(k * inv_m); }
   double omega_tangential(double) const override { return 0.0; }

@@ -25,15 +25,30 @@
 
 namespace exitflow {
 
-class SpringDashpot final : public ContactLaw {
+// Its keys (contact.k_n, ...): the coefficients of Eqs. (4)-(6), with their defaults.
+struct SpringDashpotCoefficients {
+  double k_n = 1.0e6;
+  double k_t = 1.0e5;
+  double gamma_n = 40.0;
+  double gamma_t = 0.0;
+
+  void keys(KeyTable& t) {
+    t.add({"k_n", "N/m", &k_n, positive(), {}, "normal stiffness k_n, Eq. (5)"});
+    t.add({"k_t", "N/m", &k_t, nonnegative(), {}, "tangential stiffness k_t, Eq. (5)"});
+    t.add({"gamma_n", "1/s", &gamma_n, nonnegative(), {}, "normal viscous coefficient gamma_n, Eq. (6)"});
+    t.add({"gamma_t", "1/s", &gamma_t, nonnegative(), {}, "tangential viscous coefficient gamma_t, Eq. (6)"});
+  }
+};
+
+class SpringDashpot final : public ContactLaw, public SpringDashpotCoefficients {
  public:
+  using Coefficients = SpringDashpotCoefficients;
   static constexpr const char* kName = "spring_dashpot";
   static constexpr const char* kDoc = "paper Eqs. (4)-(6): linear spring-dashpot, Cundall-Strack friction";
-  double k_n, k_t, gamma_n, gamma_t;  // N/m, N/m, 1/s, 1/s
   bool clamp_normal;
 
   explicit SpringDashpot(const ContactParams& p)
-      : k_n(p.k_n), k_t(p.k_t), gamma_n(p.gamma_n), gamma_t(p.gamma_t), clamp_normal(p.clamp_normal) {}
+      : Coefficients(coefficients<Coefficients>(p)), clamp_normal(p.clamp_normal) {}
 
   // The force (contact_law.hpp) on every path: V is a double or a vector of them (law_math.hpp).
   template <bool Friction, class D, class V>
@@ -57,6 +72,7 @@ class SpringDashpot final : public ContactLaw {
   }
 
   const char* name() const override { return kName; }
+  bool tangential_spring() const override { return k_t > 0; }
   double energy(double delta, double xi) const override { return 0.5 * k_n * delta * delta + 0.5 * k_t * xi * xi; }
   double omega_normal(double inv_m) const override { return std::sqrt(k_n * inv_m); }
   double omega_tangential(double inv_m) const override { return std::sqrt(k_t * inv_m); }
@@ -90,8 +106,7 @@ class SpringDashpot final : public ContactLaw {
 // The law with k_n and gamma_n, every other key at its default: closed forms for tests and studies.
 inline SpringDashpot spring_dashpot(double k_n, double gamma_n) {
   ContactParams p;
-  p.k_n = k_n;
-  p.gamma_n = gamma_n;
+  p.coefficients = {{"k_n", k_n}, {"gamma_n", gamma_n}};
   return SpringDashpot(p);
 }
 
