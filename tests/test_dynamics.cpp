@@ -8,6 +8,7 @@
 
 #include "exitflow/contacts.hpp"
 #include "exitflow/laws/helbing.hpp"
+#include "exitflow/laws/hertz_mindlin.hpp"
 #include "exitflow/laws/spring_dashpot.hpp"
 #include "helpers.hpp"
 
@@ -375,6 +376,110 @@ bodies: [{x: 0, y: 0.28, vx: 1.0, diameter: 0.6, fixed_rotation: true}]
   const double c = 2.4e5 * 0.02 / 80.0;
   const double step = w.dt();
   EXPECT_NEAR(rate, (2 * std::log(1 - 0.5 * c * step) + (n - 1) * std::log(1 - c * step)) / (n * step), 0.002 * c);
+}
+
+// The Hertz-Mindlin law (laws/hertz_mindlin.hpp). Two disks (d = 0.36 m, m_ij = 50.9 kg) meet head on
+// at relative speed v, no gravity: the largest overlap, the duration and the restitution of the
+// simulated contact against Hertz's closed forms (undamped: delta* = (5 m_ij v^2 / (4 k_n))^(2/5),
+// t_c = 2 I delta* / v with I = (2/5) B(2/5, 1/2), e = 1) at two speeds, so that t_c ~ v^(-1/5) is
+// seen; with the default damping, against the law's own head-on solution (collision()), which gives
+// the time step and the restitution reported; and the force, with its Coulomb cut.
+namespace {
+struct HertzMeasured {
+  double delta_max, t_c, e;
+  double energy_drift;  // largest |E_kin + E_elastic - E_0| / E_0 during the contact
+};
+HertzMeasured hertz_head_on(double v, double gamma_n, double v_ref) {
+  World w(test::scene(fmt::format(R"(
+kind: explicit
+driving: {{g: 0, v0: .inf}}
+contact: {{law: hertz_mindlin, hertz_gamma_n: {}, hertz_v_ref: {}, mu: 0}}
+bodies:
+  - {{x: -0.1805, y: 0, vx: {}, diameter: 0.36}}
+  - {{x: 0.1805, y: 0, vx: {}, diameter: 0.36}}
+)",
+                                  gamma_n, v_ref, 0.5 * v, -0.5 * v)));
+  Bodies& b = w.bodies();
+  const double d = 0.36, e0 = w.energy().total();
+  double t_on = -1, t_off = -1, prev = d - (b.x[1] - b.x[0]);
+  HertzMeasured m{0, 0, 0, 0};
+  for (int k = 0; k < 200000 && t_off < 0; ++k) {
+    w.step();
+    const double delta = d - (b.x[1] - b.x[0]), t = w.time();
+    if (prev <= 0 && delta > 0) t_on = t - w.dt() * delta / (delta - prev);
+    if (t_on >= 0 && prev > 0 && delta <= 0) t_off = t - w.dt() * delta / (delta - prev);
+    if (delta > 0) m.energy_drift = std::max(m.energy_drift, std::abs(w.energy().total() - e0) / e0);
+    m.delta_max = std::max(m.delta_max, delta);
+    prev = delta;
+  }
+  run_for(w, 0.01);
+  m.t_c = t_off - t_on;
+  m.e = (b.vx[1] - b.vx[0]) / v;
+  return m;
+}
+}  // namespace
+
+TEST(HertzMindlin, UndampedHeadOnCollisionsMatchHertzsClosedForms) {
+  const double m_ij = 0.5 * 1000 * M_PI * 0.18 * 0.18, k_n = 3.0e7;
+  const double I = 0.4 * std::beta(0.4, 0.5);  // int_0^1 (1 - x^(5/2))^(-1/2) dx
+  double t_c[2];
+  for (int s = 0; s < 2; ++s) {
+    const double v = s == 0 ? 1.0 : 4.0;
+    const double delta_star = std::pow(5 * m_ij * v * v / (4 * k_n), 0.4);
+    const HertzMeasured got = hertz_head_on(v, 0.0, 1.0);
+    EXPECT_NEAR(got.delta_max, delta_star, 1e-3 * delta_star) << "v " << v;
+    EXPECT_NEAR(got.t_c, 2 * I * delta_star / v, 2e-3 * got.t_c) << "v " << v;
+    EXPECT_NEAR(got.e, 1.0, 1e-4) << "v " << v;
+    EXPECT_LT(got.energy_drift, 2e-3) << "v " << v << ": E_kin + (2/5) k_n delta^(5/2) is conserved";
+    t_c[s] = got.t_c;
+  }
+  EXPECT_NEAR(t_c[1] / t_c[0], std::pow(4.0, -0.2), 0.01);  // a Hertz contact is shorter when faster
+  // The law's closed forms, which the time step reads: the contact at hertz_v_ref (1 m/s).
+  ContactParams cp;
+  cp.law = "hertz_mindlin";
+  cp.coefficients["hertz_gamma_n"] = 0.0;
+  const auto law = make_contact_law(cp);
+  const Collision cf = law->collision(m_ij);
+  EXPECT_NEAR(cf.t_c, 2 * I * std::pow(5 * m_ij / (4 * k_n), 0.4), 1e-12);
+  EXPECT_EQ(cf.restitution, 1.0);
+  EXPECT_NEAR(law->contact_time(law->omega_normal(1 / m_ij)), cf.t_c, 1e-12);
+}
+
+TEST(HertzMindlin, DampedHeadOnCollisionsMatchTheLawsOwnSolution) {
+  const double m_ij = 0.5 * 1000 * M_PI * 0.18 * 0.18;
+  double e[2];
+  for (int s = 0; s < 2; ++s) {
+    const double v = s == 0 ? 1.0 : 4.0;
+    ContactParams cp;
+    cp.law = "hertz_mindlin";
+    cp.coefficients["hertz_v_ref"] = v;
+    const Collision cf = make_contact_law(cp)->collision(m_ij);
+    const HertzMeasured got = hertz_head_on(v, 1.25e3, v);
+    EXPECT_NEAR(got.e, cf.restitution, 0.005 * cf.restitution) << "v " << v;
+    EXPECT_NEAR(got.t_c, cf.t_c, 0.01 * cf.t_c) << "v " << v;
+    EXPECT_LT(cf.restitution, 0.7) << "v " << v;
+    e[s] = got.e;
+  }
+  EXPECT_LT(e[1], e[0]);  // the dashpot's share grows with the speed
+}
+
+TEST(HertzMindlin, ForceIsHertzianAndTheSpringSlidesAtTheCoulombLimit) {
+  ContactParams cp;
+  cp.law = "hertz_mindlin";
+  const auto law = make_contact_law(cp);
+  const auto& h = dynamic_cast<const HertzMindlin&>(*law);
+  const double delta = 0.004, root = std::sqrt(delta);
+  double fn = 0, ft = 0, xi = 0;
+  h.force<true>(Scalar(), delta, -0.2, 0.01, 50.0, 0.3, 1e-3, xi, fn, ft);  // sticking
+  EXPECT_NEAR(fn, root * (3.0e7 * delta + 50.0 * 1.25e3 * 0.2), 1e-9 * fn);
+  EXPECT_DOUBLE_EQ(xi, 0.01 * 1e-3);
+  EXPECT_NEAR(ft, -3.0e6 * root * xi, 1e-12 * std::abs(ft));
+  xi = 1.0;  // far past the limit: cut back to it
+  h.force<true>(Scalar(), delta, 0.0, 0.0, 50.0, 0.3, 1e-3, xi, fn, ft);
+  EXPECT_NEAR(fn, 3.0e7 * delta * root, 1e-9 * fn);
+  EXPECT_NEAR(ft, -0.3 * fn, 1e-12 * fn);
+  EXPECT_NEAR(xi, 0.3 * fn / (3.0e6 * root), 1e-15);
+  EXPECT_DOUBLE_EQ(h.energy(delta, 0.0), 0.4 * 3.0e7 * std::pow(delta, 2.5));
 }
 
 // The random force: the velocity variance of a free particle with drag gamma matches the closed form

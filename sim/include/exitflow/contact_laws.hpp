@@ -14,6 +14,7 @@
 #include "exitflow/registry.hpp"
 
 #include "exitflow/laws/helbing.hpp"
+#include "exitflow/laws/hertz_mindlin.hpp"
 #include "exitflow/laws/spring_dashpot.hpp"
 
 namespace exitflow {
@@ -21,7 +22,7 @@ namespace exitflow {
 template <class... Laws>
 struct LawList {};
 // The laws, in the order `exitflow show --json` lists their names.
-using ContactLaws = LawList<SpringDashpot, HelbingContact>;
+using ContactLaws = LawList<SpringDashpot, HelbingContact, HertzMindlin>;
 
 // f(static_cast<Law*>(nullptr)) for the law at `index` of the list (its index in contact_laws()): the
 // dispatch from the scene's law to the code compiled for its type.
