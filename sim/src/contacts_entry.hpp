@@ -239,19 +239,20 @@ void serial(const Contacts::Setup& s, Bodies& b, const std::vector<Wall>& walls,
   Rows(s, b, walls, list, dt_xi, 0, b.size(), viol, sc, sc.cand.data(), nullptr, nullptr);
 }
 
-// f(static_cast<Law*>(nullptr), std::bool_constant<Friction>, std::integral_constant<int, Mode>) for
-// the scene's law (its index in ContactLaws), friction and narrow phase: how each path's file
-// specialises its loops.
-template <class F>
-void specialise(int law, bool friction, int mode, F&& f) {
+// Pick<Law, Friction, Mode>::set(out) for the scene's law (its index in ContactLaws), friction and
+// narrow phase: how each path's file writes its loops into Contacts::Passes.
+template <template <class, bool, int> class Pick, class Law, bool Friction>
+void specialise_mode(int mode, Contacts::Passes& out) {
+  if (mode == kDisks) Pick<Law, Friction, kDisks>::set(out);
+  else if (mode == kSegments) Pick<Law, Friction, kSegments>::set(out);
+  else Pick<Law, Friction, kPolygons>::set(out);
+}
+template <template <class, bool, int> class Pick>
+void specialise(int law, bool friction, int mode, Contacts::Passes& out) {
   with_law(law, [&](auto* tag) {
-    const auto by_mode = [&](auto fr) {
-      if (mode == kDisks) f(tag, fr, std::integral_constant<int, kDisks>{});
-      else if (mode == kSegments) f(tag, fr, std::integral_constant<int, kSegments>{});
-      else f(tag, fr, std::integral_constant<int, kPolygons>{});
-    };
-    if (friction) by_mode(std::true_type{});
-    else by_mode(std::false_type{});
+    using Law = std::remove_pointer_t<decltype(tag)>;
+    if (friction) specialise_mode<Pick, Law, true>(mode, out);
+    else specialise_mode<Pick, Law, false>(mode, out);
   });
 }
 

@@ -119,19 +119,22 @@ void rows_polygons(const Contacts::Setup& setup, Bodies& b, const std::vector<Wa
   rows_pass_polygons<Law, Friction>(s, law, b, walls, list, dt_xi, r0, r1, viol, sc, cand, stored, touched);
 }
 
-}  // namespace
-
 // Every law; the threaded step's first phase (few entries) stays the scalar one.
-void polygon_passes(int law, bool friction, Contacts::Passes& out) {
-  specialise(law, friction, kPolygons, [&](auto* tag, auto fr, auto md) {
-    using Law = std::remove_pointer_t<decltype(tag)>;
-    constexpr bool F = decltype(fr)::value;
-    if constexpr (decltype(md)::value == kPolygons) {
-      out.kernel = serial<rows_polygons<Law, F>, kPolygons>;
-      out.rows = rows_polygons<Law, F>;
+template <class Law, bool Friction, int Mode>
+struct PolygonPasses {
+  static void set(Contacts::Passes& out) {
+    if constexpr (Mode == kPolygons) {
+      out.kernel = serial<rows_polygons<Law, Friction>, kPolygons>;
+      out.rows = rows_polygons<Law, Friction>;
       out.path = "polygons";
     }
-  });
+  }
+};
+
+}  // namespace
+
+void polygon_passes(int law, bool friction, Contacts::Passes& out) {
+  specialise<PolygonPasses>(law, friction, kPolygons, out);
 }
 
 }  // namespace exitflow

@@ -76,19 +76,21 @@ void rows_pass_plain(const Contacts::Setup& s, Bodies& b, const std::vector<Wall
   rows_pass<Law, Friction, Mode, false>(s, b, walls, list, dt_xi, r0, r1, nullptr, viol, sc, cand, stored, touched);
 }
 
+template <class Law, bool Friction, int Mode>
+struct ScalarPasses {
+  static void set(Contacts::Passes& out) {
+    out.kernel = kernel<Law, Friction, Mode, false>;
+    out.kernel_record = kernel<Law, Friction, Mode, true>;
+    out.cross = cross_pass<Law, Friction, Mode>;
+    out.rows = rows_pass_plain<Law, Friction, Mode>;
+    out.path = "scalar";
+  }
+};
+
 }  // namespace
 
 void scalar_passes(int law, bool friction, int mode, Contacts::Passes& out) {
-  specialise(law, friction, mode, [&](auto* tag, auto fr, auto md) {
-    using Law = std::remove_pointer_t<decltype(tag)>;
-    constexpr bool F = decltype(fr)::value;
-    constexpr int M = decltype(md)::value;
-    out.kernel = kernel<Law, F, M, false>;
-    out.kernel_record = kernel<Law, F, M, true>;
-    out.cross = cross_pass<Law, F, M>;
-    out.rows = rows_pass_plain<Law, F, M>;
-    out.path = "scalar";
-  });
+  specialise<ScalarPasses>(law, friction, mode, out);
 }
 
 }  // namespace exitflow

@@ -169,21 +169,23 @@ void cross_vector(const Contacts::Setup& setup, const Bodies& b, const std::vect
   cross_pass_vector<Law, Friction, Mode>(s, law, b, walls, list, dt_xi, ks, nk, viol, sc, out, touched);
 }
 
-}  // namespace
-
 // Disks and stadia, every law of ContactLaws (polygons: contacts_polygons.cpp).
-void vector_passes(int law, bool friction, int mode, Contacts::Passes& out) {
-  specialise(law, friction, mode, [&](auto* tag, auto fr, auto md) {
-    using Law = std::remove_pointer_t<decltype(tag)>;
-    constexpr bool F = decltype(fr)::value;
-    constexpr int M = decltype(md)::value;
-    if constexpr (M != kPolygons) {
-      out.kernel = serial<rows_vector<Law, F, M>, M>;
-      out.cross = cross_vector<Law, F, M>;
-      out.rows = rows_vector<Law, F, M>;
+template <class Law, bool Friction, int Mode>
+struct VectorPasses {
+  static void set(Contacts::Passes& out) {
+    if constexpr (Mode != kPolygons) {
+      out.kernel = serial<rows_vector<Law, Friction, Mode>, Mode>;
+      out.cross = cross_vector<Law, Friction, Mode>;
+      out.rows = rows_vector<Law, Friction, Mode>;
       out.path = "vector";
     }
-  });
+  }
+};
+
+}  // namespace
+
+void vector_passes(int law, bool friction, int mode, Contacts::Passes& out) {
+  specialise<VectorPasses>(law, friction, mode, out);
 }
 
 }  // namespace exitflow

@@ -31,4 +31,17 @@ template <class D, class V>
   return IfThenElse(zero < v, v, zero);
 }
 
+// The Cundall-Strack tangential spring of a touching pair (laws/spring_dashpot.hpp, hertz_mindlin.hpp):
+// xi advanced by v_t dt, its force -stiffness xi, and when that exceeds the Coulomb limit (sliding)
+// the force is the limit and xi is cut back to where the spring gives it. Returns the spring's force.
+template <class D, class V>
+[[gnu::always_inline]] inline V CoulombSpring(D d, V stiffness, V vt, double dt, V limit, V& xi) {
+  xi = xi + vt * Set(d, dt);
+  const V fe = Neg(stiffness) * xi;
+  const auto slip = Abs(fe) > limit;
+  const V capped = CopySign(limit, fe);
+  xi = IfThenElse(slip, Neg(capped) / stiffness, xi);
+  return IfThenElse(slip, capped, fe);
+}
+
 }  // namespace exitflow

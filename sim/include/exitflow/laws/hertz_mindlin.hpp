@@ -69,15 +69,7 @@ class HertzMindlin final : public ContactLaw {
     const V fcap = Max0(d, fn);
     if (clamp_normal) fn = fcap;
     if constexpr (Friction) {
-      const V stiffness = Set(d, k_t) * root;
-      xi = xi + vt * Set(d, dt);
-      V fe = Neg(stiffness) * xi;
-      const V limit = Set(d, mu) * fcap;
-      const auto slip = Abs(fe) > limit;  // sliding: the spring is cut back to the Coulomb limit
-      const V capped = CopySign(limit, fe);
-      xi = IfThenElse(slip, Neg(capped) / stiffness, xi);
-      fe = IfThenElse(slip, capped, fe);
-      ft = fe - root * m_ij * Set(d, gamma_t) * vt;
+      ft = CoulombSpring(d, Set(d, k_t) * root, vt, dt, Set(d, mu) * fcap, xi) - root * m_ij * Set(d, gamma_t) * vt;
     } else {
       ft = Neg(root * m_ij) * Set(d, gamma_t) * vt;
     }

@@ -58,14 +58,7 @@ class SpringDashpot final : public ContactLaw, public SpringDashpotCoefficients 
     const V fcap = Max0(d, fn);
     if (clamp_normal) fn = fcap;
     if constexpr (Friction) {
-      xi = xi + vt * Set(d, dt);
-      V fe = Set(d, -k_t) * xi;
-      const V limit = Set(d, mu) * fcap;
-      const auto slip = Abs(fe) > limit;  // sliding: the spring is cut back to the Coulomb limit
-      const V capped = CopySign(limit, fe);
-      xi = IfThenElse(slip, Neg(capped) / Set(d, k_t), xi);
-      fe = IfThenElse(slip, capped, fe);
-      ft = fe - m_ij * Set(d, gamma_t) * vt;
+      ft = CoulombSpring(d, Set(d, k_t), vt, dt, Set(d, mu) * fcap, xi) - m_ij * Set(d, gamma_t) * vt;
     } else {
       ft = Neg(m_ij) * Set(d, gamma_t) * vt;
     }
