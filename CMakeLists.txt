@@ -22,7 +22,7 @@ find_package(fmt REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(OpenSSL REQUIRED)
-find_package(OpenMP REQUIRED)  # contact.threads > 1: the parallel contact pass (sim/src/contacts.cpp)
+find_package(OpenMP REQUIRED)  # contact.threads > 1: the parallel contact pass (sim/src/contacts_threads.cpp)
 find_package(hwy REQUIRED)     # contact.simd: vector kernels dispatched at run time (sim/src/contacts_simd.cpp)
 
 # Version string for provenance: git describe of the source tree, written at every build into

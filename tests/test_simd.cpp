@@ -113,7 +113,7 @@ TEST(Simd, TheBuildHasVectorTargets) {
   EXPECT_NE(simd::target(), "none");
 }
 
-// Pass 1 resets the spring of every pair that no longer touches (contacts.cpp: broad_phase, for disks
+// Pass 1 resets the spring of every pair that no longer touches (contacts_entry.hpp: broad_phase, for disks
 // through a mask on the bits, keep_or_reset). Pairs of disks, stadia and rounded squares whose springs
 // hold xi of either sign, moved apart but kept in the list (within the skin), must come out with xi
 // exactly +0.0, on the vector and scalar loops and on one thread and two; touching pairs keep a spring.
@@ -209,7 +209,7 @@ TEST(Simd, EveryLawHasTheVectorPath) {
     }
 }
 
-// Polygons: the segment tests of their edge pairs by the vector kernel (contacts.cpp,
+// Polygons: the segment tests of their edge pairs by the vector kernel (contacts_polygons.cpp,
 // rows_pass_polygons) give the scalar loop's forces, torques and springs, on every instruction set, on
 // one thread and two.
 TEST(Simd, PolygonsMatchTheScalarLoopBitForBitOnEveryInstructionSet) {

@@ -60,7 +60,7 @@ HWY_INLINE hn::Mask<D> None(D d) { return hn::Lt(hn::Zero(d), hn::Zero(d)); }
 template <class D>
 HWY_INLINE hn::Mask<D> All(D d) { return hn::Eq(hn::Zero(d), hn::Zero(d)); }
 
-// The closest points of two skeletons, as narrow_phase in contacts.cpp needs them: the point pb on j's
+// The closest points of two skeletons, as narrow_phase (contacts_entry.hpp) needs them: the point pb on j's
 // skeleton, the unit normal n from j to i and the skeleton distance; `scalar` marks the lanes left to
 // the scalar code.
 template <class D>
@@ -69,7 +69,7 @@ struct Skeletons {
   hn::Mask<D> scalar;
 };
 
-// kDisks: the centres (contacts.cpp narrow_phase, the kDisks branch).
+// kDisks: the centres (narrow_phase, contacts_entry.hpp, the kDisks branch).
 template <class D, class V>
 HWY_INLINE Skeletons<D> Disks(D d, V xa, V ya, V xb, V yb) {
   const auto zero = hn::Zero(d);

@@ -116,7 +116,7 @@ void Neighbours::renumber(const std::vector<int>& new_index) {
   if (!keep_history_ || list_.rows() != static_cast<int>(new_index.size())) return;  // build() carries nothing
   // Each entry (i, j, xi) becomes (i', j') = (new_index[i], new_index[j]) with i' < j'. Swapping i and j
   // flips the normal and the tangent t = (-n_y, n_x) together, so xi (the relative displacement of i
-  // along t, contacts.cpp) keeps its value and sign. Rows are then sorted by j again, as build()'s merge
+  // along t, contacts_entry.hpp) keeps its value and sign. Rows are then sorted by j again, as build()'s merge
   // expects of the old list; it reads only start, j and xi, so i and m_ij are left empty until that build.
   const int n = list_.rows();
   const size_t m = list_.j.size();

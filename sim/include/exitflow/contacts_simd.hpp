@@ -8,7 +8,7 @@
 //
 // Bit-identical to the scalar loops: each lane does the scalar path's operations in its order
 // (products grouped the same way, the same comparisons, sqrt and division correctly rounded in both),
-// the build forbids fused multiply-adds (-ffp-contract=off), and contacts.cpp still scatters the
+// the build forbids fused multiply-adds (-ffp-contract=off), and contacts_vector.cpp still scatters the
 // forces one pair at a time in list order. What the vectors do not cover is marked and left to the
 // scalar code: walls of stadia, and for stadia a disk among them, crossing or (nearly) parallel segments.
 // Test: tests/test_simd.cpp runs scenes with contact.simd on (on every instruction set the CPU has)

@@ -19,8 +19,8 @@
 // every pair's force is then added in list order, as the scalar loop adds it: the same bits.
 //
 // A new kind: a class deriving from DistanceForce in distance_forces.cpp, its parameters in
-// params.hpp (a section of its own, keys in scene.cpp's table), one line in distance_forces(), and a
-// closed-form test.
+// params.hpp (a struct of its own with its keys(), a member of Params and its section in
+// Params::keys), one line in distance_forces(), and a closed-form test (docs/extending.md).
 #pragma once
 
 #include <memory>

@@ -100,8 +100,8 @@ Closest closest_segment_segment(Vec2 a0, Vec2 a1, Vec2 b0, Vec2 b1);
 Closest closest_skeletons(const Vec2* a, int na, const Vec2* b, int nb, double reach = 1e300);
 
 // The parts of closest_skeletons, for callers that keep the edge circles per body and compute the edge
-// pairs' closest points their own way (contacts.cpp: the polygons' segment tests by vector kernels).
-constexpr int kMaxEdges = 64;  // the most edges scene.cpp allows a skeleton
+// pairs' closest points their own way (contacts_polygons.cpp: their segment tests by vector kernels).
+constexpr int kMaxEdges = 64;  // the most edges a scene allows a skeleton (particles.sides, params.hpp)
 inline int skeleton_edges(int n) { return n >= 3 ? n : 1; }
 // Edge e of a skeleton with n vertices: [p0, p1] (a point, p0 = p1, for n = 1).
 inline void skeleton_edge(const Vec2* v, int n, int e, Vec2& p0, Vec2& p1) {

@@ -4,7 +4,7 @@
 //   bunker bookkeeping        open the lid, park and re-inject        (bunker.cpp)
 //   1. neighbours             Verlet list from a cell grid            (neighbours.cpp)
 //                             (and, with contact.sort_every, the bodies renumbered by cell first)
-//   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts.cpp, laws/)
+//   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts*.cpp, laws/)
 //   3. forces at a distance   social repulsion, ... (only if named)   (distance_forces.cpp)
 //   4. driving                Eq. (3), pedestrian torque, random force (driving.cpp)
 //   5. integrate.after_forces corrector / half kick                   (integrate.cpp)
