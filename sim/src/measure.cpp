@@ -5,6 +5,8 @@
 #include <cmath>
 #include <cstring>
 
+#include "exitflow/contact_law.hpp"
+
 namespace exitflow {
 
 FlowRate flow_rate(const std::vector<ExitEvent>& exits, double t0, double t1, int blocks) {

@@ -1,5 +1,5 @@
 // The contact laws that `contact.law` names. A law is a header in laws/ (a ContactLaw,
-// contact_law.hpp) and one line in ContactLaws below: every path of the contacts (contacts.hpp), the
+// contact_law.hpp), its #include here and its type in ContactLaws below: every path of the contacts (contacts.hpp), the
 // vector kernels included (contacts_simd.hpp), is compiled for each law of the list, and the registry
 // of names (contact_laws(), with Law::kName and Law::kDoc) is built from it.
 #pragma once

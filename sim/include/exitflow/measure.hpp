@@ -5,10 +5,11 @@
 #include <vector>
 
 #include "exitflow/bodies.hpp"
-#include "exitflow/contact_law.hpp"
 #include "exitflow/contact_record.hpp"
 
 namespace exitflow {
+
+class ContactLaw;  // contact_law.hpp
 
 struct ExitEvent {
   double t;  // s
