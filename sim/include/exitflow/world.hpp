@@ -4,7 +4,7 @@
 //   bunker bookkeeping        open the lid, park and re-inject        (bunker.cpp)
 //   1. neighbours             Verlet list from a cell grid            (neighbours.cpp)
 //                             (and, with contact.sort_every, the bodies renumbered by cell first)
-//   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts.cpp, laws/)
+//   2. contacts               narrow phase + contact law, Eqs. (4)-(6) (contacts*.cpp, laws/)
 //   3. forces at a distance   social repulsion, ... (only if named)   (distance_forces.cpp)
 //   4. driving                Eq. (3), pedestrian torque, random force (driving.cpp)
 //   5. integrate.after_forces corrector / half kick                   (integrate.cpp)
@@ -81,6 +81,7 @@ class World final : public Engine {
   long neighbour_rebuilds() const { return neighbours_.rebuilds(); }
   const Neighbours& neighbours() const { return neighbours_; }
   const ContactLaw& contact_law() const { return contacts_.law(); }
+  const char* contact_path() const { return contacts_.path(); }  // Contacts::path(): scalar, vector, polygons
   // Kinetic + elastic energy of the current state (does not disturb the run).
   Energy energy() override;
   // The contacts of the current state (does not disturb the run).

@@ -18,42 +18,54 @@
 // Tested against simulated collisions in tests/test_dynamics.cpp (Collision.*).
 #pragma once
 
-#include <algorithm>
 #include <cmath>
 
 #include "exitflow/contact_law.hpp"
+#include "exitflow/law_math.hpp"
 
 namespace exitflow {
 
-class SpringDashpot final : public ContactLaw {
+// Its keys (contact.k_n, ...): the coefficients of Eqs. (4)-(6), with their defaults.
+struct SpringDashpotCoefficients {
+  double k_n = 1.0e6;
+  double k_t = 1.0e5;
+  double gamma_n = 40.0;
+  double gamma_t = 0.0;
+
+  void keys(KeyTable& t) {
+    t.add({"k_n", "N/m", &k_n, positive(), {}, "normal stiffness k_n, Eq. (5)"});
+    t.add({"k_t", "N/m", &k_t, nonnegative(), {}, "tangential stiffness k_t, Eq. (5)"});
+    t.add({"gamma_n", "1/s", &gamma_n, nonnegative(), {}, "normal viscous coefficient gamma_n, Eq. (6)"});
+    t.add({"gamma_t", "1/s", &gamma_t, nonnegative(), {}, "tangential viscous coefficient gamma_t, Eq. (6)"});
+  }
+};
+
+class SpringDashpot final : public ContactLaw, public SpringDashpotCoefficients {
  public:
-  double k_n, k_t, gamma_n, gamma_t;  // N/m, N/m, 1/s, 1/s
+  using Coefficients = SpringDashpotCoefficients;
+  static constexpr const char* kName = "spring_dashpot";
+  static constexpr const char* kDoc = "paper Eqs. (4)-(6): linear spring-dashpot, Cundall-Strack friction";
   bool clamp_normal;
 
   explicit SpringDashpot(const ContactParams& p)
-      : k_n(p.k_n), k_t(p.k_t), gamma_n(p.gamma_n), gamma_t(p.gamma_t), clamp_normal(p.clamp_normal) {}
+      : Coefficients(coefficients<Coefficients>(p)), clamp_normal(p.clamp_normal) {}
 
-  template <bool Friction>
-  void force(double delta, double vn, double vt, double m_ij, double mu, double dt, double& xi, double& fn,
-             double& ft) const {
-    fn = k_n * delta - m_ij * gamma_n * vn;
-    const double fcap = std::max(0.0, fn);
+  // The force (contact_law.hpp) on every path: V is a double or a vector of them (law_math.hpp).
+  template <bool Friction, class D, class V>
+  [[gnu::always_inline]] inline void force(D d, V delta, V vn, V vt, V m_ij, double mu, double dt, V& xi, V& fn,
+                                           V& ft) const {
+    fn = Set(d, k_n) * delta - m_ij * Set(d, gamma_n) * vn;
+    const V fcap = Max0(d, fn);
     if (clamp_normal) fn = fcap;
     if constexpr (Friction) {
-      xi += vt * dt;
-      double fe = -k_t * xi;
-      const double limit = mu * fcap;
-      if (std::abs(fe) > limit) {
-        fe = std::copysign(limit, fe);
-        xi = -fe / k_t;
-      }
-      ft = fe - m_ij * gamma_t * vt;
+      ft = CoulombSpring(d, Set(d, k_t), vt, dt, Set(d, mu) * fcap, xi) - m_ij * Set(d, gamma_t) * vt;
     } else {
-      ft = -m_ij * gamma_t * vt;
+      ft = Neg(m_ij) * Set(d, gamma_t) * vt;
     }
   }
 
-  const char* name() const override { return "spring_dashpot"; }
+  const char* name() const override { return kName; }
+  bool tangential_spring() const override { return k_t > 0; }
   double energy(double delta, double xi) const override { return 0.5 * k_n * delta * delta + 0.5 * k_t * xi * xi; }
   double omega_normal(double inv_m) const override { return std::sqrt(k_n * inv_m); }
   double omega_tangential(double inv_m) const override { return std::sqrt(k_t * inv_m); }
@@ -87,8 +99,7 @@ class SpringDashpot final : public ContactLaw {
 // The law with k_n and gamma_n, every other key at its default: closed forms for tests and studies.
 inline SpringDashpot spring_dashpot(double k_n, double gamma_n) {
   ContactParams p;
-  p.k_n = k_n;
-  p.gamma_n = gamma_n;
+  p.coefficients = {{"k_n", k_n}, {"gamma_n", gamma_n}};
   return SpringDashpot(p);
 }
 
