@@ -29,6 +29,7 @@ import numpy as np
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.runs import flat  # noqa: E402
 from pipeline.tex import esc, fd, finite, g, macro_name, write  # noqa: E402
 
 ORDERINGS = [("granular-1.1", "granular-2.0"), ("pedestrian-1.1", "pedestrian-2.0"),
@@ -44,21 +45,11 @@ def parse_run(arg):
         sys.exit(f"sensitivity.py: run argument {arg!r} is not MODEL,CHOICE=SUMMARY")
 
 
-def flat(d, prefix=""):
-    out = {}
-    for k, v in (d or {}).items():
-        if isinstance(v, dict):
-            out.update(flat(v, f"{prefix}{k}."))
-        else:
-            out[f"{prefix}{k}"] = v
-    return out
-
-
 def read_run(path):
     with open(path) as fh:
         s = json.load(fh)
     with open(os.path.join(os.path.dirname(path), "scene.yaml")) as fh:
-        scene = flat(yaml.safe_load(fh))
+        scene = flat(yaml.safe_load(fh) or {})
     scene.pop("seed", None)
     return s, scene
 
