@@ -69,6 +69,7 @@ nlohmann::json show_json(const std::string& scene, const Params& p, const World&
                   {"dt_limit", ts.dt_limit},        {"t_c", ts.t_c},
                   {"omega_max", ts.omega_max},      {"restitution", ts.restitution},
                   {"m_pair", ts.m_pair},            {"contact_law", w.contact_law().name()},
+                  {"contact_path", w.contact_path()},
                   {"neighbour_extra_range", w.neighbours().extra_range()}};
   if (std::find(p.forces.begin(), p.forces.end(), "social") != p.forces.end())
     j["derived"]["social_truncation"] = std::exp(-p.social.range / p.social.B);

@@ -12,6 +12,7 @@
 #include "exitflow/engine.hpp"
 #include "exitflow/measure.hpp"
 #include "exitflow/params.hpp"
+#include "exitflow/version.hpp"  // version(), which run.cpp defines
 
 namespace exitflow {
 
@@ -52,8 +53,5 @@ class World;
 // (describe_parameters: value, default, unit, allowed values, meaning) and what the engine derives from
 // them (dt, t_c, restitution, ...). Here, not in main(), so that the Python module's show() is the same.
 nlohmann::json show_json(const std::string& scene, const Params& p, const World& w);
-
-// git describe of the build (set by CMake).
-const char* version();
 
 }  // namespace exitflow
