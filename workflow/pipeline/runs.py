@@ -130,9 +130,6 @@ class Runs(dict):
         self[directory] = run
         self._same = None
 
-    def summaries(self, directories):
-        return [d + "/summary.json" for d in directories]
-
     def same(self, directory):
         """The directory of the first run that simulates what `directory` does; None when that is itself."""
         if self._same is None:

@@ -47,19 +47,18 @@ def seeds(exp):
     return list(range(1, s + 1)) if isinstance(s, int) else list(s)
 
 
-def run_dirs(config, name, value=None, seed=None):
-    """Every run directory of experiment `name` (optionally only one value or one seed)."""
+def _points(config, name):
+    """(run directory, value text, width kind, width text, seed) of every run of experiment `name`."""
     exp = experiment(config, name)
-    out = []
     for v in param_values(exp):
-        if value is not None and v != value:
-            continue
         for kind, w in widths(exp):
             for s in seeds(exp):
-                if seed is not None and s != seed:
-                    continue
-                out.append(f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}")
-    return out
+                yield f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}", v, kind, w, s
+
+
+def run_dirs(config, name, value=None, seed=None):
+    """Every run directory of experiment `name` (optionally only one value or one seed)."""
+    return [d for d, v, _, _, s in _points(config, name) if value in (None, v) and seed in (None, s)]
 
 
 def summaries(config, name, **kw):
@@ -105,11 +104,5 @@ def fitted(config, name):
 def runs(config, name):
     """(run directory, Run) of every run of experiment `name`; the time step of each value is the
     time-step study's when numerics.timestep maps it (Run.step)."""
-    exp = experiment(config, name)
-    out = []
-    for v in param_values(exp):
-        for kind, w in widths(exp):
-            for s in seeds(exp):
-                d = f"data/runs/{name}/{exp['param']}~{v}/{kind}~{w}/seed~{s}"
-                out.append((d, Run(scene_of(config, name, v), overrides(config, name, v, kind, w), s, step=(name, v))))
-    return out
+    return [(d, Run(scene_of(config, name, v), overrides(config, name, v, kind, w), s, step=(name, v)))
+            for d, v, kind, w, s in _points(config, name)]

@@ -161,10 +161,8 @@ def num_list(xs):
     return ",".join(str(x) for x in xs)
 
 
-# Helbing's escape-panic room (workflow/studies/helbing.py): its config block, read by the movies and the
-# social study too.
+# Helbing's escape-panic room (workflow/studies/helbing.py): its config block, read by the movies too.
 HB = config["helbing"]
-HB_V0 = [sweeps.fmt(v) for v in HB["v0"]]
 
 
 # Movies (workflow/rules/movies.smk): the config's `movies:` block.

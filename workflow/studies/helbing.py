@@ -50,6 +50,7 @@ import yaml
 from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
 from pipeline.runs import Run, fmt
 from pipeline.stats import LEVEL, t_summary, welch
+from pipeline.sweeps import seeds  # a block's seeds: n (1..n) or a list
 from pipeline.tex import esc, f, fd, g, macro, num, read_csv, write
 
 BLOCK = "helbing"
@@ -60,11 +61,6 @@ OUTPUTS = {
     "vars": "paper/generated/helbing_vars.tex",
     "table": "paper/generated/helbing_table.tex",
 }
-
-
-def seeds(block):
-    s = block["seeds"]
-    return list(range(1, s + 1)) if isinstance(s, int) else list(s)
 
 
 def sets(block, v0):

@@ -33,9 +33,7 @@ DESIRES = ("paper", "helbing")
 REPULSIONS = {"none": [], "social": ["social"]}  # rep~<name> -> the scene's forces list
 
 
-def seeds(block):
-    s = block["seeds"]
-    return list(range(1, s + 1)) if isinstance(s, int) else list(s)
+seeds = sweeps.seeds  # a block's seeds: n (1..n) or a list
 
 
 def texts(values):
