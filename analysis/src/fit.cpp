@@ -18,10 +18,11 @@ const char* model_name(Model m) {
     case Model::power: return "power";
     case Model::beverloo: return "beverloo";
     case Model::beverloo_fixed: return "beverloo_fixed";
+    case Model::janda: return "janda";
   }
   return "?";
 }
-int model_parameter_count(Model m) { return m == Model::beverloo ? 3 : 2; }
+int model_parameter_count(Model m) { return m == Model::beverloo || m == Model::janda ? 3 : 2; }
 
 WeightedPoint reduce(const Point& p) {
   const auto n = static_cast<double>(p.y.size());
@@ -97,6 +98,38 @@ struct Residuals : Eigen::DenseFunctor<double> {
   double beta0_;
 };
 
+// Residuals of Janda's form, p = (ln C, a1, w), a2 = exp(w): r_i = (C (1 - a1 E_i) x_i^beta0 - y_i) / sigma_i,
+// E_i = exp(-x_i / (2 a2)).
+struct JandaResiduals : Eigen::DenseFunctor<double> {
+  JandaResiduals(const std::vector<WeightedPoint>& pts, double beta0)
+      : DenseFunctor(3, static_cast<int>(pts.size())), pts_(pts), beta0_(beta0) {}
+
+  int operator()(const InputType& p, ValueType& f) const {
+    for (std::size_t i = 0; i < pts_.size(); ++i) {
+      const auto& q = pts_[i];
+      const double E = std::exp(-q.x / (2 * std::exp(p(2))));
+      f(static_cast<Eigen::Index>(i)) = (std::exp(p(0)) * (1 - p(1) * E) * std::pow(q.x, beta0_) - q.y) / q.sigma;
+    }
+    return 0;
+  }
+
+  int df(const InputType& p, JacobianType& J) const {
+    const double a2 = std::exp(p(2));
+    for (std::size_t i = 0; i < pts_.size(); ++i) {
+      const auto& q = pts_[i];
+      const auto r = static_cast<Eigen::Index>(i);
+      const double E = std::exp(-q.x / (2 * a2)), Cx = std::exp(p(0)) * std::pow(q.x, beta0_);
+      J(r, 0) = Cx * (1 - p(1) * E) / q.sigma;
+      J(r, 1) = -Cx * E / q.sigma;
+      J(r, 2) = -Cx * p(1) * E * q.x / (2 * a2) / q.sigma;  // dE/dw = E x / (2 a2)
+    }
+    return 0;
+  }
+
+  const std::vector<WeightedPoint>& pts_;
+  double beta0_;
+};
+
 // Weighted linear regression of ln y on ln(x - k): a starting point for the fit. With
 // fixed_beta finite, only ln C is fitted (beta = fixed_beta).
 bool loglinear_start(const std::vector<WeightedPoint>& pts, double k, double& lnC, double& beta,
@@ -121,10 +154,88 @@ bool loglinear_start(const std::vector<WeightedPoint>& pts, double k, double& ln
   return std::isfinite(beta) && std::isfinite(lnC);
 }
 
-double chi2_of(Residuals& f, const Eigen::VectorXd& p) {
+template <class F>
+double chi2_of(F& f, const Eigen::VectorXd& p) {
   Eigen::VectorXd r(f.values());
   f(p, r);
   return r.squaredNorm();
+}
+
+// Levenberg-Marquardt from p; false (and why) when it does not converge.
+template <class F>
+bool minimise(F& f, Eigen::VectorXd& p, std::string& message) {
+  Eigen::LevenbergMarquardt<F> lm(f);
+  lm.setXtol(1e-12);
+  lm.setFtol(1e-12);
+  lm.setMaxfev(4000);
+  const auto status = lm.minimize(p);
+  const bool ok_status = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::FtolTooSmall ||
+                         status == Eigen::LevenbergMarquardtSpace::GtolTooSmall;
+  if (!ok_status || !p.allFinite()) {
+    message = "Levenberg-Marquardt status " + std::to_string(static_cast<int>(status));
+    return false;
+  }
+  return true;
+}
+
+// Standard errors of p from the weighted Jacobian's covariance, scaled by the reduced chi^2 when it
+// exceeds 1.
+template <class F>
+Eigen::VectorXd standard_errors(F& f, const Eigen::VectorXd& p, double chi2, int dof) {
+  Eigen::MatrixXd J(f.values(), p.size());
+  f.df(p, J);
+  const Eigen::MatrixXd JtJ = J.transpose() * J;
+  Eigen::MatrixXd cov = JtJ.completeOrthogonalDecomposition().pseudoInverse();
+  cov *= std::max(1.0, chi2 / dof);  // dof > 0: checked by the caller
+  return cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+}
+
+// Janda's form: the start is the best of a grid over (a1, a2) with C solved linearly (C enters
+// linearly: C = sum w f y / sum w f^2, f = (1 - a1 E) x^beta0).
+void fit_janda(FitResult& res, const std::vector<WeightedPoint>& pts, double beta0) {
+  JandaResiduals f(pts, beta0);
+  Eigen::VectorXd p(3);
+  double best = std::numeric_limits<double>::infinity();
+  for (double a2 = 0.1; a2 < 20.0; a2 *= 1.2) {
+    for (double a1 = -1.0; a1 <= 1.0001; a1 += 0.05) {
+      double sfy = 0, sff = 0;
+      for (const auto& q : pts) {
+        const double fx = (1 - a1 * std::exp(-q.x / (2 * a2))) * std::pow(q.x, beta0), w = 1 / (q.sigma * q.sigma);
+        sfy += w * fx * q.y, sff += w * fx * fx;
+      }
+      if (!(sfy > 0 && sff > 0)) continue;
+      Eigen::VectorXd t(3);
+      t << std::log(sfy / sff), a1, std::log(a2);
+      const double c2 = chi2_of(f, t);
+      if (c2 < best) best = c2, p = t;
+    }
+  }
+  if (!std::isfinite(best)) {
+    res.message = "no starting point";
+    return;
+  }
+  if (!minimise(f, p, res.message)) return;
+  res.converged = true;
+  res.chi2 = chi2_of(f, p);
+  res.C = std::exp(p(0));
+  res.beta = beta0;
+  res.a1 = p(1);
+  res.a2 = std::exp(p(2));
+  const Eigen::VectorXd se = standard_errors(f, p, res.chi2, res.dof);
+  res.C_se = res.C * se(0);
+  res.a1_se = se(1);
+  res.a2_se = res.a2 * se(2);
+  if (se.allFinite()) {
+    const double t = t_quantile_975(res.dof);
+    res.C_ci = Interval{std::exp(p(0) - t * se(0)), std::exp(p(0) + t * se(0))};
+    res.a1_ci = Interval{p(1) - t * se(1), p(1) + t * se(1)};
+    res.a2_ci = Interval{std::exp(p(2) - t * se(2)), std::exp(p(2) + t * se(2))};
+  }
 }
 
 }  // namespace
@@ -148,7 +259,7 @@ FitResult fit(Model model, const std::vector<WeightedPoint>& pts, double fixed_b
                   std::to_string(np + 1) + " exit widths)";
     return res;
   }
-  if (model == Model::beverloo_fixed && !(std::isfinite(fixed_beta) && fixed_beta > 0)) {
+  if ((model == Model::beverloo_fixed || model == Model::janda) && !(std::isfinite(fixed_beta) && fixed_beta > 0)) {
     res.message = "fixed beta must be finite and > 0";
     return res;
   }
@@ -159,6 +270,10 @@ FitResult fit(Model model, const std::vector<WeightedPoint>& pts, double fixed_b
     }
   }
 
+  if (model == Model::janda) {
+    fit_janda(res, pts, fixed_beta);
+    return res;
+  }
   Residuals f(model, pts, res.x_min, fixed_beta);
   Eigen::VectorXd p(np);
   if (model == Model::power) {
@@ -189,22 +304,7 @@ FitResult fit(Model model, const std::vector<WeightedPoint>& pts, double fixed_b
     }
   }
 
-  Eigen::LevenbergMarquardt<Residuals> lm(f);
-  lm.setXtol(1e-12);
-  lm.setFtol(1e-12);
-  lm.setMaxfev(4000);
-  const auto status = lm.minimize(p);
-  const bool ok_status = status == Eigen::LevenbergMarquardtSpace::RelativeReductionTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::RelativeErrorAndReductionTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::CosinusTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::XtolTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::FtolTooSmall ||
-                         status == Eigen::LevenbergMarquardtSpace::GtolTooSmall;
-  if (!ok_status || !p.allFinite()) {
-    res.message = "Levenberg-Marquardt status " + std::to_string(static_cast<int>(status));
-    return res;
-  }
+  if (!minimise(f, p, res.message)) return res;
   res.converged = true;
   res.chi2 = chi2_of(f, p);
   res.C = std::exp(p(0));
@@ -212,14 +312,7 @@ FitResult fit(Model model, const std::vector<WeightedPoint>& pts, double fixed_b
   const int iu = f.u_index(), ib = f.beta_index();
   if (iu >= 0) res.k = res.x_min - std::exp(p(iu));
 
-  // Covariance of p from the weighted Jacobian, scaled by the reduced chi^2 when it exceeds 1.
-  Eigen::MatrixXd J(f.values(), np);
-  f.df(p, J);
-  const Eigen::MatrixXd JtJ = J.transpose() * J;
-  Eigen::MatrixXd cov = JtJ.completeOrthogonalDecomposition().pseudoInverse();
-  const double scale = std::max(1.0, res.chi2 / res.dof);  // dof > 0: checked above
-  cov *= scale;
-  const Eigen::VectorXd se = cov.diagonal().cwiseMax(0.0).cwiseSqrt();
+  const Eigen::VectorXd se = standard_errors(f, p, res.chi2, res.dof);
   res.C_se = res.C * se(0);
   res.beta_se = ib >= 0 ? se(ib) : 0.0;
   if (iu >= 0) res.k_se = std::exp(p(iu)) * se(iu);
@@ -278,13 +371,16 @@ FitResult fit_with_bootstrap(Model model, const std::vector<Point>& pts, int n_b
   res.boot_ok = static_cast<int>(betas.size());
   if (res.boot_ok >= std::max(20, n_boot / 2)) {
     res.C_boot = Interval{percentile(Cs, 0.025), percentile(Cs, 0.975)};
-    if (model != Model::beverloo_fixed)
+    if (model != Model::beverloo_fixed && model != Model::janda)
       res.beta_boot = Interval{percentile(betas, 0.025), percentile(betas, 0.975)};
-    if (model != Model::power) res.k_boot = Interval{percentile(ks, 0.025), percentile(ks, 0.975)};
+    if (model == Model::beverloo || model == Model::beverloo_fixed) res.k_boot = Interval{percentile(ks, 0.025), percentile(ks, 0.975)};
   }
   return res;
 }
 
-double evaluate(const FitResult& r, double x) { return r.C * std::pow(x - r.k, r.beta); }
+double evaluate(const FitResult& r, double x) {
+  if (r.model == Model::janda) return r.C * (1 - r.a1 * std::exp(-x / (2 * r.a2))) * std::pow(x, r.beta);
+  return r.C * std::pow(x - r.k, r.beta);
+}
 
 }  // namespace exitflow_fit

@@ -7,7 +7,7 @@
 //
 // Rows are grouped by --group (one fit per series, e.g. per mu), then by --x (one point per exit
 // width, the seeds of that width pooled); rows whose --status-col is not --keep are left out.
-// The three models of fit.hpp are fitted to every group (beverloo_fixed with beta = --fixed-beta,
+// The four models of fit.hpp are fitted to every group (beverloo_fixed and janda with beta = --fixed-beta,
 // default 3/2); a model with as many parameters as widths is refused (converged false, message).
 // Exit status: 0 ok, 2 bad usage or input.
 #include "exitflow_fit/fit.hpp"
@@ -58,7 +58,7 @@ struct Options {
   std::string status_col = "status", keep = "ok";
   int bootstrap = 2000;
   std::uint64_t seed = 1;
-  double fixed_beta = exitflow_fit::kBeverlooBeta2D;  // beta0 of the beverloo_fixed model
+  double fixed_beta = exitflow_fit::kBeverlooBeta2D;  // beta0 of the beverloo_fixed and janda models
 };
 
 std::string json_number(double v) {
@@ -183,17 +183,18 @@ int main(int argc, char** argv) {
      << ",\n  \"bootstrap\": " << o.bootstrap << ",\n  \"fixed_beta\": " << json_number(o.fixed_beta)
      << ",\n  \"ci_level\": 0.95,\n  \"fits\": [";
   cs_out << "group,model,converged,C,beta,k,C_se,beta_se,k_se,beta_lo_cov,beta_hi_cov,"
-            "beta_lo_boot,beta_hi_boot,k_lo_cov,k_hi_cov,chi2,dof,n_points,x_min,x_max,boot_ok\n";
+            "beta_lo_boot,beta_hi_boot,k_lo_cov,k_hi_cov,chi2,dof,n_points,x_min,x_max,boot_ok,"
+            "a1,a2,a1_se,a2_se\n";
   bool first = true;
   for (const auto& g : group_order) {
     std::vector<Point> pts;
     for (const auto& [x, p] : data[g]) pts.push_back(p);
-    for (Model m : {Model::power, Model::beverloo, Model::beverloo_fixed}) {
+    for (Model m : {Model::power, Model::beverloo, Model::beverloo_fixed, Model::janda}) {
       const FitResult r = exitflow_fit::fit_with_bootstrap(m, pts, o.bootstrap, o.seed, o.fixed_beta);
       js << (first ? "\n" : ",\n") << "    {\"group\": " << json_string(g)
          << ", \"model\": " << json_string(exitflow_fit::model_name(m))
          << ", \"converged\": " << (r.converged ? "true" : "false")
-         << ", \"beta_fixed\": " << (m == Model::beverloo_fixed ? "true" : "false")
+         << ", \"beta_fixed\": " << (m == Model::beverloo_fixed || m == Model::janda ? "true" : "false")
          << ", \"message\": " << json_string(r.message) << ",\n     \"C\": " << json_number(r.C)
          << ", \"beta\": " << json_number(r.beta) << ", \"k\": " << json_number(r.k)
          << ", \"C_se\": " << json_number(r.C_se) << ", \"beta_se\": " << json_number(r.beta_se)
@@ -203,6 +204,9 @@ int main(int argc, char** argv) {
          << ",\n     \"C_ci_boot\": " << json_interval(r.C_boot)
          << ", \"beta_ci_boot\": " << json_interval(r.beta_boot)
          << ", \"k_ci_boot\": " << json_interval(r.k_boot) << ", \"boot_ok\": " << r.boot_ok
+         << ",\n     \"a1\": " << json_number(r.a1) << ", \"a2\": " << json_number(r.a2)
+         << ", \"a1_se\": " << json_number(r.a1_se) << ", \"a2_se\": " << json_number(r.a2_se)
+         << ", \"a1_ci_cov\": " << json_interval(r.a1_ci) << ", \"a2_ci_cov\": " << json_interval(r.a2_ci)
          << ",\n     \"chi2\": " << json_number(r.chi2) << ", \"dof\": " << r.dof
          << ", \"n_points\": " << r.n_points << ", \"x_min\": " << json_number(r.x_min)
          << ", \"x_max\": " << json_number(r.x_max) << "}";
@@ -213,7 +217,8 @@ int main(int argc, char** argv) {
              << csv_lo(r.beta_ci) << ',' << csv_hi(r.beta_ci) << ',' << csv_lo(r.beta_boot) << ','
              << csv_hi(r.beta_boot) << ',' << csv_lo(r.k_ci) << ',' << csv_hi(r.k_ci) << ','
              << csv_number(r.chi2) << ',' << r.dof << ',' << r.n_points << ',' << csv_number(r.x_min)
-             << ',' << csv_number(r.x_max) << ',' << r.boot_ok << '\n';
+             << ',' << csv_number(r.x_max) << ',' << r.boot_ok << ',' << csv_number(r.a1) << ','
+             << csv_number(r.a2) << ',' << csv_number(r.a1_se) << ',' << csv_number(r.a2_se) << '\n';
     }
   }
   js << "\n  ]\n}\n";

@@ -167,6 +167,49 @@ TEST(Fit, FixedBetaIntervalsCoverCAndK) {
   EXPECT_GT(covered_c, 0.88 * trials);
 }
 
+std::vector<WeightedPoint> janda_exact(double C, double a1, double a2, const std::vector<double>& xs) {
+  std::vector<WeightedPoint> pts;
+  for (double x : xs) {
+    const double y = C * (1 - a1 * std::exp(-x / (2 * a2))) * std::pow(x, 1.5);
+    pts.push_back({x, y, 0.01 * y});
+  }
+  return pts;
+}
+
+TEST(Fit, ExactJandaIsRecovered) {
+  const FitResult r = fit(Model::janda, janda_exact(1.7, 0.6, 1.8, widths));
+  ASSERT_TRUE(r.converged) << r.message;
+  EXPECT_EQ(r.beta, 1.5);
+  EXPECT_NEAR(r.C, 1.7, 1e-5);
+  EXPECT_NEAR(r.a1, 0.6, 1e-5);
+  EXPECT_NEAR(r.a2, 1.8, 1e-4);
+  EXPECT_LT(r.chi2, 1e-8);
+  EXPECT_EQ(r.dof, static_cast<int>(widths.size()) - 3);
+  ASSERT_TRUE(r.a1_ci && r.a2_ci && r.C_ci);
+  EXPECT_NEAR(evaluate(r, 5.0), 1.7 * (1 - 0.6 * std::exp(-5.0 / 3.6)) * std::pow(5.0, 1.5), 1e-6);
+  // Its local exponent d ln Q / d ln x lies between 1.5 (a1 E -> 0) and 2.5 (a1 = 1, x << a2), so
+  // Beverloo's (x - 1)^1.5 and even x^2.3 fit it within 1 % over D/d 3-10; x^3 does not.
+  const FitResult b = fit(Model::janda, exact(1.0, 3.0, 0.0, widths));
+  ASSERT_TRUE(b.converged) << b.message;
+  EXPECT_GT(b.chi2 / b.dof, 10.0);
+}
+
+TEST(Fit, JandaIntervalsCoverA1) {
+  std::mt19937_64 rng(5);
+  std::normal_distribution<double> n01(0.0, 1.0);
+  const int trials = 200;
+  int covered = 0;
+  for (int t = 0; t < trials; ++t) {
+    std::vector<WeightedPoint> pts = janda_exact(1.2, 0.5, 1.5, widths);
+    for (auto& q : pts) q.sigma = 0.02 * q.y, q.y *= 1 + 0.02 * n01(rng);
+    const FitResult r = fit(Model::janda, pts);
+    ASSERT_TRUE(r.converged) << r.message;
+    ASSERT_TRUE(r.a1_ci.has_value());
+    covered += r.a1_ci->lo <= 0.5 && 0.5 <= r.a1_ci->hi;
+  }
+  EXPECT_GT(covered, 0.88 * trials);
+}
+
 TEST(Reduce, SigmaIsTheLargerOfSeedScatterAndWithinRunError) {
   Point agree{5.0, {10.0, 10.0}, {1.0, 1.0}};  // seeds agree: within-run error wins
   EXPECT_NEAR(reduce(agree).sigma, std::sqrt(1.0 / 2.0), 1e-12);

@@ -5,6 +5,11 @@
 //   beverloo_fixed:  Q = C (D/d - k)^beta0 with beta0 given (2D Beverloo: 3/2; 2 parameters: C, k):
 //         k and beta are strongly correlated over few widths, so the free beta is poorly
 //         determined; with beta fixed, C and k are (issue 15, item 3).
+//   janda:     Q = C (1 - a1 exp(-(D/d) / (2 a2))) (D/d)^beta0, beta0 given (3/2; 3 parameters: C, a1, a2):
+//         Janda, Zuriguel & Maza, PRL 108, 248001 (2012): Q = integral of rho phi v across the exit, with
+//         v_c ~ sqrt(g R) and a centre packing fraction phi_c(D) = phi_inf (1 - a1 e^{-D/2 a2}) that
+//         saturates; no Beverloo k. a2 > 0 is in particle diameters (a2 = exp(w)); a1 is free (a1 <= 1
+//         keeps Q > 0 at every D).
 //
 // Both are weighted least squares: each point i is a mean over seeds with an error bar sigma_i and
 // the fit minimises chi^2 = sum_i ((model(x_i) - y_i) / sigma_i)^2 with Eigen's (unsupported)
@@ -32,7 +37,7 @@
 
 namespace exitflow_fit {
 
-enum class Model { power, beverloo, beverloo_fixed };
+enum class Model { power, beverloo, beverloo_fixed, janda };
 
 // Beverloo's exponent in two dimensions (dimensional analysis: Q ~ sqrt(g) D^{3/2}).
 inline constexpr double kBeverlooBeta2D = 1.5;
@@ -63,10 +68,11 @@ struct FitResult {
   Model model = Model::power;
   bool converged = false;
   std::string message;            // why it did not converge, if it did not
-  double C = 0, beta = 0, k = 0;  // k = 0 for the plain power law; beta = beta0 if fixed
-  double C_se = 0, beta_se = 0, k_se = 0;  // standard errors (scaled covariance)
-  std::optional<Interval> C_ci, beta_ci, k_ci;              // 95 %, covariance + Student t
-  std::optional<Interval> C_boot, beta_boot, k_boot;        // 95 %, bootstrap percentile
+  double C = 0, beta = 0, k = 0;  // k = 0 for the plain power law and janda; beta = beta0 if fixed
+  double a1 = 0, a2 = 0;          // janda only (0 otherwise)
+  double C_se = 0, beta_se = 0, k_se = 0, a1_se = 0, a2_se = 0;  // standard errors (scaled covariance)
+  std::optional<Interval> C_ci, beta_ci, k_ci, a1_ci, a2_ci;    // 95 %, covariance + Student t
+  std::optional<Interval> C_boot, beta_boot, k_boot;            // 95 %, bootstrap percentile
   int boot_ok = 0;                // bootstrap replicates whose fit converged
   double chi2 = 0;
   int dof = 0;
@@ -75,7 +81,7 @@ struct FitResult {
 };
 
 // Weighted fit of already reduced points (no bootstrap). fixed_beta is beta0 of beverloo_fixed
-// (ignored by the other models).
+// and janda (ignored by the other models).
 FitResult fit(Model model, const std::vector<WeightedPoint>& pts,
               double fixed_beta = kBeverlooBeta2D);
 
