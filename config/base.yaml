@@ -210,3 +210,6 @@ sensitivity:
     steps_25: {set: {integration.steps_per_tc: 25}}              # -, default 70
     steps_200: {set: {integration.steps_per_tc: 200}}            # -, default 70
     count_1200: {set: {particles.count: 1200}}                   # -, default 600 (the scenes' fill)
+    # The paper's own statements (issue 31, item 2): its text's d = 0.3 m at Table 1's 2.73 m exit (9.1
+    # diameters instead of 7.6), the fill's area kept (600 (0.36/0.3)^2 = 864 particles)
+    diameter_300mm: {set: {particles.diameter: 0.3, particles.count: 864}}   # m, default 0.36

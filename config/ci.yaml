@@ -140,3 +140,4 @@ sensitivity:
     steps_25: ~
     steps_200: ~
     count_1200: ~
+    diameter_300mm: ~
