@@ -42,6 +42,7 @@ dense-overlap extreme scenes) and every finer candidate ran without going unstab
 """
 
 import argparse
+import csv
 import json
 import math
 import os
@@ -50,8 +51,21 @@ import sys
 
 import numpy as np
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import num, read_csv  # noqa: E402
+# No import from workflow/pipeline: the choice is an input of every auto simulation, so a script that
+# imported the library would rerun them all at any edit of it (pipeline.deps lists a script's imports).
+
+
+def num(s):
+    """float of a CSV field, NaN when empty."""
+    try:
+        return float(s)
+    except (TypeError, ValueError):
+        return float("nan")
+
+
+def read_csv(path):
+    with open(path, newline="") as fh:
+        return list(csv.DictReader(fh))
 
 
 def load(path):
