@@ -95,5 +95,17 @@ class Shaped(unittest.TestCase):
                                    "unit": [False]})
 
 
+
+class Arguments(unittest.TestCase):
+    def test_values_are_yaml_the_engine_reads_back(self):
+        import yaml
+        from pipeline.runs import fmt, set_args
+        obstacle = {"shape": "disk", "h": 1.5, "radius": 0.4, "offset": 0.0}
+        sets = {"obstacles": [obstacle], "driving.v0": float("inf"), "measure.force_times": [], "contact.mu": 0.5}
+        for k, v in sets.items():
+            self.assertEqual(yaml.safe_load(fmt(v)), v, k)
+        self.assertIn("--set 'obstacles=[{shape: disk,h: 1.5,radius: 0.4,offset: 0}]'", set_args(sets))
+
+
 if __name__ == "__main__":
     unittest.main()

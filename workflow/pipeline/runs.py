@@ -27,6 +27,8 @@ def fmt(v):
         return "%.12g" % v
     if isinstance(v, (list, tuple)):
         return "[" + ",".join(fmt(x) for x in v) + "]"
+    if isinstance(v, dict):  # a YAML flow mapping, e.g. an obstacle: {shape: disk,h: 1.5,radius: 0.4}
+        return "{" + ",".join(f"{k}: {fmt(x)}" for k, x in v.items()) + "}"
     return str(v)
 
 
