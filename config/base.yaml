@@ -80,6 +80,9 @@ helbing:
   fraction: 0.9                  # T_k = time of the ceil(0.9 N)-th exit: Helbing's first 180 of 200
   alpha: 0.05                    # one-sided Welch test of the faster-is-slower verdict
   set: {measure.window: 900.0}   # s, a cap: a run ends when the last one has left (or on a clog)
+  # the minimum's position: a parabola in ln v0 over the grid point of the smallest mean and its
+  # `neighbours` on each side, with a bootstrap over the seeds (workflow/studies/helbing.py, minimum)
+  minimum: {neighbours: 1, replicates: 2000, seed: 2000}
 
 # The paper's pedestrian model with Helbing's social repulsion, clogging statistics and claim C8
 # (workflow/rules/social.smk, paper/sections/social.tex; the run paths: workflow/scripts/social_design.py).

@@ -342,6 +342,7 @@ properties:
       v0: [0.8, 1.5, 5]
       seeds: 2
       tau: 0.5
+      minimum: {neighbours: 1, replicates: 2000, seed: 2000}
       set: {particles.count: 40, bunker.width: 6.0, bunker.height: 6.0}
     properties:
       scene: {type: string, description: "the room's scene file, relative to the repository root"}
@@ -369,6 +370,15 @@ properties:
         exclusiveMaximum: 1
         default: 0.05
         description: "significance level of the one-sided Welch test of the verdict"
+      minimum:
+        type: object
+        description: "the position of the minimum: a parabola in ln v0 over a window of the grid, bootstrap over the seeds"
+        additionalProperties: false
+        required: [neighbours, replicates, seed]
+        properties:
+          neighbours: {type: integer, minimum: 1, description: "grid points on each side of the smallest mean in the fit's window"}
+          replicates: {type: integer, minimum: 100, description: "bootstrap replicates (the runs resampled within each v0)"}
+          seed: {type: integer, minimum: 0, description: "seed of numpy's random Generator for the bootstrap"}
       set: {$ref: "#/definitions/overrides"}
   social:
     type: object

@@ -30,6 +30,9 @@ data/helbing_runs.csv: one row per run: v0, g, seed, status, outcome, exits, k, 
 data/helbing.csv: one row per v0 (config order): the counts of each outcome, the statistics of T_k and T_all
 (*_lo, *_hi: the Student-t interval of the mean at pipeline.stats.LEVEL), wall_seconds (summed), sim_time
 (mean), dt, particles and the provenance (profile, git_commit, sim_version, every run's scene_sha256).
+data/helbing_minimum.csv: one row per escape time: the position of its minimum between the grid points
+(a parabola in ln v0, below), status, v0_min, its bootstrap interval v0_lo, v0_hi, the share of replicates
+with a minimum in the window, the window; data/helbing_fit.csv: the parabolas over their windows (figure).
 
 The criterion (CRITERION below; it is written into the JSON file) is judged for each escape time:
 T_k, the time of the k-th exit, k = ceil(0.9 N) (Helbing's first 180 of 200), and T_all, the time of
@@ -45,6 +48,7 @@ import os
 import re
 import sys
 
+import numpy as np
 import yaml
 
 from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
@@ -60,6 +64,8 @@ OUTPUTS = {
     "json": "data/helbing_verdict.json",
     "vars": "paper/generated/helbing_vars.tex",
     "table": "paper/generated/helbing_table.tex",
+    "minimum": "data/helbing_minimum.csv",
+    "fit": "data/helbing_fit.csv",
 }
 
 
@@ -85,8 +91,9 @@ def figures(config):
         published_v0 = yaml.safe_load(fh)["helbing_escape_panic"]["v0_min"]
     title = "Escape time vs desired speed, tau = {} s [{} profile, {} seed{} per point]".format(
         fmt(b["tau"]), config["profile"], n, "s" if n > 1 else "")
-    return {"helbing": ("figures/helbing.gp", {"datafile": "means", "runsfile": "runs"},
-                        {"published_v0": published_v0, "plottitle": title})}
+    return {"helbing": ("figures/helbing.gp", {"datafile": "means", "runsfile": "runs", "fitfile": "fit",
+                                              "minfile": "minimum"},
+                        {"published_v0": published_v0, "level": 100 * LEVEL, "plottitle": title})}
 
 
 # --- aggregate --------------------------------------------------------------------------------------
@@ -182,7 +189,12 @@ CRITERION = (
     "at the minimum or at the largest v0; 'not reproduced' otherwise. Overall: 'reproduced' when both "
     "escape times are, 'inconclusive' when either is, otherwise 'not reproduced'. The minimum agrees "
     "with Helbing's v0 (published.yaml, helbing_escape_panic.v0_min) when that lies strictly between "
-    "the grid values next to our minimum (beyond an end of the grid: open towards 0 or infinity)."
+    "the grid values next to our minimum (beyond an end of the grid: open towards 0 or infinity). "
+    "The minimum's position (it decides nothing above): the vertex of the least-squares parabola in ln v0 "
+    "through the runs at the grid point of the smallest mean and its {neighbours} grid point(s) on each side, "
+    "with the {level:g} % percentile interval of {replicates} bootstrap refits (the runs resampled within each "
+    "v0); no position when the curvature is not positive, the vertex lies outside that window, or there are "
+    "fewer than {min_n} seeds per point."
 )
 
 
@@ -236,12 +248,112 @@ def judge(name, means, runs, alpha, seeds, published_v0):
     return out
 
 
+# --- the minimum's position -------------------------------------------------------------------------
+# A parabola in x = ln v0 (v0 in m/s) through the runs of the grid point of the smallest mean and of its
+# `neighbours` grid points on each side (as far as the grid goes; points where no run got that far are
+# not in the grid): ln v0, since the grid is about geometric (its windows about symmetric) and a fall as
+# 1/v0 below the minimum with a rise as v0 above it is symmetric in ln v0 (a cosh). Its vertex is the
+# position; the bootstrap resamples the runs within each v0 of the window (every v0 keeps its count)
+# and refits. A replicate's position is the vertex where the curvature is positive and the vertex lies
+# in the window, else the window's end where its parabola is lower (where the minimum would be); the
+# interval is the percentile interval of these at pipeline.stats.LEVEL, open at an end of the window
+# when at least (1 - LEVEL) / 2 of the replicates lie at that end.
+
+
+def parabola(x, y):
+    """Least-squares coefficients (c0, c1, c2) of y = c0 + c1 x + c2 x^2; y may be (points, replicates)."""
+    return np.polynomial.polynomial.polyfit(x, y, 2)
+
+
+def position(c, lo, hi):
+    """The minimum of the parabolas c (3, ...) on [lo, hi]: (x, proper), proper where c2 > 0 and the
+    vertex lies in [lo, hi]; else x is the end where the parabola is lower."""
+    _, c1, c2 = c
+    with np.errstate(divide="ignore", invalid="ignore"):
+        vertex = np.where(c2 > 0, -c1 / (2 * c2), np.nan)
+    proper = (c2 > 0) & (vertex >= lo) & (vertex <= hi)
+    end = np.where(c1 * (hi - lo) + c2 * (hi * hi - lo * lo) < 0, hi, lo)  # T(hi) < T(lo): hi
+    return np.where(proper, vertex, end), proper
+
+
+def minimum(name, means, runs, seeds, published_v0, neighbours, replicates, seed):
+    """The position of the minimum of one escape time (name: Tk or Tall) with its bootstrap interval."""
+    grid = sorted(num(r["v0"]) for r in means)
+    mean = {num(r["v0"]): num(r[f"{name}_mean"]) for r in means}
+    have = [v for v in grid if math.isfinite(mean[v])]
+    out = {"variable": "ln v0", "neighbours": neighbours, "status": "inconclusive", "reason": "",
+           "window": None, "n_points": 0, "n_runs": 0, "coefficients": None, "v0_min": None,
+           "T_at_min": None, "level": LEVEL, "interval": None, "interval_open": None,
+           "replicates": replicates, "bootstrap_seed": seed, "proper_fraction": None,
+           "contains_published": None}
+    if seeds < MIN_N:
+        out["reason"] = f"{seeds} seed per point (at least {MIN_N} are needed)"
+        return out
+    if not have:
+        out["reason"] = "no run got that far at any v0"
+        return out
+    i = have.index(min(have, key=lambda v: mean[v]))
+    window = have[max(0, i - neighbours):i + neighbours + 1]
+    values = [[num(r[name]) for r in runs if num(r["v0"]) == v and math.isfinite(num(r[name]))]
+              for v in window]
+    out.update({"window": [window[0], window[-1]], "n_points": len(window), "n_runs": sum(map(len, values))})
+    if len(window) < 3:
+        out["status"] = "beyond the window"
+        out["reason"] = (f"the smallest mean lies at an end of the grid, {len(window)} speeds in the window "
+                         "(a parabola needs 3)")
+        return out
+    x = np.concatenate([np.full(len(vs), math.log(v)) for v, vs in zip(window, values)])
+    lo, hi = math.log(window[0]), math.log(window[-1])
+    c = parabola(x, np.concatenate(values))
+    xmin, proper = position(c, lo, hi)
+    out["coefficients"] = [float(a) for a in c]
+
+    rng = np.random.default_rng(seed)
+    boot = np.concatenate([np.asarray(vs)[rng.integers(0, len(vs), (len(vs), replicates))] for vs in values])
+    xs, ok = position(parabola(x, boot), lo, hi)
+    tail = (1 - LEVEL) / 2
+    a, b = np.quantile(xs, [tail, 1 - tail])
+    opened = [bool(np.mean(xs <= lo) >= tail), bool(np.mean(xs >= hi) >= tail)]
+    out["proper_fraction"] = float(np.mean(ok))
+    if c[2] <= 0:
+        out.update({"status": "no minimum", "reason": "the fitted parabola's curvature is not positive"})
+        return out
+    if not proper:
+        side = "below" if xmin <= lo else "above"
+        out.update({"status": "beyond the window",
+                    "reason": f"the fitted vertex lies {side} the window {window[0]:g}-{window[-1]:g} m/s"})
+        return out
+    v_lo, v_hi = math.exp(a), math.exp(b)
+    out.update({"status": "minimum", "v0_min": math.exp(float(xmin)),
+                "T_at_min": float(np.polynomial.polynomial.polyval(xmin, c)),
+                "interval": [v_lo, v_hi], "interval_open": opened,
+                "reason": f"vertex in the window {window[0]:g}-{window[-1]:g} m/s"})
+    inside = v_lo <= published_v0 <= v_hi
+    beyond_open = (published_v0 < v_lo and opened[0]) or (published_v0 > v_hi and opened[1])
+    out["contains_published"] = True if inside else (None if beyond_open else False)
+    return out
+
+
 def overall(verdicts):
     if all(v == "reproduced" for v in verdicts):
         return "reproduced"
     if any(v == "inconclusive" for v in verdicts):
         return "inconclusive"
     return "not reproduced"
+
+
+def position_text(p, published_v0):
+    """The position of the minimum as a clause of the paper's text."""
+    share = (f"a minimum inside the window in {fd(100 * p['proper_fraction'], 0)}\\,\\% of the replicates"
+             if p["proper_fraction"] is not None else "")
+    if p["status"] != "minimum":
+        return f"no position: {esc(p['reason'])}" + (f" ({share})" if share else "")
+    w, (lo, hi), (lo_open, hi_open) = p["window"], p["interval"], p["interval_open"]
+    ends = (f"$\\le${f(lo)}" if lo_open else f(lo)) + ", " + (f"$\\ge${f(hi)}" if hi_open else f(hi))
+    contains = {True: "contains", False: "does not contain", None: "may contain (beyond the window)"}
+    return (f"the fitted minimum lies at $v_0 = {f(p['v0_min'])}$~m/s, {g(100 * p['level'])}\\,\\% interval "
+            f"[{ends}]~m/s over the window {g(w[0])}--{g(w[1])}~m/s ({p['n_points']} speeds, {p['n_runs']} runs; "
+            f"{share}), which {contains[p['contains_published']]} Helbing's {g(published_v0)}~m/s")
 
 
 def sci(x):
@@ -282,7 +394,28 @@ def table(means, k, minima):
     return "\n".join(out) + "\n"
 
 
-def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
+def write_fit(results, out, samples=41):
+    """data/helbing_minimum.csv (one row per escape time: the position, its interval, the window) and
+    data/helbing_fit.csv (the fitted parabolas over their windows, `samples` points each, for the figure)."""
+    rows, curve = [], []
+    for name, r in results.items():
+        p = r["position"]
+        lo, hi = p["interval"] or [None, None]
+        w = p["window"] or [None, None]
+        rows.append({"measure": MEASURES[name], "status": p["status"], "v0_min": p["v0_min"],
+                     "v0_lo": lo, "v0_hi": hi, "T_at_min": p["T_at_min"],
+                     "proper_fraction": p["proper_fraction"], "window_lo": w[0], "window_hi": w[1],
+                     "n_points": p["n_points"], "n_runs": p["n_runs"]})
+        if p["coefficients"] is not None:
+            for x in np.linspace(math.log(w[0]), math.log(w[1]), samples):
+                t = float(np.polynomial.polynomial.polyval(x, p["coefficients"]))
+                curve.append({"v0": math.exp(x), "Tk": t if name == "Tk" else None,
+                              "Tall": t if name == "Tall" else None})
+    write_csv(out.minimum, list(rows[0]), rows)
+    write_csv(out.fit, ["v0", "Tk", "Tall"], curve)
+
+
+def verdict(summaries, published, alpha, tau, fraction, seeds, fit, profile, out):
     means, runs = read_csv(out.means), read_csv(out.runs)
     with open(published) as fh:
         pub = yaml.safe_load(fh)["helbing_escape_panic"]
@@ -295,8 +428,11 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
     n = int(means[0]["particles"])
 
     results = {name: judge(name, means, runs, alpha, seeds, pv0) for name in MEASURES}
+    for name, r in results.items():
+        r["position"] = minimum(name, means, runs, seeds, pv0, fit["neighbours"], fit["replicates"], fit["seed"])
     doc = {
-        "criterion": CRITERION.format(fraction=fraction, alpha=alpha, min_n=MIN_N),
+        "criterion": CRITERION.format(fraction=fraction, alpha=alpha, min_n=MIN_N, level=100 * LEVEL, **fit),
+        "minimum": fit,
         "profile": profile, "alpha": alpha, "fraction": fraction, "tau": tau,
         "seeds_per_point": seeds,
         "particles": n, "k": k, "v0": [num(r["v0"]) for r in means],
@@ -348,6 +484,8 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
         macro("HbNTimeout", sum(int(r["n_timeout"]) for r in means)),
         macro("HbWallMin", fd(sum(num(r["wall_seconds"]) for r in means) / 60, 1)),
         macro("HbVerdict", doc["verdict"]),
+        macro("HbFitNeighbours", fit["neighbours"]), macro("HbFitReplicates", fit["replicates"]),
+        macro("HbFitSeed", fit["seed"]),
         macro("HbPubVmin", g(pv0)), macro("HbPubSource", esc(pub["source"])),
         macro("HbPubFigure", esc(pub.get("figure", "a figure")).replace(". ", ".~")),
         macro("HbPubN", g(setup.get("pedestrians", "--"))),
@@ -364,6 +502,7 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
     for name, r in results.items():
         tag = "Tk" if name == "Tk" else "Tall"
         nb = r["grid_neighbours"] or [None, None]
+        p = r["position"]
         m += [
             macro(f"Hb{tag}Verdict", r["verdict"]),
             macro(f"Hb{tag}Reason", esc(r["reason"])),
@@ -378,10 +517,18 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, profile, out):
             macro(f"Hb{tag}Upper", g(nb[1]) if nb[1] is not None else r"\ensuremath{\infty}"),
             macro(f"Hb{tag}Agrees", {True: "agrees", False: "does not agree", None: "cannot be compared"}
                   [r["agrees_with_published"]]),
+            macro(f"Hb{tag}FitStatus", p["status"]),
+            macro(f"Hb{tag}FitVmin", f(p["v0_min"])),
+            macro(f"Hb{tag}FitLo", f(p["interval"][0]) if p["interval"] else "--"),
+            macro(f"Hb{tag}FitHi", f(p["interval"][1]) if p["interval"] else "--"),
+            macro(f"Hb{tag}Position", position_text(p, pv0)),
         ]
     write(out.vars, "\n".join(m) + "\n")
+    write_fit(results, out)
     write(out.table, table(means, k, {name: r["v0_min"] for name, r in results.items()}))
     print(json.dumps({k2: (v["verdict"], v["v0_min"], v["p_one_sided"]) for k2, v in doc["measures"].items()}))
+    print(json.dumps({k2: (v["position"]["status"], v["position"]["v0_min"], v["position"]["interval"],
+                           v["position"]["proper_fraction"]) for k2, v in doc["measures"].items()}))
     print(f"helbing: {doc['verdict']} -> {out.json}")
 
 
@@ -389,4 +536,5 @@ def analyse(config, inputs, out):
     b = config[BLOCK]
     summaries, published = list(inputs.summaries), inputs.published
     aggregate(summaries, b["tau"], b["fraction"], config["profile"], out)
-    verdict(summaries, published, b["alpha"], b["tau"], b["fraction"], len(seeds(b)), config["profile"], out)
+    verdict(summaries, published, b["alpha"], b["tau"], b["fraction"], len(seeds(b)), b["minimum"],
+            config["profile"], out)
