@@ -30,8 +30,10 @@ experiments:
       measure.force_times: [15.0, 19.0, 23.0, 27.0, 31.0, 35.0, 39.0, 43.0, 47.0, 51.0]
       measure.snapshot_times: [40.0]
 helbing:
-  v0: [0.5, 0.8, 1.0, 1.2, 1.5, 2, 2.5, 3, 4, 5]
+  # 1.35, 1.65, 1.8 and 2.25 refine the minimum (near 1.5-2): the fit's window there has 5 points
+  v0: [0.5, 0.8, 1.0, 1.2, 1.35, 1.5, 1.65, 1.8, 2, 2.25, 2.5, 3, 4, 5]
   seeds: 10
+  minimum: {neighbours: 2}
 social:
   aspects: [1.1, 2]
   v0: [1, 2, 3, 4, 6, 8]

@@ -28,7 +28,7 @@ experiments:
       measure.force_times: [10.0, 12.5, 15.0, 17.5, 20.0, 22.5, 25.0, 27.5, 30.0, 32.5]
       measure.snapshot_times: [20.0]
 helbing:
-  v0: [0.8, 1.5, 3, 5]
+  v0: [0.8, 1.2, 1.5, 2, 3, 5]     # 1.2 and 2 around the minimum: the fit's window has 3 points
   seeds: 3
 social:
   steady:
