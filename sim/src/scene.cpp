@@ -315,6 +315,45 @@ Params load_scene(const std::string& path, const std::vector<std::string>& overr
   return parse_scene(ss.str(), path, overrides);
 }
 
+namespace {
+std::string list_text(const std::vector<double>& v) {
+  std::string s;
+  for (double x : v) s += (s.empty() ? "" : ", ") + fmt_num(x);
+  return "[" + s + "]";
+}
+
+// measure.fields (FieldsParams, params.hpp): the region its keys describe must have points.
+void validate_fields(const Params& p, const SceneKind& kind) {
+  const FieldsParams& fp = p.measure.fields;
+  const std::string& f = p.source;
+  if (fp.region == "none") return;
+  // A range [lo, hi] with hi > lo, or [] where an automatic one exists.
+  const auto range = [&](const std::vector<double>& v, const char* key, const char* unit, bool auto_ok) {
+    if (v.empty() && auto_ok) return;
+    if (v.size() != 2 || !(v[1] > v[0]))
+      throw SceneError(f, key, list_text(v),
+                       fmt::format("must be [lo, hi] with hi > lo ({}){}", unit, auto_ok ? ", or []" : ""));
+  };
+  range(fp.window, "measure.fields_window", "s", true);
+  if (fp.region == "grid") {
+    range(fp.x, "measure.fields_x", "m", kind.container);
+    range(fp.y, "measure.fields_y", "m", kind.container);
+  } else if (fp.region == "line") {
+    const auto point = [&](const std::vector<double>& v, const char* key) {
+      if (v.size() != 2) throw SceneError(f, key, list_text(v), "must be a point [x, y] (m)");
+    };
+    point(fp.from, "measure.fields_from");
+    point(fp.to, "measure.fields_to");
+    if (fp.from == fp.to)
+      throw SceneError(f, "measure.fields_to", list_text(fp.to),
+                       "must differ from measure.fields_from (a line of length > 0)");
+  } else if (fp.region == "exit" && !kind.exit) {
+    throw SceneError(f, "measure.fields", fp.region,
+                     "must be none, grid or line for kind: " + p.kind + " (no exit)");
+  }
+}
+}  // namespace
+
 void validate(const Params& p) {
   const std::string& f = p.source;
   const auto& pp = p.particles;
@@ -361,6 +400,7 @@ void validate(const Params& p) {
                                  3 * p.social.B, std::exp(-p.social.range / p.social.B)));
   if (!kind.container && p.bodies.empty())
     throw SceneError(f, "bodies", "[]", "kind: explicit needs at least one body");
+  validate_fields(p, kind);
 }
 
 namespace {

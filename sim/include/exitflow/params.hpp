@@ -236,6 +236,41 @@ struct IntegrationParams {
   }
 };
 
+// Coarse-grained fields (measure.fields; fields.hpp; docs/outputs.md, "Fields"): the continuum fields of
+// Weinhart, Thornton, Luding & Bokhove, Granular Matter 14, 289 (2012), averaged over the samples taken
+// every fields_interval s in fields_window, at the points of a region: a grid of cell centres, a line,
+// or the exit line y = 0 across the exit. The kernel W: gaussian, exp(-r^2 / 2 w^2) cut off at r = 3 w
+// and normalised over that disc; lucy, the 2D Lucy polynomial of support c = w (MercuryCG's width of a
+// polynomial is its cut-off; the smoothing of a Gaussian of width w is that of c = 3.35 w).
+struct FieldsParams {
+  std::string region = "none";
+  std::string kernel = "gaussian";
+  double width = 0.36;
+  double interval = 0.01;
+  std::vector<double> window;  // [] = the flow rate's window
+  std::vector<double> x, y;    // grid; [] = the container
+  int nx = 0, ny = 0;          // grid; 0 = auto
+  std::vector<double> from = {0, 0}, to = {1, 0};  // line
+  int points = 50;             // line, exit
+  double margin = 0.0;         // exit
+
+  void keys(KeyTable& t) {
+    t.add({"fields", "", &region, {}, {"none", "grid", "line", "exit"}, "coarse-grained fields (fields.csv; a grid also fields.vti): none (off), a grid, a line, or the exit line y = 0 from -D/2 - fields_margin to D/2 + fields_margin"});
+    t.add({"fields_kernel", "", &kernel, {}, {"gaussian", "lucy"}, "gaussian: standard deviation w, cut off at 3 w; lucy: 2D Lucy polynomial of support w"});
+    t.add({"fields_width", "m", &width, open_lo(0, 1e3), {}, "kernel width w: the Gaussian's standard deviation, the Lucy polynomial's support"});
+    t.add({"fields_interval", "s (0: every step)", &interval, closed(0, 1e7), {}, "a sample every this many seconds (rounded to whole steps)"});
+    t.add({"fields_window", "s ([]: the flow rate's)", &window, nonnegative(), {}, "[t0, t1], the times sampled; [] = the flow rate's window [exit opening + transient, + window]"});
+    t.add({"fields_x", "m ([]: the container)", &x, {}, {}, "grid: [x0, x1]; [] = the container's inner width"});
+    t.add({"fields_y", "m ([]: the container)", &y, {}, {}, "grid: [y0, y1]; [] = from the floor, y = 0, to bunker.height"});
+    t.add({"fields_nx", "cells (0: auto)", &nx, closed(0, 1e5), {}, "grid: cells along x, a point at each centre; 0 = cells as wide as the kernel's standard deviation (gaussian: w, lucy: 0.3 w)"});
+    t.add({"fields_ny", "cells (0: auto)", &ny, closed(0, 1e5), {}, "grid: cells along y; 0 = as for fields_nx"});
+    t.add({"fields_from", "m", &from, {}, {}, "line: [x, y] of its first point"});
+    t.add({"fields_to", "m", &to, {}, {}, "line: [x, y] of its last point"});
+    t.add({"fields_points", "", &points, closed(2, 1e6), {}, "line, exit: points, evenly spaced, both ends included"});
+    t.add({"fields_margin", "m", &margin, closed(0, 1e3), {}, "exit: the line reaches this far beyond each edge of the exit (3 fields_width takes in all of the flux)"});
+  }
+};
+
 // The clog breaker (measure.clog_break; bunker.hpp, break_clog; docs/outputs.md, "Clogs"): no exit for
 // clog_break s (exit open, counted from the last exit or the last break) is a clog: the bodies whose
 // centres lie within clog_break_radius of the exit centre are removed and re-injected like bodies that
@@ -266,6 +301,7 @@ struct MeasureParams {
   std::vector<std::string> frame_formats = {"vtk", "csv"};
   double trajectory_rate = 0.0;
   double checkpoint_interval = 0.0;
+  FieldsParams fields;
 
   void keys(KeyTable& t) {
     t.add({"transient", "s", &transient, closed(0, 1e7), {}, "after the exit opens, ignored before measuring Q"});
@@ -282,6 +318,7 @@ struct MeasureParams {
     t.add({"frame_formats", "", &frame_formats, {}, {}, "formats of the frames", Registered::frame_format});
     t.add({"trajectory_rate", "1/s (0: off)", &trajectory_rate, closed(0, 1e4), {}, "frame rate of trajectories.txt (PeTrack text, for PedPy)"});
     t.add({"checkpoint_interval", "s (0: on a signal only)", &checkpoint_interval, nonnegative(), {}, "interval of checkpoint.bin (exitflow run --resume DIR)"});
+    fields.keys(t);
   }
 };
 
