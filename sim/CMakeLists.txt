@@ -14,6 +14,7 @@ add_library(exitflow_core
   src/driving.cpp       # 4. driving forces, pedestrian torque
   src/integrate.cpp     # 5. integrators
   src/measure.cpp       # 6. exits, flow rate, energies
+  src/fields.cpp        # 6. coarse-grained fields (measure.fields)
   src/bunker.cpp        # scene geometry, filling, re-injection
   src/world.cpp         # the time step
   src/scene.cpp         # scene files

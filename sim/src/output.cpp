@@ -9,9 +9,11 @@
 
 #include <fmt/format.h>
 
+#include "exitflow/fields.hpp"
 #include "exitflow/registries.hpp"
 #include "exitflow/run.hpp"
 #include "exitflow/scene.hpp"
+#include "exitflow/scene_error.hpp"
 
 namespace exitflow {
 
@@ -442,6 +444,99 @@ class Trajectories final : public Writer {
   std::string dir_, rows_;
 };
 
+
+// fields.csv, and for a grid fields.vti, with measure.fields (fields.hpp): the coarse-grained fields at
+// the region's points, averaged over the samples, one every fields_interval s (whole steps, counted from
+// step 0) in fields_window; summary.json's `fields` says which files, how many samples, and for the exit
+// line the flux through it. A sample step records the contacts (wants_contacts), as a force output's.
+class FieldsWriter final : public Writer {
+ public:
+  FieldsWriter(const Params& p, const Engine& e, std::string dir)
+      : cg_(Kernel(p.measure.fields.kernel, p.measure.fields.width), field_points(p, e.scene().half_exit)),
+        region_(p.measure.fields.region),
+        dt_(e.dt()),
+        stride_(std::max(1L, std::lround(p.measure.fields.interval / e.dt()))),
+        dir_(std::move(dir)) {
+    const std::vector<double>& w = p.measure.fields.window;
+    t0_ = w.empty() ? e.exit_open_time() + p.measure.transient : w[0];
+    t1_ = w.empty() ? t0_ + p.measure.window : w[1];
+  }
+  bool wants_contacts(double t) const override { return due(std::lround(t / dt_), t); }
+  void after_step(const Engine& e, const std::vector<ContactRecord>* rec) override {
+    if (rec && due(e.steps(), e.time())) cg_.sample(e.bodies(), *rec);
+  }
+  void describe(nlohmann::json& summary) const override {
+    const std::vector<std::string> files = cg_.points().grid ? std::vector<std::string>{"fields.csv", "fields.vti"}
+                                                             : std::vector<std::string>{"fields.csv"};
+    nlohmann::json f = {{"region", region_},          {"files", files},        {"points", cg_.points().size()},
+                        {"samples", cg_.samples()}, {"window", {t0_, t1_}}, {"interval_steps", stride_}};
+    if (region_ == "exit") {
+      // -int j_y dx over the line (trapezoid): particles/s through it, downwards; flow_rate counts them.
+      const std::vector<FieldValues> v = cg_.averages();
+      double q = 0;
+      for (size_t k = 0; k < v.size(); ++k) q -= (k == 0 || k + 1 == v.size() ? 0.5 : 1.0) * v[k].jy;
+      f["exit_flux"] = q * norm(cg_.points().step);
+      f["exit_line"] = {cg_.points().origin.x, cg_.points().at(cg_.points().size() - 1).x};
+    }
+    summary["fields"] = f;
+  }
+  void finish(const Engine&, const RunResult&) override {
+    const std::vector<FieldValues> v = cg_.averages();
+    std::string s = "x,y,phi,rho,n,vx,vy,jx,jy,sk_xx,sk_xy,sk_yy,sc_xx,sc_xy,sc_yx,sc_yy,samples\n";
+    for (int k = 0; k < cg_.points().size(); ++k) {
+      const Vec2 r = cg_.points().at(k);
+      const FieldValues& a = v[k];
+      s += fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{},{}\n", r.x, r.y, a.phi, a.rho, a.n, a.vx,
+                       a.vy, a.jx, a.jy, a.sk_xx, a.sk_xy, a.sk_yy, a.sc_xx, a.sc_xy, a.sc_yx, a.sc_yy,
+                       cg_.samples());
+    }
+    write_atomic(in(dir_, "fields.csv"), s);
+    if (cg_.points().grid) write_atomic(in(dir_, "fields.vti"), vti(v));
+  }
+  void save(CheckpointOut& out) const override { cg_.save(out); }
+  void load(CheckpointIn& in) override { cg_.load(in); }
+
+ private:
+  bool due(long step, double t) const { return step % stride_ == 0 && t + 1e-12 >= t0_ && t <= t1_ + 1e-12; }
+  // VTK XML ImageData, ASCII: the points of the grid with the fields as point data; tensors as ParaView
+  // takes them, 9 components (xx, xy, xz, yx, ...).
+  std::string vti(const std::vector<FieldValues>& v) const {
+    const FieldPoints& p = cg_.points();
+    std::string s =
+        "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
+    s += fmt::format("<ImageData WholeExtent=\"0 {0} 0 {1} 0 0\" Origin=\"{2} {3} 0\" Spacing=\"{4} {5} 1\">\n"
+                     "<Piece Extent=\"0 {0} 0 {1} 0 0\">\n"
+                     "<PointData Scalars=\"phi\" Vectors=\"velocity\" Tensors=\"stress\">\n",
+                     p.nx - 1, p.ny - 1, p.origin.x, p.origin.y, p.step.x, p.step.y);
+    std::vector<double> phi, rho, n, vel, flux, sk, sc, st;
+    for (const FieldValues& a : v) {
+      phi.push_back(a.phi);
+      rho.push_back(a.rho);
+      n.push_back(a.n);
+      vel.insert(vel.end(), {a.vx, a.vy, 0.0});
+      flux.insert(flux.end(), {a.jx, a.jy, 0.0});
+      sk.insert(sk.end(), {a.sk_xx, a.sk_xy, 0.0, a.sk_xy, a.sk_yy, 0.0, 0.0, 0.0, 0.0});
+      sc.insert(sc.end(), {a.sc_xx, a.sc_xy, 0.0, a.sc_yx, a.sc_yy, 0.0, 0.0, 0.0, 0.0});
+      st.insert(st.end(), {a.sk_xx + a.sc_xx, a.sk_xy + a.sc_xy, 0.0, a.sk_xy + a.sc_yx, a.sk_yy + a.sc_yy, 0.0,
+                           0.0, 0.0, 0.0});
+    }
+    data_array(s, "Float64", "phi", 1, phi);
+    data_array(s, "Float64", "rho", 1, rho);
+    data_array(s, "Float64", "n", 1, n);
+    data_array(s, "Float64", "velocity", 3, vel);
+    data_array(s, "Float64", "number_flux", 3, flux);
+    data_array(s, "Float64", "kinetic_stress", 9, sk);
+    data_array(s, "Float64", "contact_stress", 9, sc);
+    data_array(s, "Float64", "stress", 9, st);
+    s += "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
+    return s;
+  }
+  CoarseGraining cg_;
+  std::string region_;
+  double dt_, t0_ = 0, t1_ = 0;
+  long stride_;
+  std::string dir_;
+};
 }  // namespace
 
 std::vector<Vec2> outline(const Bodies& b, int i, int per_arc) {
@@ -504,6 +599,12 @@ std::vector<std::unique_ptr<Writer>> make_writers(const Params& p, Engine& e, co
   if (e.records_contacts() && m.frame_interval > 0)
     for (const std::string& f : m.frame_formats) w.push_back(frame_formats().at(f, "frame format").make(p, e, dir));
   if (m.trajectory_rate > 0) w.push_back(std::make_unique<Trajectories>(m.trajectory_rate, dir));
+  if (m.fields.region != "none") {
+    if (!e.records_contacts())
+      throw SceneError(p.source, "measure.fields", m.fields.region,
+                       "must be none for this engine (it records no contacts)");
+    w.push_back(std::make_unique<FieldsWriter>(p, e, dir));
+  }
   w.push_back(std::make_unique<ExitsWriter>(dir));
   if (m.clog_break > 0) w.push_back(std::make_unique<ClogsWriter>(dir));
   w.push_back(std::make_unique<WallsWriter>(dir));

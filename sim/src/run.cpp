@@ -219,6 +219,7 @@ RunResult run(Engine& engine, const Params& p, const RunOptions& opt) {
   j["scene_sha256"] = sha256_hex(to_yaml(p));
   j["version"] = version();
   r.exits = engine.exits();
+  for (const auto& w : writers) w->describe(j);
   for (const auto& w : writers) w->finish(engine, r);  // summary.json last
   std::filesystem::remove(checkpoint_path(opt.out_dir));  // a finished run is its summary.json
   return r;

@@ -35,6 +35,8 @@ class Writer {
     (void)e;
     (void)r;
   }
+  // Keys of summary.json that this writer adds (its files, what it measured), before finish().
+  virtual void describe(nlohmann::json& summary) const { (void)summary; }
   // Checkpoints (checkpoint.hpp): what the writer has recorded so far (its next scheduled time, the
   // rows it keeps for the end), so that a resumed run writes the same files. Stateless writers: none.
   virtual void save(CheckpointOut& out) const { (void)out; }
