@@ -37,20 +37,23 @@ struct Case {
 // Small scenes that between them use every part of a checkpoint: friction history, re-injection and the
 // lid (disk silo, with energies and frames in both formats); the pedestrian torque, the random force and
 // an evacuation with trajectories (stadium room); polygons with the Gear scheme's private state; the clog
-// breaker's clogs (narrow silo).
+// breaker's clogs (narrow silo); the sums of coarse-grained fields (the disk silo's exit line, the
+// polygons' grid).
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
       {"disk_silo", "scenes/granular_silo.yaml",
        {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
         "measure.transient=0.4", "measure.window=0.8", "measure.blocks=2", "measure.energy_interval=0.1",
-        "measure.frame_interval=0.25", "measure.frame_formats=[vtk, csv]", "measure.force_times=[0.5, 1.4]"}},
+        "measure.frame_interval=0.25", "measure.frame_formats=[vtk, csv]", "measure.force_times=[0.5, 1.4]",
+        "measure.fields=exit", "measure.fields_interval=0.02"}},
       {"stadium_room", "scenes/pedestrian_room.yaml",
        {"particles.count=120", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
         "bunker.reinject=false", "driving.noise=20", "measure.transient=0", "measure.window=1.2",
         "measure.trajectory_rate=10"}},
       {"polygons_gear", "scenes/granular_silo_squares.yaml",
        {"particles.count=60", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
-        "measure.transient=0.3", "measure.window=0.6", "measure.blocks=2", "integration.scheme=gear5"}},
+        "measure.transient=0.3", "measure.window=0.6", "measure.blocks=2", "integration.scheme=gear5",
+        "measure.fields=grid", "measure.fields_interval=0.05"}},
       // the clog breaker: a narrow exit (D/d = 2, mu = 0.5) clogs and is broken three times, the second stop
       // falling between breaks (the clogs live in the engine; removed bodies wait in the parked queue), and
       // the run goes on past t_end to decide the last lapse
