@@ -88,6 +88,32 @@ TEST(Fields, RigidMotionGivesItsVelocityAndFlux) {
   EXPECT_LT(sk, 1e-12);
 }
 
+// A line and a grid row through the same points give the same fields (the line's Gaussian by its
+// recurrence along the line, the grid's by rows and columns, Lucy's directly), with contacts.
+TEST(Fields, LineAndGridRowAgree) {
+  Params p = test::scene("kind: box\nparticles: {count: 200}\nbunker: {width: 4, height: 10}\n");
+  World w(p);
+  test::run_for(w, 1.0);
+  std::vector<ContactRecord> rec;
+  w.step_recording(rec);
+  for (const auto& [kernel, width] : {std::pair{"gaussian", 0.2}, std::pair{"lucy", 0.6}}) {
+    FieldPoints line;
+    line.nx = 40;
+    line.origin = {-1.95, 0.7};
+    line.step = {0.1, 0.0};
+    CoarseGraining a(Kernel(kernel, width), line), b(Kernel(kernel, width), grid(-2, 2, 0.65, 0.75, 40, 1));
+    a.sample(w.bodies(), rec);
+    b.sample(w.bodies(), rec);
+    const std::vector<FieldValues> va = a.averages(), vb = b.averages();
+    double worst = 0;
+    for (int k = 0; k < 40; ++k)
+      worst = std::max({worst, std::abs(va[k].rho - vb[k].rho) / vb[k].rho,
+                        std::abs(va[k].sc_yy - vb[k].sc_yy) / std::abs(vb[k].sc_yy)});
+    std::printf("[measured] %s: line against grid row, largest relative difference %.1e\n", kernel, worst);
+    EXPECT_LT(worst, 1e-12) << kernel;
+  }
+}
+
 // The integral of rho over a grid reaching 3 w beyond every particle is the total mass; over the
 // container's inner box it is less: the kernel does not stop at the walls (fields.hpp).
 TEST(Fields, MassIntegralIsTheTotalMass) {
@@ -129,7 +155,6 @@ TEST(Fields, BranchQuadratureError) {
     const double R = W.cutoff(), L = 0.18;
     Bodies b;
     b.add({L, 0, 0}, 1000.0, 0.0, 0.0, 0, false);
-    b.active[0] = 0;  // only the contact's stress
     const ContactRecord wall{0, -1, 0.0, -L, 0.0, 1.0, 10.0, 0.0, 0.0, 0.0};  // the floor below body 0, 10 N up
     const FieldPoints pts = grid(-R - 0.1, R + 0.1, -L - R - 0.1, R + 0.1, 41, 43);
     CoarseGraining cg(W, pts);

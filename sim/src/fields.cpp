@@ -57,35 +57,53 @@ CoarseGraining::CoarseGraining(const Kernel& w, const FieldPoints& points)
     : w_(w), points_(points), sum_(static_cast<size_t>(kSums) * points.size(), 0.0) {}
 
 // The points within the cut-off of c: on a grid the rows and columns of the square around c, on a line
-// the chord of the cut-off disc that it crosses; a body far from the points costs one test.
+// the chord of the cut-off disc that it crosses; a body far from the points costs one test. The
+// Gaussian, the product of a factor per row and one per column, costs an exp per row and column on a
+// grid, and two on a line: along it r^2 = perp^2 + L^2 (k - t)^2, and the factor exp(b L^2 (k - t)^2)
+// of point k + 1 is that of k times exp(b L^2 (2 (k - t) + 1)), a ratio that itself changes by
+// exp(2 b L^2) from one point to the next. (The exps were half of the cost of a sample.)
 template <class Add>
 void CoarseGraining::deposit(Vec2 c, Add&& add) {
-  const double R = w_.cutoff(), R2 = R * R;
+  const double R = w_.cutoff(), R2 = R * R, a = w_.a(), b = w_.b();
+  const bool gauss = w_.gaussian();
   const FieldPoints& p = points_;
   if (p.grid) {
     const double i0 = std::max(0.0, std::ceil((c.x - R - p.origin.x) / p.step.x));
     const double i1 = std::min(p.nx - 1.0, std::floor((c.x + R - p.origin.x) / p.step.x));
     const double j0 = std::max(0.0, std::ceil((c.y - R - p.origin.y) / p.step.y));
     const double j1 = std::min(p.ny - 1.0, std::floor((c.y + R - p.origin.y) / p.step.y));
+    if (i0 > i1 || j0 > j1) return;
+    const int first = static_cast<int>(i0), last = static_cast<int>(i1);
+    column_.resize(last - first + 1);
+    for (int i = first; gauss && i <= last; ++i) {
+      const double dx = p.origin.x + i * p.step.x - c.x;
+      column_[i - first] = std::exp(b * dx * dx);
+    }
     for (int j = static_cast<int>(j0); j <= j1; ++j) {
-      const double dy = p.origin.y + j * p.step.y - c.y;
-      for (int i = static_cast<int>(i0); i <= i1; ++i) {
+      const double dy = p.origin.y + j * p.step.y - c.y, row = gauss ? a * std::exp(b * dy * dy) : 0.0;
+      for (int i = first; i <= last; ++i) {
         const double dx = p.origin.x + i * p.step.x - c.x, r2 = dx * dx + dy * dy;
-        if (r2 < R2) add(j * p.nx + i, w_(r2));
+        if (r2 < R2) add(j * p.nx + i, gauss ? row * column_[i - first] : w_(r2));
       }
     }
     return;
   }
   const Vec2 d = c - p.origin;
   const double L2 = dot(p.step, p.step), t = dot(d, p.step) / L2;  // c's foot on the line, in steps
-  const double perp2 = dot(d, d) - t * t * L2;
+  const double perp2 = std::max(0.0, dot(d, d) - t * t * L2);
   if (perp2 >= R2) return;
   const double half = std::sqrt((R2 - perp2) / L2);
   const double k0 = std::max(0.0, std::ceil(t - half)), k1 = std::min(p.nx - 1.0, std::floor(t + half));
+  if (k0 > k1) return;
+  const double u0 = k0 - t;
+  double factor = gauss ? a * std::exp(b * (perp2 + L2 * u0 * u0)) : 0.0;
+  double ratio = gauss ? std::exp(b * L2 * (2 * u0 + 1)) : 0.0;
+  const double step = gauss ? std::exp(2 * b * L2) : 0.0;
   for (int k = static_cast<int>(k0); k <= k1; ++k) {
-    const Vec2 r = p.origin + k * p.step - c;
-    const double r2 = dot(r, r);
-    if (r2 < R2) add(k, w_(r2));
+    const double u = k - t, r2 = perp2 + L2 * u * u;
+    if (r2 < R2) add(k, gauss ? factor : w_(r2));
+    factor *= ratio;
+    ratio *= step;
   }
 }
 
@@ -105,8 +123,18 @@ void CoarseGraining::branch(Vec2 centre, Vec2 contact, Vec2 f) {
 }
 
 void CoarseGraining::sample(const Bodies& b, const std::vector<ContactRecord>& contacts) {
+  // The bodies that can reach a point: within the cut-off (and their own bounding radius, for their
+  // branches) of the points' bounding box. On a line across the exit most of a silo is not.
+  const Vec2 last = points_.at(points_.size() - 1), half = points_.grid ? 0.5 * points_.step : Vec2{};
+  const double x0 = std::min(points_.origin.x, last.x) - half.x, x1 = std::max(points_.origin.x, last.x) + half.x;
+  const double y0 = std::min(points_.origin.y, last.y) - half.y, y1 = std::max(points_.origin.y, last.y) + half.y;
+  near_.resize(b.size());
   for (int i = 0; i < b.size(); ++i) {
-    if (!b.active[i]) continue;
+    const double reach = w_.cutoff() + b.h[i] + b.r[i];
+    near_[i] = b.active[i] && b.x[i] > x0 - reach && b.x[i] < x1 + reach && b.y[i] > y0 - reach && b.y[i] < y1 + reach;
+  }
+  for (int i = 0; i < b.size(); ++i) {
+    if (!near_[i]) continue;
     const double A = area(b.shape(i)), m = b.m[i], vx = b.vx[i], vy = b.vy[i];
     deposit({b.x[i], b.y[i]}, [&](int k, double W) {
       double* s = &sum_[static_cast<size_t>(kSums) * k];
@@ -126,8 +154,8 @@ void CoarseGraining::sample(const Bodies& b, const std::vector<ContactRecord>& c
   // The force on i: fn along the normal (from j to i), ft along the tangent (-ny, nx) (contact_record.hpp).
   for (const ContactRecord& c : contacts) {
     const Vec2 f{c.fn * c.nx - c.ft * c.ny, c.fn * c.ny + c.ft * c.nx}, at{c.cx, c.cy};
-    branch({b.x[c.i], b.y[c.i]}, at, f);
-    if (c.j >= 0) branch({b.x[c.j], b.y[c.j]}, at, -1.0 * f);
+    if (near_[c.i]) branch({b.x[c.i], b.y[c.i]}, at, f);
+    if (c.j >= 0 && near_[c.j]) branch({b.x[c.j], b.y[c.j]}, at, -1.0 * f);
   }
   ++samples_;
 }

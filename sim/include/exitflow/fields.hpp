@@ -34,6 +34,7 @@
 #pragma once
 
 #include <cmath>
+#include <cstdint>
 #include <string>
 #include <vector>
 
@@ -52,6 +53,10 @@ class Kernel {
   Kernel(const std::string& name, double width);
   double cutoff() const { return cutoff_; }  // m
   double sigma() const { return sigma_; }    // m, the standard deviation of one coordinate
+  // The Gaussian is a (1/m^2) exp(b x^2) exp(b y^2): deposit() evaluates it by rows and columns.
+  bool gaussian() const { return gaussian_; }
+  double a() const { return a_; }
+  double b() const { return b_; }
   double operator()(double r2) const {       // 1/m^2, for r2 < cutoff()^2
     if (gaussian_) return a_ * std::exp(b_ * r2);
     const double q = std::sqrt(r2) * b_, u = 1 - q;
@@ -107,6 +112,8 @@ class CoarseGraining {
   FieldPoints points_;
   std::vector<double> sum_;  // kSums per point
   long samples_ = 0;
+  std::vector<std::uint8_t> near_;  // per body: it may reach a point (sample's scratch)
+  std::vector<double> column_;      // deposit's scratch: the Gaussian's factor of each column
 };
 
 }  // namespace exitflow
