@@ -30,6 +30,10 @@
 //   (e) wide_silo_N        N = 1e3 .. 1e6 disks in a silo 25 rows high and N/25 columns wide (g = 10 m/s^2
 //       so the rows settle into contact within the 0.3 s warm-up; then 300 timed steps for every N, so
 //       every N is timed in the same state and time per particle-step must stay flat: O(N)).
+//   (i) silo_disks_fields_exit, _grid: silo_disks with coarse-grained fields (measure.fields) sampled every
+//       10 steps, as `exitflow run` samples them (its writers): on the exit line (50 points, w = 0.36 m,
+//       margin 3 w) and on the default grid over the silo (33 x 39 cells, w = 0.36 m); and _grid_100,
+//       the grid every 100 steps: the cost of fields against silo_disks.
 //   (h) wide_silo_1e5_shuffled, _1e6_shuffled: the same with the bodies stored in a random order, as a
 //       long discharge with re-injection leaves them; run with --set contact.sort_every=K to renumber them
 //       by cell (docs/performance.md, round two, part six).
@@ -80,6 +84,7 @@ struct Case {
   bool record = false; // use step_recording on every step
   std::vector<std::string> frames = {};  // measure.frame_formats written by the run loop's writers
   bool shuffled = false;  // store the bodies in a random order (World::reorder) before the warm-up
+  long fields_every = 0;  // steps between samples of measure.fields (the scene's writers, from t = 0); 0: none
 };
 
 double cpu_seconds() {
@@ -139,11 +144,16 @@ Result run_case(const Case& c, int threads, const std::vector<std::string>& extr
   // Frame writers, as the run loop (run.cpp) serves them: a step records contacts when one asks.
   std::string dir;
   std::vector<std::unique_ptr<exitflow::Writer>> writers;
-  if (!c.frames.empty()) {
+  if (!c.frames.empty() || c.fields_every > 0) {
     char tmpl[] = "/tmp/exitflow-bench-XXXXXX";
     if (!mkdtemp(tmpl)) throw std::runtime_error("cannot make a temporary folder");
     dir = tmpl;
     for (const std::string& f : c.frames) writers.push_back(exitflow::frame_formats().at(f, "frame format").make(p, w, dir));
+  }
+  if (c.fields_every > 0) {  // the run's writers (only the fields' act at every step), the interval in steps
+    exitflow::Params q = p;
+    q.measure.fields.interval = c.fields_every * w.dt();
+    writers = exitflow::make_writers(q, w, dir);
   }
   const auto step = [&] {
     const double t_next = (w.steps() + 1) * w.dt();
@@ -208,6 +218,14 @@ std::vector<Case> suite(bool quick) {
        false, {"vtk"}},
       {"room_stadia_2_csv", "scenes/pedestrian_room_aspect2.yaml", {"measure.frame_interval=0.04"}, warm, steps,
        false, {"csv"}},
+      // Coarse-grained fields every 10 steps (and the grid every 100), from t = 0.
+      {"silo_disks_fields_exit", "scenes/granular_silo.yaml",
+       {"measure.fields=exit", "measure.fields_margin=1.08", "measure.fields_window=[0, 1e6]"}, warm, steps, false,
+       {}, false, 10},
+      {"silo_disks_fields_grid", "scenes/granular_silo.yaml", {"measure.fields=grid", "measure.fields_window=[0, 1e6]"},
+       warm, steps, false, {}, false, 10},
+      {"silo_disks_fields_grid_100", "scenes/granular_silo.yaml",
+       {"measure.fields=grid", "measure.fields_window=[0, 1e6]"}, warm, steps, false, {}, false, 100},
   };
   // (e) wide silo: 25 rows of pitch 1.05 d, N/25 columns.
   const double pitch = 1.05 * 0.36;
