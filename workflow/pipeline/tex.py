@@ -46,6 +46,34 @@ def f(x, digits=3):
     return f"{x:.{decimals}f}"
 
 
+# p values below this print as "< 10^{-10}": a p value that small says only "far beyond any level", and
+# its digits (chi2.sf of a huge chi2 is 1e-86 or exactly 0) are rounding noise, not information.
+P_FLOOR = 1e-10
+
+
+def p_value(p):
+    """A p value for the text and tables: None/NaN -> '--'; two significant digits from 0.001 up
+    (0.034, 0.51); below it as a power of ten (3.1e-5 -> \\ensuremath{3.1\\times10^{-5}});
+    below P_FLOOR as \\ensuremath{<10^{-10}}. Never as a long decimal."""
+    if p is None or (isinstance(p, float) and not math.isfinite(p)):
+        return "--"
+    if p < P_FLOOR:
+        return f"\\ensuremath{{<10^{{{round(math.log10(P_FLOOR))}}}}}"
+    if p < 1e-3:
+        mant, exp = f"{p:.1e}".split("e")
+        return f"\\ensuremath{{{mant}\\times10^{{{int(exp)}}}}}"
+    return f(p, 2)
+
+
+def p_is(p):
+    """A p value for a sentence: \\ensuremath{p = 0.034}, or \\ensuremath{p < 10^{-10}} below P_FLOOR."""
+    if p is None or not math.isfinite(p):
+        return "\\ensuremath{p} = --"
+    if p < P_FLOOR:
+        return f"\\ensuremath{{p < 10^{{{round(math.log10(P_FLOOR))}}}}}"
+    return f"\\ensuremath{{p = {p_value(p)}}}"
+
+
 def g(x):
     """A parameter value as given: 0.3 -> 0.3, 1e6 -> $10^{6}$, 2.5e5 -> $2.5\times10^{5}$."""
     if isinstance(x, bool):

@@ -19,7 +19,7 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, macro, num, read_csv, write  # noqa: E402
+from pipeline.tex import esc, f, fd, macro, num, p_is, read_csv, write  # noqa: E402
 
 QUANTITY = {
     "a (m/s^2)": r"$a$ (m\,s$^{-2}$)",
@@ -245,7 +245,7 @@ def main():
          macro("CcClogWidthsExitflow", clog_widths("exitflow")),
          macro("CcClogRunsExitflow", cl["exitflow"][1]),
          macro("CcClogRunsBox", cl["box2d"][1]),
-         macro("CcClogFisherP", f(p_clog, 2)),
+         macro("CcClogFisherP", p_is(p_clog)),
          macro("CcClogWidthsBox", clog_widths("box2d")),
          macro("CcNWidths", len(pts)),
          macro("CcNCompared", n_cmp),

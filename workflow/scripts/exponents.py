@@ -18,7 +18,7 @@ import yaml
 from scipy import stats
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, macro_name, read_csv, write  # noqa: E402
+from pipeline.tex import esc, fd, macro_name, p_value, read_csv, write  # noqa: E402
 
 
 def ci(c):
@@ -33,7 +33,7 @@ def gof(fit):
     """chi2/dof and its p value (scipy chi2), '--' without a fit with degrees of freedom."""
     if not fit or not fit["converged"] or fit["dof"] <= 0:
         return "--"
-    return f"{fd(fit['chi2'] / fit['dof'])} ({f(float(stats.chi2.sf(fit['chi2'], fit['dof'])), 2)})"
+    return f"{fd(fit['chi2'] / fit['dof'])} ({p_value(float(stats.chi2.sf(fit['chi2'], fit['dof'])))})"
 
 
 def main():

@@ -55,7 +55,7 @@ from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
 from pipeline.runs import Run, fmt
 from pipeline.stats import LEVEL, t_summary, welch
 from pipeline.sweeps import seeds  # a block's seeds: n (1..n) or a list
-from pipeline.tex import esc, f, fd, g, macro, num, read_csv, write
+from pipeline.tex import esc, f, fd, g, macro, num, p_is, read_csv, write
 
 BLOCK = "helbing"
 OUTPUTS = {
@@ -512,7 +512,7 @@ def verdict(summaries, published, alpha, tau, fraction, seeds, fit, profile, out
             macro(f"Hb{tag}NAtMin", r["n_at_min"]), macro(f"Hb{tag}NAtMax", r["n_at_largest"]),
             macro(f"Hb{tag}Interior", {True: "an interior", False: "an end", None: "no"}[r["interior"]]),
             macro(f"Hb{tag}T", fd(r["welch_t"], 2) if r["welch_t"] is not None else "--"),
-            macro(f"Hb{tag}P", f(r["p_one_sided"], 2) if r["p_one_sided"] is not None else "--"),
+            macro(f"Hb{tag}P", p_is(r["p_one_sided"])),
             macro(f"Hb{tag}Lower", g(nb[0]) if nb[0] is not None else "0"),
             macro(f"Hb{tag}Upper", g(nb[1]) if nb[1] is not None else r"\ensuremath{\infty}"),
             macro(f"Hb{tag}Agrees", {True: "agrees", False: "does not agree", None: "cannot be compared"}

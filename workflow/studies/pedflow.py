@@ -38,7 +38,7 @@ import yaml
 from scipy import optimize, stats
 
 from pipeline import sweeps  # the sweeps' experiments
-from pipeline.tex import esc, f, fd, finite, g, macro_name, num, read_csv, write
+from pipeline.tex import esc, f, fd, finite, g, macro_name, num, p_is, p_value, read_csv, write
 
 BLOCK = "pedflow"
 LISTED = False  # its section is part of the reproduction's results: paper/paper.tex inputs it there
@@ -424,7 +424,7 @@ def macros(res, profile):
     # the width at which the straight line reaches Q = 0
     m["PfMainLinDZero"] = f(-lf["a"] / lf["b"]) if lf and lf["b"] > 0 else "--"
     m["PfMainLinDof"] = str(lf["dof"]) if lf else "--"
-    m["PfMainLinP"] = f(lf["p"], 2) if lf else "--"
+    m["PfMainLinP"] = p_is(lf["p"] if lf else None)
     pw = s["power"] if s else None
     m["PfMainBeta"] = f(pw["beta"]) if pw else "--"
     m["PfMainBetaCI"] = ci_text(pw["beta_ci"]) if pw else "--"
@@ -485,7 +485,7 @@ def table(res):
              f"{100 * res['level']:g}" + r"\,\%), $p$ & $\beta$ \\", r"\midrule"]
     for aspect, s in res["series"].items():
         lf, pw = s["linear"], s["power"]
-        lin = f"{f(lf['b'])} {ci_text(lf['b_ci'])}, {f(lf['p'], 2)}" if lf else "-- (too few widths)"
+        lin = f"{f(lf['b'])} {ci_text(lf['b_ci'])}, {p_value(lf['p'])}" if lf else "-- (too few widths)"
         beta = f"{f(pw['beta'])} {ci_text(pw['beta_ci'])}" if pw else "--"
         rows.append(f"aspect {esc(aspect)} & {fd(s['narrow']['D'])}--{fd(s['wide']['D'])} & "
                     f"{f(s['narrow']['QD'])} -- {f(s['wide']['QD'])} & {lin} & {beta} \\\\")

@@ -11,7 +11,7 @@ verdict counts."""
 from scipy import stats
 
 from pipeline.claims.common import FAILS, HOLDS, INCONCLUSIVE, NOT_TESTED, best, combine
-from pipeline.tex import esc, f
+from pipeline.tex import esc, f, p_is
 
 BEVERLOO_BETA = 1.5  # Beverloo's exponent in 2D (dimensional analysis), the theory value of C1
 FORMS = {"power": "plain $C(D/d)^\\beta$", "beverloo": "Beverloo $C(D/d-k)^\\beta$"}
@@ -34,7 +34,7 @@ def exponent_part(fit, lo, hi, max_width, alpha, tell_apart):
     ci = fit.get("beta_ci_cov")
     p = chi2_p(fit)
     text = (f"{f(fit['beta'])} [{f(ci[0])}, {f(ci[1])}]" if ci else f"{f(fit['beta'])} (no interval)") + \
-        (f", $\\chi^2$ $p$ = {f(p, 2)}" if p is not None else "")
+        (f", $\\chi^2$ {p_is(p)}" if p is not None else "")
     if p is not None and p < alpha:
         return FAILS, text + " (form rejected)"
     if not ci or ci[1] - ci[0] > max_width or (ci[0] <= min(tell_apart) and ci[1] >= max(tell_apart)):

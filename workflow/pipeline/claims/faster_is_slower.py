@@ -4,7 +4,7 @@ with and without repulsion, workflow/studies/social/verdict.py) and data/helbing
 
 import json
 
-from pipeline.tex import f
+from pipeline.tex import p_is
 
 
 def judge_c8(helbing_path, social_path):
@@ -39,12 +39,12 @@ def judge_c8(helbing_path, social_path):
     def listing(ms):
         return "; ".join(f"{name(m)}: {m['verdict']}" + (
             f" (${m['significant'][0]['measure']}$ {m['significant'][0]['v0']}$\\to${m['significant'][0]['v0_next']}, "
-            f"$p$ = {f(m['significant'][0]['p'], 2)})" if m["significant"] else
-            f" (smallest $p$ = {f(m['smallest_p'], 2)})" if m["smallest_p"] is not None else "") for m in ms)
+            f"{p_is(m['significant'][0]['p'])})" if m["significant"] else
+            f" (smallest {p_is(m['smallest_p'])})" if m["smallest_p"] is not None else "") for m in ms)
 
     tk = hb["measures"]["T_k"]
     evidence = (f"Helbing's room: {hb['verdict']} (T$_k$ smallest at $v_0$ = {tk['v0_min']} m/s, "
-                f"one-sided Welch $p$ = {f(tk['p_one_sided'], 2) if tk['p_one_sided'] is not None else '--'}); "
+                f"one-sided Welch {p_is(tk['p_one_sided'])}); "
                 f"the paper's model with repulsion, {len(seen)} of {len(rep)} variants seen, {len(tested)} testable "
                 f"({listing(rep)}); without repulsion: {listing([m for m in models if m['rep'] == 'none'])}; "
                 f"{so['seeds_per_point']} seed(s) per point, $v_0$ = "

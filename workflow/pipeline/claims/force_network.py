@@ -13,7 +13,7 @@ from scipy import stats
 
 from pipeline.claims.common import FAILS, HOLDS, INCONCLUSIVE, NOT_TESTED, combine
 from pipeline.stats import holm
-from pipeline.tex import esc, f, num
+from pipeline.tex import esc, f, num, p_is
 
 TOP10_SHARE = 0.2  # the 10 % most loaded carry at least twice an equal share (2 x 10 %)
 
@@ -60,7 +60,7 @@ def judge_c6(rows, alpha):
                   f"relative to a smooth load field (one-sided {f((1 - alpha) * 100, 2)}\\% bounds over {len(per_seed)} "
                   f"seeds {f(lo_b * 100, 2)}--{f(hi_b * 100, 2)}\\%, {nondemo}); band fractions vary over times beyond "
                   f"the seeds' scatter in {nvary} of {len(pvals)} bands (ANOVA, Holm; "
-                  + (f"smallest $p$ = {f(min(pvals), 2)}" if pvals else "no band testable") + f", {varies})")
+                  + (f"smallest {p_is(min(pvals))}" if pvals else "no band testable") + f", {varies})")
     return {
         "verdict": combine(parts),
         "criterion": f"in every model of the original Table 1 the 10\\% largest relative loads (summed contact force "

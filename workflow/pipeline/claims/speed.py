@@ -10,7 +10,7 @@ from scipy import stats
 
 from pipeline.claims.common import FAILS, HOLDS, combine, compare
 from pipeline.stats import holm, welch_p
-from pipeline.tex import f, num
+from pipeline.tex import f, num, p_is
 
 
 def speed_drops(runs, means, alpha):
@@ -40,7 +40,7 @@ def judge_c4(means, runs, sigmas, majority, alpha):
         m, rejected, pmin = speed_drops(runs, means, alpha)
         parts.append(HOLDS if rejected == 0 else FAILS)
         ev.append(f"significant decreases between neighbouring $v_0$ (one-sided Welch, Holm over {m} tests at "
-                  f"{f(alpha, 2)}): {rejected}" + (f", smallest $p$ = {f(pmin, 2)}" if pmin is not None else ""))
+                  f"{f(alpha, 2)}): {rejected}" + (f", smallest {p_is(pmin)}" if pmin is not None else ""))
     return {
         "verdict": combine(parts),
         "criterion": f"largest $v_0$ significantly above smallest at $\\geq{f(majority * 100, 2)}$\\% of the widths, "

@@ -17,7 +17,7 @@ import warnings
 import yaml
 
 from pipeline.results import get
-from pipeline.tex import esc, f, g, macro, num, read_csv, write
+from pipeline.tex import esc, f, g, macro, num, p_is, read_csv, write
 from pipeline.stats import LEVEL, welch  # LEVEL: the level of the T_k intervals in data/social.csv
 
 MIN_N = 2  # samples a side for a Welch test
@@ -112,9 +112,9 @@ def evidence(r):
     if r["significant"]:
         x = r["significant"][0]
         way = "Q falls" if x["measure"] == "Q" else "T_k rises"
-        return f"{way} {x['v0']}$\\to${x['v0_next']}, $p$ = {f(x['p'], 2)}"
+        return f"{way} {x['v0']}$\\to${x['v0_next']}, {p_is(x['p'])}"
     if r["smallest_p"] is not None:
-        return f"smallest $p$ = {f(r['smallest_p'], 2)} ({r['tests_made']} tests)"
+        return f"smallest {p_is(r['smallest_p'])} ({r['tests_made']} tests)"
     return "no test possible"
 
 
