@@ -1,7 +1,7 @@
 # The paper: every number in its text comes from paper/generated/*.tex, written by the rules below
 # (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk and the studies of workflow/studies/,
 # workflow/rules/studies.smk);
-# latexmk builds paper/paper.pdf.
+# latexmk builds paper/paper.pdf; workflow/scripts/check_latex_log.py fails it on an overfull box or a scaled table.
 
 # Experiments drawn by the generic figures/sweep.gp get a figure in the paper automatically.
 SWEEP_FIGS = [e for e in FITTED if sweeps.experiment(config, e).get("figure", "sweep") == "sweep"]
@@ -161,11 +161,19 @@ rule paper:
         studies=STUDY_OUTPUTS,
         movies=MOVIE_OUTPUTS,
         fidelity=FIDELITY_OUTPUTS,
+        check=f"{SCRIPTS}/check_latex_log.py",
+        lib=lib_of("check_latex_log"),  # what it imports from the workflow (pipeline.deps)
     output:
         "paper/paper.pdf",
+    params:
+        python=PYTHON,
     log:
         "logs/paper/latexmk.log",
     conda:
         "../envs/exitflow.yaml"
+    # then the paper must read well (issue 30, item 6): an overfull box in paper/paper.log or a table
+    # scaled by \resizebox/\scalebox in a source fails the build, each named at the end of the log
     shell:
         "latexmk -pdf -cd -interaction=nonstopmode -halt-on-error {input.tex} > {log} 2>&1"
+        " && {params.python} {input.check} --log paper/paper.log"
+        " --sources paper/paper.tex paper/sections/*.tex paper/generated/*.tex >> {log} 2>&1"
