@@ -61,13 +61,14 @@ for _name, _study in STUDIES.items():
                 "gnuplot {params.args} {input.script} > {log} 2>&1"
 
 
-# The studies' sections in the paper (paper/paper.tex inputs this file): paper/sections/<study>.tex each.
+# The studies' sections in the paper (paper/paper.tex inputs this file): paper/sections/<study>.tex each,
+# a blank line after each, so that a section's last paragraph ends before the next one inputs its macros.
 rule studies_tex:
     output:
         "paper/generated/studies.tex",
     params:
         lines="".join(
-            f"\\\\input{{sections/{name}.tex}}\\n" for name, st in STUDIES.items() if getattr(st, "LISTED", True)
+            f"\\\\input{{sections/{name}.tex}}\\n\\n" for name, st in STUDIES.items() if getattr(st, "LISTED", True)
         ),
     log:
         "logs/paper/studies_tex.log",
