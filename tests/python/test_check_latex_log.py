@@ -44,6 +44,8 @@ class Log(unittest.TestCase):
         self.assertIn("lines 120--125", boxes[0][1][0])
         self.assertIn("a long line", boxes[0][1][1])
         self.assertIn("too high", boxes[2][1][0])
+        self.assertIn("(after opening ./sections/numerics.tex)", boxes[0][1][0])
+        self.assertIn("(after opening ./generated/timestep_table.tex)", boxes[2][1][0])
 
     def test_a_log_with_overfull_boxes_fails_and_a_clean_one_passes(self):
         with tempfile.TemporaryDirectory() as d:
@@ -54,7 +56,7 @@ class Log(unittest.TestCase):
                 fh.write("\n".join(line for line in LOG.splitlines() if not line.startswith("Overfull")))
             rc, out = run(["--log", bad])
             self.assertEqual(rc, 1)
-            self.assertIn("bad.log:6: Overfull \\hbox (23.4pt too wide) in paragraph at lines 120--125", out)
+            self.assertIn("bad.log:6: Overfull \\hbox (23.4pt too wide) in paragraph at lines 120--125 (after", out)
             self.assertIn("3 overfull box(es)", out)
             self.assertEqual(run(["--log", good])[0], 0)
 

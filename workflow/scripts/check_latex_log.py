@@ -13,15 +13,19 @@ import re
 import sys
 
 OVERFULL = re.compile(r"^Overfull \\[hv]box ")
+OPENED = re.compile(r"\((\.?/[^\s()]+\.tex)")  # TeX writes "(./generated/x.tex" when it opens a file
 SCALE = re.compile(r"\\(resizebox|scalebox)\b")
 
 
 def overfull_boxes(log_lines):
-    """[(log line number, [the message and TeX's excerpt of the box])] of every overfull box."""
-    found = []
+    """[(log line number, [the message, the file TeX opened last before it, TeX's excerpt of the box])] of
+    every overfull box. (The file is a hint: TeX's log does not say where one file ends.)"""
+    found, opened = [], None
     for i, line in enumerate(log_lines):
+        for m in OPENED.finditer(line):
+            opened = m.group(1)
         if OVERFULL.match(line):
-            text = [line.rstrip("\n")]
+            text = [line.rstrip("\n") + (f" (after opening {opened})" if opened else "")]
             for nxt in log_lines[i + 1:i + 6]:  # the excerpt runs to the next blank line or " []"
                 if not nxt.strip():
                     break
