@@ -49,10 +49,11 @@ def judge_c1(gran, lo, hi, max_width, alpha, tell):
     for form, label in FORMS.items():
         parts = [exponent_part(forms.get(form), lo, hi, max_width, alpha, tell) for _, _, _, forms in gran]
         per_form[form] = combine(p for p, _ in parts)
+        against = [f"{esc(e)} {esc(g)}" for (e, g, _, _), (p, _) in zip(gran, parts) if p == FAILS]
         ev.append(f"{label}: {per_form[form]} ({sum(p == HOLDS for p, _ in parts)} of {len(parts)} series agree, "
-                  f"{sum(p == FAILS for p, _ in parts)} disagree, "
-                  f"{sum(p in (INCONCLUSIVE, NOT_TESTED) for p, _ in parts)} undecided: "
-                  + "; ".join(f"{esc(e)} {esc(g)} {t}" for (e, g, _, _), (_, t) in zip(gran, parts)) + ")")
+                  f"{len(against)} disagree" + (f" ({', '.join(against)})" if against else "") + ", "
+                  f"{sum(p in (INCONCLUSIVE, NOT_TESTED) for p, _ in parts)} undecided)")
+    ev.append("each series' interval and $\\chi^2$ $p$ in Table~\\ref{tab:exponents}")
     return {
         "verdict": best(list(per_form.values())) if gran else "not tested",
         "criterion": f"with one of the two fitted forms, the 95\\% covariance interval of the exponent of every "

@@ -36,19 +36,20 @@ def judge_c8(helbing_path, social_path):
     else:
         verdict = "not tested"
 
-    def listing(ms):
-        return "; ".join(f"{name(m)}: {m['verdict']}" + (
-            f" (${m['significant'][0]['measure']}$ {m['significant'][0]['v0']}$\\to${m['significant'][0]['v0_next']}, "
-            f"{p_is(m['significant'][0]['p'])})" if m["significant"] else
-            f" (smallest {p_is(m['smallest_p'])})" if m["smallest_p"] is not None else "") for m in ms)
+    def listing(ms):  # the variants where it is seen (each variant's tests are in the social section's table)
+        return "; ".join(f"{name(m)} (${m['significant'][0]['measure']}$ {m['significant'][0]['v0']}$\\to$"
+                         f"{m['significant'][0]['v0_next']}, {p_is(m['significant'][0]['p'])})"
+                         for m in ms if m["significant"])
 
     tk = hb["measures"]["T_k"]
+    bare = [m for m in models if m["rep"] == "none"]
+    bare_seen = [m for m in bare if m["verdict"] == "seen"]
     evidence = (f"Helbing's room: {hb['verdict']} (T$_k$ smallest at $v_0$ = {tk['v0_min']} m/s, "
-                f"one-sided Welch {p_is(tk['p_one_sided'])}); "
-                f"the paper's model with repulsion, {len(seen)} of {len(rep)} variants seen, {len(tested)} testable "
-                f"({listing(rep)}); without repulsion: {listing([m for m in models if m['rep'] == 'none'])}; "
-                f"{so['seeds_per_point']} seed(s) per point, $v_0$ = "
-                + ", ".join(f"{v:g}" for v in so["v0"]) + " m/s")
+                f"one-sided Welch {p_is(tk['p_one_sided'])}); the paper's model: seen in {len(seen)} of {len(rep)} "
+                f"variants with repulsion ({len(tested)} testable)" + (f": {listing(seen)}" if seen else "")
+                + f", in {len(bare_seen)} of {len(bare)} without" + (f": {listing(bare_seen)}" if bare_seen else "")
+                + f"; {so['seeds_per_point']} seed(s) per point, $v_0$ = "
+                + ", ".join(f"{v:g}" for v in so["v0"]) + " m/s (Table~\\ref{tab:social})")
     return {
         "verdict": verdict,
         "criterion": "faster-is-slower in a model variant (data/social\\_verdict.json): for some pair of "

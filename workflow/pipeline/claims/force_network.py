@@ -56,11 +56,10 @@ def judge_c6(rows, alpha):
         else:
             nvary, varies = 0, NOT_TESTED
         parts += [nondemo, varies]
-        ev.append(f"{esc(v)}: top 10\\% carry {f(raw * 100, 2)}\\% of the load, {f(m * 100, 2)}\\% of the load "
-                  f"relative to a smooth load field (one-sided {f((1 - alpha) * 100, 2)}\\% bounds over {len(per_seed)} "
-                  f"seeds {f(lo_b * 100, 2)}--{f(hi_b * 100, 2)}\\%, {nondemo}); band fractions vary over times beyond "
-                  f"the seeds' scatter in {nvary} of {len(pvals)} bands (ANOVA, Holm; "
-                  + (f"smallest {p_is(min(pvals))}" if pvals else "no band testable") + f", {varies})")
+        ev.append(f"{esc(v)}: top 10\\% carry {f(raw * 100, 2)}\\% ({f(m * 100, 2)}\\% relative, bounds over "
+                  f"{len(per_seed)} seeds {f(lo_b * 100, 2)}--{f(hi_b * 100, 2)}\\%, {nondemo}); bands varying "
+                  f"{nvary} of {len(pvals)} ("
+                  + (f"smallest {p_is(min(pvals))}" if pvals else "none testable") + f", {varies})")
     return {
         "verdict": combine(parts),
         "criterion": f"in every model of the original Table 1 the 10\\% largest relative loads (summed contact force "

@@ -21,8 +21,7 @@ def ordering_part(x, y, pub_x, pub_y, sigmas, level=LEVEL):
     dof = max(1, nx + ny - 2)
     width = 2 * stats.t.ppf(0.5 + level / 2, dof) * se
     gap = abs(pub_x - pub_y) / (0.5 * (pub_x + pub_y)) * 0.5 * (qx + qy)  # published relative gap, our scale
-    text = (f"{f(qx)} vs {f(qy)}, difference {f(qx - qy)} with a {f(level * 100, 2)}\\% interval "
-            f"{f(width)} wide, published gap {f(gap)}")
+    text = f"{f(qx)} vs {f(qy)}, interval {f(width)} wide, published gap {f(gap)}"  # (the criterion says which)
     # Our own difference decides where it is significant (either way: beyond `sigmas` standard errors
     # and outside its 95 % interval, which is wider with few seeds); where it is not, it is untestable
     # when our interval is wider than the published gap (the gap could not have shown).
@@ -32,8 +31,8 @@ def ordering_part(x, y, pub_x, pub_y, sigmas, level=LEVEL):
     if qy - qx > threshold:
         return FAILS, text + " (reversed)"
     if width > gap:
-        return UNTESTABLE, text + " (not significant; untestable at this precision)"
-    return FAILS, text + " (does not hold: not significant where the published gap would show)"
+        return UNTESTABLE, text + " (untestable)"
+    return FAILS, text + " (not significant where the gap would show)"
 
 
 def judge_c5(t1, pub_t1, sigmas):

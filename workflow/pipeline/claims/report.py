@@ -18,7 +18,8 @@ def write_json(path, results, texts, criteria):
 
 def write_table(path, results, texts):
     lines = [HEADER,
-             r"\begin{longtable}{@{}p{0.06\linewidth}p{0.25\linewidth}p{0.12\linewidth}p{0.49\linewidth}@{}}",
+             r"\begin{longtable}{@{}p{0.06\linewidth}>{\raggedright}p{0.23\linewidth}>{\raggedright}p{0.14\linewidth}"
+             r"p{0.49\linewidth}@{}}",
              r"\toprule claim & published & verdict & criterion and evidence \\ \midrule \endhead"]
     for k in sorted(results):
         r = results[k]
