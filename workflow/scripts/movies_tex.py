@@ -75,8 +75,9 @@ def main():
         "\\begin{table}[htbp]\n\\centering\\small\n"
         "\\caption{The movies: frames, pixels, render time per frame (drawing; drawing and encoding), "
         "MP4 and GIF sizes, and the MP4 size of a 60~s movie at the same rate.}\\label{tab:movies}\n"
-        "\\resizebox{\\linewidth}{!}{\\begin{tabular}{lrrrrrrr}\n\\toprule\n"
-        "movie & frames & pixels & draw (ms) & draw+encode (ms) & MP4 (kB) & GIF (kB) & 60 s (MB)\\\\\n\\midrule\n"
+        "\\begin{tabular}{@{}lrrrrrrr@{}}\n\\toprule\n"
+        "& & & \\multicolumn{2}{c}{ms per frame} & \\multicolumn{2}{c}{kB} & MB \\\\ \\cmidrule(lr){4-5} \\cmidrule(lr){6-7}\n"
+        "movie & frames & pixels & draw & draw+encode & MP4 & GIF & 60 s\\\\\n\\midrule\n"
     )
     for m in movies:
         fig.append(
@@ -84,7 +85,7 @@ def main():
             f"{f(m['draw_ms_per_frame'], 2)} & {f(m['mp4_ms_per_frame'], 2)} & {f(m['mp4_bytes'] / 1e3)} & "
             f"{f(m['gif_bytes'] / 1e3)} & {f(m['mb_per_minute'], 2)}\\\\\n"
         )
-    fig.append("\\bottomrule\n\\end{tabular}}\n\\end{table}\n")
+    fig.append("\\bottomrule\n\\end{tabular}\n\\end{table}\n")
     write(a.figure, "".join(fig))
 
 

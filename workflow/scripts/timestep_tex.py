@@ -44,7 +44,8 @@ def row(name, value, r, default):
     bias = f"{fmt_stat(r, r['bias'])} $\\pm$ {fmt_stat(r, r['bias_err'])}"
     need = f(nz(r["needed_window_s"]), 2) if r["rule"] == "not established" else "--"
     use = "" if r["auto"] else r"$^\ast$"
-    return (f"{label}{use} & {esc(r['model'])} & {q} & {sigma} & {tol} & {b_coarse} & {b_def} & "
+    study = "" if esc(r["model"]) in label else f" ({esc(r['model'])})"  # its study model, unless named
+    return (f"{label}{use}{study} & {q} & {sigma} & {tol} & {b_coarse} & {b_def} & "
             f"{st(r['steps_per_tc'])} & {esc(RULES.get(r['rule'], r['rule']))} & {bias} & {need} \\\\")
 
 
@@ -58,9 +59,10 @@ def main():
     default = float(c["default"])
     recs = [(n, v, r) for n, by in c["experiments"].items() for v, r in by.items()]
     auto = [r for _, _, r in recs if r["auto"]]
-    lines = [HEAD, r"\begin{tabular}{@{}llcrrrrrlrr@{}}", r"\toprule",
-             r"experiment & study model & checked & $\sigma$ & tol. & $B(s_{\min})$ & $B(s_0)$ & "
-             r"steps/$t_c$ & rule & bias at it & window needed (s) \\", r"\midrule"]
+    lines = [HEAD, r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.18\linewidth}crrrrr"
+             r">{\raggedright\arraybackslash}p{0.11\linewidth}rr@{}}", r"\toprule",
+             r"experiment (study model) & checked & $\sigma$ & tol. & $B(s_{\min})$ & $B(s_0)$ & "
+             r"steps/$t_c$ & rule & bias at it & window (s) \\", r"\midrule"]
     lines += [row(n, v, r, default) for n, v, r in recs]
     lines += [r"\bottomrule", r"\end{tabular}"]
     write(a.table, "\n".join(lines) + "\n")

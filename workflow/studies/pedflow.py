@@ -466,9 +466,10 @@ def macros(res, profile):
 
 
 def table(res):
-    """Two blocks: the experiments (source, widths, J/b band, numbers from, drawn) and the model series."""
-    rows = [r"\begin{tabular}{@{}lllll@{}}", r"\toprule",
-            r"experiment & widths (m) & $J/b$ (persons/(m\,s)) & numbers from & drawn \\", r"\midrule"]
+    """Two tables, one above the other: the experiments (source, widths, J/b band, numbers from, drawn) and
+    the model series."""
+    rows = [r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.38\linewidth}llll@{}}", r"\toprule",
+            r"experiment & widths (m) & $J/b$ (m$^{-1}$\,s$^{-1}$) & numbers from & drawn \\", r"\midrule"]
     bmap = {b["id"]: b for b in res["bands"]}
     for e in res["ref_entries"]:
         b = bmap.get(e["id"])
@@ -481,11 +482,13 @@ def table(res):
         src = "JuPedSim table" if e["data"] else "abstract only"
         rows.append(f"{cite} & {widths} & {band} & {src} & "
                     f"{'yes' if e['in_figure'] else 'no'} \\\\")
-    rows += [r"\midrule", r"model series & widths (m) & $Q/D$ narrow -- wide & $Q = a + bD$: $b$ (" +
-             f"{100 * res['level']:g}" + r"\,\%), $p$ & $\beta$ \\", r"\midrule"]
+    rows += [r"\bottomrule", r"\end{tabular}", "", r"\medskip", "",
+             r"\begin{tabular}{@{}llllll@{}}", r"\toprule",
+             r"model series & widths (m) & $Q/D$ narrow -- wide & $Q = a + bD$: $b$ (" +
+             f"{100 * res['level']:g}" + r"\,\%) & $p$ & $\beta$ \\", r"\midrule"]
     for aspect, s in res["series"].items():
         lf, pw = s["linear"], s["power"]
-        lin = f"{f(lf['b'])} {ci_text(lf['b_ci'])}, {p_value(lf['p'])}" if lf else "-- (too few widths)"
+        lin = f"{f(lf['b'])} {ci_text(lf['b_ci'])} & {p_value(lf['p'])}" if lf else "-- (too few widths) & --"
         beta = f"{f(pw['beta'])} {ci_text(pw['beta_ci'])}" if pw else "--"
         rows.append(f"aspect {esc(aspect)} & {fd(s['narrow']['D'])}--{fd(s['wide']['D'])} & "
                     f"{f(s['narrow']['QD'])} -- {f(s['wide']['QD'])} & {lin} & {beta} \\\\")
