@@ -11,7 +11,7 @@ verdict counts."""
 from scipy import stats
 
 from pipeline.claims.common import FAILS, HOLDS, INCONCLUSIVE, NOT_TESTED, best, combine
-from pipeline.tex import esc, f
+from pipeline.tex import esc, f, p_is
 
 BEVERLOO_BETA = 1.5  # Beverloo's exponent in 2D (dimensional analysis), the theory value of C1
 FORMS = {"power": "plain $C(D/d)^\\beta$", "beverloo": "Beverloo $C(D/d-k)^\\beta$"}
@@ -34,7 +34,7 @@ def exponent_part(fit, lo, hi, max_width, alpha, tell_apart):
     ci = fit.get("beta_ci_cov")
     p = chi2_p(fit)
     text = (f"{f(fit['beta'])} [{f(ci[0])}, {f(ci[1])}]" if ci else f"{f(fit['beta'])} (no interval)") + \
-        (f", $\\chi^2$ $p$ = {f(p, 2)}" if p is not None else "")
+        (f", $\\chi^2$ {p_is(p)}" if p is not None else "")
     if p is not None and p < alpha:
         return FAILS, text + " (form rejected)"
     if not ci or ci[1] - ci[0] > max_width or (ci[0] <= min(tell_apart) and ci[1] >= max(tell_apart)):
@@ -49,10 +49,11 @@ def judge_c1(gran, lo, hi, max_width, alpha, tell):
     for form, label in FORMS.items():
         parts = [exponent_part(forms.get(form), lo, hi, max_width, alpha, tell) for _, _, _, forms in gran]
         per_form[form] = combine(p for p, _ in parts)
+        against = [f"{esc(e)} {esc(g)}" for (e, g, _, _), (p, _) in zip(gran, parts) if p == FAILS]
         ev.append(f"{label}: {per_form[form]} ({sum(p == HOLDS for p, _ in parts)} of {len(parts)} series agree, "
-                  f"{sum(p == FAILS for p, _ in parts)} disagree, "
-                  f"{sum(p in (INCONCLUSIVE, NOT_TESTED) for p, _ in parts)} undecided: "
-                  + "; ".join(f"{esc(e)} {esc(g)} {t}" for (e, g, _, _), (_, t) in zip(gran, parts)) + ")")
+                  f"{len(against)} disagree" + (f" ({', '.join(against)})" if against else "") + ", "
+                  f"{sum(p in (INCONCLUSIVE, NOT_TESTED) for p, _ in parts)} undecided)")
+    ev.append("each series' interval and $\\chi^2$ $p$ in Table~\\ref{tab:exponents}")
     return {
         "verdict": best(list(per_form.values())) if gran else "not tested",
         "criterion": f"with one of the two fitted forms, the 95\\% covariance interval of the exponent of every "
