@@ -56,9 +56,11 @@ void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::S
   }
 }
 
-Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b)
+Contacts::Contacts(const ContactParams& p, double max_overlap, const Bodies& b, const std::vector<Wall>& walls)
     : law_(make_contact_law(p)), setup_{law_.get(), p.mu, p.mu_wall < 0 ? p.mu : p.mu_wall, max_overlap, 2, p.simd} {
-  friction_ = law_->tangential_spring() && (setup_.mu > 0 || setup_.mu_wall > 0);
+  double mu_walls = setup_.mu_wall;  // the largest friction of a wall, obstacles' own included
+  for (const Wall& w : walls) mu_walls = std::max(mu_walls, w.mu);
+  friction_ = law_->tangential_spring() && (setup_.mu > 0 || mu_walls > 0);
   threads_ = std::max(1, p.threads);
   share_.resize(threads_ + 1);  // equal shares until the threads' times are measured (rebalance)
   for (int t = 0; t <= threads_; ++t) share_[t] = static_cast<double>(t) / threads_;

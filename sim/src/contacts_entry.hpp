@@ -131,12 +131,16 @@ template <bool Friction, int Mode>
   return kept;
 }
 
+// A wall's friction: its own (an obstacle's mu), else contact.mu_wall.
+inline double wall_mu(const Contacts::Setup& s, const Wall& w) { return w.mu >= 0 ? w.mu : s.mu_wall; }
+
 // The end of pass 2 for entry k (row i), the closest points `cl` of the skeletons known: whether the
 // pair touches (else the spring is reset and false returned), then the law. rb: the radius of j (or of
 // the wall); rmin: the smaller radius of the pair.
+// mu: the pair's Coulomb friction (s.mu, or for a wall wall_mu).
 template <class Law, bool Friction, bool Record>
 inline bool touch(const Contacts::Setup& s, const Law& L, const Bodies& b, int k, bool wall, const Closest& cl,
-                  double rb, double rmin, PairList& list, double dt_xi, std::vector<ContactRecord>* rec,
+                  double rb, double rmin, double mu, PairList& list, double dt_xi, std::vector<ContactRecord>* rec,
                   OverlapViolation& viol, PairForce& out) {
   const int i = list.i[k], j = list.j[k];
   double* xi = Friction ? &list.xi[k] : nullptr;
@@ -148,8 +152,7 @@ inline bool touch(const Contacts::Setup& s, const Law& L, const Bodies& b, int k
   check_overlap(viol, delta, rmin, s.max_overlap, i, j);
   // Contact point: middle of the overlap, on the line of the two closest skeleton points.
   const Vec2 c = cl.pb + (rb - 0.5 * delta) * cl.normal;
-  out = law<Law, Friction, Record>(L, b, i, j, wall, cl.normal, delta, c, list.m_ij[k], wall ? s.mu_wall : s.mu, dt_xi,
-                                   xi, rec);
+  out = law<Law, Friction, Record>(L, b, i, j, wall, cl.normal, delta, c, list.m_ij[k], mu, dt_xi, xi, rec);
   return true;
 }
 
@@ -164,22 +167,33 @@ template <class Law, bool Friction, int Mode, bool Record>
   const int i = list.i[k], j = list.j[k];
   const Vec2 xa{b.x[i], b.y[i]};
   Closest cl;
-  double rb, rmin;
+  double rb, rmin, mu = s.mu;
   const bool wall = j < 0;
   if (wall) {
     const Wall& w = walls[-1 - j];
     if (!w.enabled) return false;
-    if constexpr (Mode == kDisks) {
-      cl = closest_point_segment(xa, w.a, w.b);
-    } else if constexpr (Mode == kSegments) {
-      const Vec2 e = sc.axis[i];
-      cl = closest_segment_segment(xa - e, xa + e, w.a, w.b);
-    } else {
-      const Vec2 ends[2] = {w.a, w.b};
-      cl = closest_skeletons(&sc.vertices[s.stride * i], b.vertex_count(i), ends, 2, b.r[i] + w.r);
+    // Body i's skeleton against wall v (reach: exact only below it, closest_skeletons).
+    const auto against = [&](const Wall& v, double reach) {
+      if constexpr (Mode == kDisks) {
+        return closest_point_segment(xa, v.a, v.b);
+      } else if constexpr (Mode == kSegments) {
+        const Vec2 e = sc.axis[i];
+        return closest_segment_segment(xa - e, xa + e, v.a, v.b);
+      } else {
+        const Vec2 ends[2] = {v.a, v.b};
+        return closest_skeletons(&sc.vertices[s.stride * i], b.vertex_count(i), ends, 2, reach);
+      }
+    };
+    cl = against(w, b.r[i] + w.r);
+    // An edge of a polygon obstacle touches only where it is the polygon's closest edge (bodies.hpp).
+    if (w.next >= 0 && cl.distance < b.r[i] + w.r &&
+        !edge_owns(cl.distance, against(walls[w.prev], 1e300).distance, against(walls[w.next], 1e300).distance)) {
+      if constexpr (Friction) list.xi[k] = 0;
+      return false;
     }
     rb = w.r;
     rmin = b.r[i];
+    mu = wall_mu(s, w);
   } else {
     const Vec2 xb{b.x[j], b.y[j]};
     if constexpr (Mode == kDisks) {
@@ -199,7 +213,7 @@ template <class Law, bool Friction, int Mode, bool Record>
     rb = b.r[j];
     rmin = std::min(b.r[i], b.r[j]);
   }
-  return touch<Law, Friction, Record>(s, L, b, k, wall, cl, rb, rmin, list, dt_xi, rec, viol, out);
+  return touch<Law, Friction, Record>(s, L, b, k, wall, cl, rb, rmin, mu, list, dt_xi, rec, viol, out);
 }
 
 inline void zero_forces(Bodies& b) {

@@ -36,8 +36,8 @@ inline Partner partner(const Bodies& b, const std::vector<Wall>& walls, const Co
 // Lanes: every edge pair of the two skeletons (a body's, or a wall's: one edge) whose circles come
 // within reach (the loosest bound the skipping of closest_skeletons uses), so every pair it tests has
 // a lane; a pair without one, or a lane the kernel leaves out (crossing, parallel, a point), is
-// tested by the scalar code. Disabled walls, and pairs of a point or segment with a point or segment,
-// take narrow_phase. The same bits as the scalar loop: each segment test's result is
+// tested by the scalar code. Disabled walls, the edges of polygon obstacles, and pairs of a point or
+// segment with a point or segment, take narrow_phase. The same bits as the scalar loop: each segment test's result is
 // closest_segment_segment's, and the rest is its code.
 template <class Law, bool Friction>
 void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, const std::vector<Wall>& walls,
@@ -57,7 +57,7 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
       const int k = cand[c0 + ne], i = list.i[k], j = list.j[k];
       lanes[ne] = 0;
       base[ne] = nl;
-      if (j >= r1 || (j < 0 && !walls[-1 - j].enabled)) continue;
+      if (j >= r1 || (j < 0 && (!walls[-1 - j].enabled || walls[-1 - j].next >= 0))) continue;  // edges: narrow_phase
       const Partner o = partner(b, walls, sc, stride, j);
       const int ma = skeleton_edges(b.vertex_count(i)), mb = skeleton_edges(o.n);
       if (ma * mb == 1 || ma * mb > 64) continue;
@@ -100,7 +100,7 @@ void rows_pass_polygons(const Contacts::Setup& s, const Law& law, Bodies& b, con
         const Closest cl = closest_skeletons_by(&sc.vertices[stride * i], na, p.vertices, p.n, b.r[i] + p.r, &ca,
                                                 &p.circles, segment, has);  // no lane: failed at the reach
         if (!touch<Law, Friction, false>(s, law, b, k, j < 0, cl, p.r, j < 0 ? b.r[i] : std::min(b.r[i], b.r[j]),
-                                         list, dt_xi, nullptr, viol, f))
+                                         j < 0 ? wall_mu(s, walls[-1 - j]) : s.mu, list, dt_xi, nullptr, viol, f))
           continue;
       }
       scatter(b, i, j, f);

@@ -57,7 +57,7 @@ inline void scatter_vector(const Contacts::Setup& s, const Law& law, Bodies& b, 
     return;
   }
   PairForce f;
-  if (Mode == kDisks && j < 0) {  // simd::wall_forces' lane
+  if (Mode == kDisks && j < 0 && walls[-1 - j].plain()) {  // simd::wall_forces' lane
     if (!walls[-1 - j].enabled || !lane_force<Friction, true>(s, b, list, k, i, j, out, cap, viol, f)) return;
   } else if (j < 0 || (Mode == kSegments && out[6 * cap] != 0)) {
     if (!narrow_phase<Law, Friction, Mode, false>(s, law, b, k, walls, list, dt_xi, nullptr, viol, sc, f))
@@ -88,12 +88,13 @@ void rows_pass_vector(const Contacts::Setup& s, const Law& law, Bodies& b, const
     const int nb = std::min(kBlock, kept - c0);
     simd::pair_forces(L, a, Friction ? list.xi.data() : nullptr, cand + c0, nb, block, cap);
     if constexpr (Mode == kDisks) {
-      // The disk-wall entries of enabled walls by their own kernel (slot -1: disabled, or a pair).
+      // The disk-wall entries of enabled plain walls (bodies.hpp) by their own kernel (slot -1: disabled,
+      // an obstacle's own friction or edge, taken by narrow_phase, or a pair).
       int nw = 0;
       for (int c = 0; c < nb; ++c) {
         const int k = cand[c0 + c], j = list.j[k];
         wall_slot[c] = -1;
-        if (j < 0 && walls[-1 - j].enabled) {
+        if (j < 0 && walls[-1 - j].enabled && walls[-1 - j].plain()) {
           wall_slot[c] = nw;
           wall_cand[nw++] = k;
         }

@@ -132,13 +132,27 @@ inline Closest DistanceForces::segment_test(const std::vector<Wall>& walls, cons
   return closest_skeletons(&vertices_[2 * i], 2, ends, 2);
 }
 
-// Entry k with its closest points: the forces of every kind within range, added to i and j.
+double DistanceForces::wall_distance(const Bodies& b, int i, const Wall& w) const {
+  if (b.h[i] == 0) return closest_point_segment({b.x[i], b.y[i]}, w.a, w.b).distance;
+  const Vec2 ends[2] = {w.a, w.b};
+  return closest_skeletons(&vertices_[stride_ * i], b.vertex_count(i), ends, 2).distance;
+}
+
+// Entry k with its closest points: the forces of every kind within range, added to i and j. An edge of
+// a polygon obstacle acts only where it is the polygon's closest edge (bodies.hpp, edge_owns): the
+// polygon repels once, as a wall.
 [[gnu::always_inline]] inline void DistanceForces::apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls) {
   const int i = list.i[k], j = list.j[k];
   const bool wall = j < 0;
   const double rj = wall ? walls[-1 - j].r : b.r[j];
   const Gap g{i, j, cl.distance - b.r[i] - rj, cl.normal};
   if (g.s >= range_) return;
+  if (wall) {
+    const Wall& w = walls[-1 - j];
+    if (w.next >= 0 &&
+        !edge_owns(cl.distance, wall_distance(b, i, walls[w.prev]), wall_distance(b, i, walls[w.next])))
+      return;
+  }
   Vec2 Fi{0, 0}, Fj{0, 0};
   for (size_t q = 0; q < kinds_.size(); ++q) {
     const Kind& f = info_[q];

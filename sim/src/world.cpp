@@ -61,7 +61,7 @@ World::World(const Params& p)
     : p_(p),
       rng_(p.seed),
       scene_(build_scene(p_, rng_)),
-      contacts_(p.contact, p.measure.max_overlap, scene_.bodies),
+      contacts_(p.contact, p.measure.max_overlap, scene_.bodies, scene_.walls),
       neighbours_(skin_for(scene_.bodies), contacts_.friction(), DistanceForces::range_of(p_)),
       distance_(p_, scene_.bodies),
       noise_(p.driving, p.seed) {

@@ -88,9 +88,23 @@ void permute(std::vector<T>& v, const std::vector<int>& order) {
 }
 
 struct Wall {
-  Vec2 a, b;          // m, end points of the skeleton segment
+  Vec2 a, b;          // m, end points of the skeleton segment (a = b: a disk)
   double r = 0;       // m, rounding radius
   bool enabled = true;  // the bunker's lid is disabled when the exit opens
+  double mu = -1;     // its own Coulomb friction (an obstacle's mu); < 0: contact.mu_wall
+  // An edge of a polygon obstacle (obstacles.hpp): the walls of the edges before and after it, else -1.
+  // Its edges share their corners, so a body near a corner would touch two of them: a body touches such
+  // an edge only where it is the polygon's closest edge (contacts_entry.hpp, edge_owns), so that the
+  // polygon gives one contact, as a sphero-polygon body does, and one social repulsion.
+  int prev = -1, next = -1;
+  // What the vector kernel of disks against walls takes (simd::wall_forces): the walls' friction, no edge.
+  bool plain() const { return mu < 0 && next < 0; }
 };
+
+// Whether an edge of a polygon obstacle, at skeleton distance d from a body, is the polygon's closest
+// edge to it, the edges before and after it at d_prev and d_next: of two edges equally close (a shared
+// corner) the later one. Around a convex polygon exactly one edge wins (the closest; with ties, the last
+// of them), the distances compared bit for bit as they are computed.
+inline bool edge_owns(double d, double d_prev, double d_next) { return d < d_next && d <= d_prev; }
 
 }  // namespace exitflow

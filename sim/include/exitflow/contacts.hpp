@@ -51,8 +51,9 @@ struct OverlapViolation {
 
 class Contacts {
  public:
-  // `b` decides the narrow phase (kDisks, kSegments or kPolygons, below) once for the scene.
-  Contacts(const ContactParams& p, double max_overlap, const Bodies& b);
+  // `b` decides the narrow phase (kDisks, kSegments or kPolygons, below) once for the scene; `walls`,
+  // with their own friction (obstacles), whether the contacts need their tangential springs.
+  Contacts(const ContactParams& p, double max_overlap, const Bodies& b, const std::vector<Wall>& walls = {});
   int threads() const { return threads_; }
   bool friction() const { return friction_; }
   const ContactLaw& law() const { return *law_; }

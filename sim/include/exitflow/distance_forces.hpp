@@ -97,6 +97,8 @@ class DistanceForces {
 
   int screen(const Bodies& b, const std::vector<Wall>& walls, const PairList& list, int k, Closest& cl) const;
   Closest segment_test(const std::vector<Wall>& walls, const PairList& list, int k) const;
+  // The skeleton distance of body i from wall w, as screen() and segment_test() compute it (edge_owns).
+  double wall_distance(const Bodies& b, int i, const Wall& w) const;
   void apply_pair(Bodies& b, const PairList& list, int k, const Closest& cl, const std::vector<Wall>& walls);
 };
 
