@@ -15,6 +15,7 @@ add_library(exitflow_core
   src/integrate.cpp     # 5. integrators
   src/measure.cpp       # 6. exits, flow rate, energies
   src/bunker.cpp        # scene geometry, filling, re-injection
+  src/obstacles.cpp     # fixed obstacles: their walls and placement checks
   src/world.cpp         # the time step
   src/scene.cpp         # scene files
   src/run.cpp           # the run loop (both engines)

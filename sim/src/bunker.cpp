@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "exitflow/obstacles.hpp"
 #include "exitflow/scene_error.hpp"
 
 namespace exitflow {
@@ -59,8 +60,19 @@ void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::st
   if (cols < 1)
     throw SceneError(file, "bunker.width", bp.width, "must hold at least one particle: >= " +
                                                           std::to_string(pitch) + " m");
-  const int rows = (pp.count + cols - 1) / cols;
+  const double x0 = -hw + 0.5 * (bp.width - cols * pitch);
   const double y0 = rise;
+  // Cell c of the lattice (row c / cols, column c % cols) takes a particle unless an obstacle comes within
+  // half a pitch of its centre (a particle keeps within that of it); `last` is the last cell filled.
+  const auto centre = [&](int c) { return Vec2{x0 + (c % cols + 0.5) * pitch, y0 + (c / cols + 0.5) * pitch}; };
+  const auto open_cell = [&](int c) {
+    for (const ObstacleShape& o : s.obstacles)
+      if (gap(o, centre(c)) <= 0.5 * pitch) return false;
+    return true;
+  };
+  int last = -1;
+  for (int placed = 0; placed < pp.count;) placed += open_cell(++last);
+  const int rows = last / cols + 1;
   s.pitch = pitch;
   s.fill_top = y0 + rows * pitch;
   s.reinject_y = bp.reinject_height > 0 ? bp.reinject_height : s.fill_top + pitch;
@@ -69,8 +81,8 @@ void fill_lattice(const Params& p, Scene& s, std::mt19937_64& rng, const std::st
     throw SceneError(file, "bunker.height", bp.height,
                      "too low for " + std::to_string(pp.count) + " particles and the re-injection band: >= " +
                          std::to_string(need) + " m (or raise bunker.width, lower particles.count)");
-  const double x0 = -hw + 0.5 * (bp.width - cols * pitch);
-  for (int k = 0; k < pp.count; ++k) {
+  for (int k = 0; k <= last; ++k) {
+    if (!open_cell(k)) continue;
     const Shape sh = population_shape(pp, particle_diameter(pp, rng));
     const double slack = std::max(0.0, 0.5 * pitch - bounding_radius(sh)) * 0.95;
     const double cx = x0 + (k % cols + 0.5) * pitch + slack * (2 * uniform01(rng) - 1);
@@ -91,10 +103,15 @@ Scene build_scene(const Params& p, std::mt19937_64& rng) {
   Scene s;
   const std::string& file = p.source;
   const SceneKind& kind = scene_kinds().at(p.kind, "scene kind");
+  for (const ObstacleParams& o : p.obstacles) s.obstacles.push_back(obstacle_shape(o));
   if (kind.container) {
     build_container(p, s, kind.exit);
+    std::vector<Wall> container = s.walls;  // checked against the obstacles without the lid (the exit line)
+    if (s.lid >= 0) container.erase(container.begin() + s.lid);
+    check_obstacles(p, s.obstacles, &container, s.half_exit, s.bodies, 0);
     fill_lattice(p, s, rng, file);
   }
+  const int first_given = s.bodies.size();
   for (const BodyParams& bp : p.bodies) {
     const Shape sh = make_shape(bp.diameter, bp.aspect_ratio, bp.sides, bp.rounding, p.particles.size_rule);
     const double rho = p.particles.mass > 0 ? p.particles.mass / area(sh) : p.particles.density;
@@ -104,6 +121,9 @@ Scene build_scene(const Params& p, std::mt19937_64& rng) {
     s.bodies.w.back() = bp.omega;
   }
   for (const WallParams& w : p.walls) s.walls.push_back({{w.x1, w.y1}, {w.x2, w.y2}, w.radius, true});
+  check_obstacles(p, s.obstacles, nullptr, 0, s.bodies, first_given);
+  s.first_obstacle = static_cast<int>(s.walls.size());
+  for (size_t k = 0; k < s.obstacles.size(); ++k) add_walls(s.obstacles[k], p.obstacles[k].mu, s.walls);
   return s;
 }
 
@@ -125,6 +145,7 @@ bool reinject(const Params& p, const Scene& s, Bodies& b, int i, std::mt19937_64
     const double x = -hw + ri + (2 * hw - 2 * ri) * uniform01(rng);
     const double y = s.reinject_y + ri + band * uniform01(rng);
     bool free = true;
+    for (const ObstacleShape& o : s.obstacles) free = free && gap(o, {x, y}) > ri;
     for (int j = 0; j < n && free; ++j) {
       if (!b.active[j] || j == i) continue;
       const double reach = ri + b.h[j] + b.r[j];

@@ -168,7 +168,7 @@ class Reader {
         },
         f.ptr);
   }
-  // A list of maps (`bodies:`, `walls:`), each entry's keys those of T (params.hpp).
+  // A list of maps (`bodies:`, `walls:`, `obstacles:`), each entry's keys those of T (params.hpp).
   template <class T>
   void read_list(const YAML::Node& n, const std::string& key, std::vector<T>& out) const {
     if (!n.IsSequence()) throw SceneError(file_, key, scalar_text(n), "must be a list of maps");
@@ -274,6 +274,7 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   }
   sections.push_back("bodies");
   sections.push_back("walls");
+  sections.push_back("obstacles");
   for (const auto& [key, value] : reader.entries(root, "")) {
     if (key == "bodies") {
       reader.read_list(value, key, p.bodies);
@@ -281,6 +282,10 @@ Params parse_scene(const std::string& text, const std::string& source, const std
     }
     if (key == "walls") {
       reader.read_list(value, key, p.walls);
+      continue;
+    }
+    if (key == "obstacles") {
+      reader.read_list(value, key, p.obstacles);
       continue;
     }
     const Key* direct = nullptr;
@@ -336,6 +341,25 @@ void validate(const Params& p) {
   check_shape(pp.sides, pp.aspect_ratio, "particles.");
   for (size_t i = 0; i < p.bodies.size(); ++i)
     check_shape(p.bodies[i].sides, p.bodies[i].aspect_ratio, fmt::format("bodies[{}].", i));
+  // Each obstacle's size keys are those of its shape (params.hpp, ObstacleParams); where it lies is
+  // checked when the scene is built (obstacles.cpp).
+  for (size_t i = 0; i < p.obstacles.size(); ++i) {
+    const ObstacleParams& o = p.obstacles[i];
+    const std::string key = fmt::format("obstacles[{}].", i);
+    const bool polygon = o.shape == "polygon", long_shape = o.shape == "stadium" || o.shape == "segment";
+    if (o.radius <= 0 && o.shape != "segment")
+      throw SceneError(f, key + "radius", o.radius, "must be in (0, 1000] m for shape " + o.shape);
+    if (long_shape && o.length <= 0)
+      throw SceneError(f, key + "length", o.length, "must be in (0, 1000] m for shape " + o.shape);
+    if (!long_shape && o.length != 0)
+      throw SceneError(f, key + "length", o.length, "must be 0 for shape " + o.shape + " (only stadia and segments have a length)");
+    if (polygon && o.sides < 3)
+      throw SceneError(f, key + "sides", o.sides, "must be in [3, 64] for shape polygon");
+    if (!polygon && o.sides != 0)
+      throw SceneError(f, key + "sides", o.sides, "must be 0 for shape " + o.shape + " (only polygons have sides)");
+    if (!polygon && o.rounding != 0)
+      throw SceneError(f, key + "rounding", o.rounding, "must be 0 for shape " + o.shape + " (only polygons have it; the others' is radius)");
+  }
   const SceneKind& kind = scene_kinds().at(p.kind, "scene kind");
   if (kind.exit) {
     if (b.exit_width <= 0 || b.exit_width >= b.width)
@@ -378,7 +402,7 @@ void emit(YAML::Emitter& e, const Key& k) {
       },
       k.ptr);
 }
-// A list of maps (`bodies:`, `walls:`), one flow map per entry.
+// A list of maps (`bodies:`, `walls:`, `obstacles:`), one flow map per entry.
 template <class T>
 void emit_list(YAML::Emitter& e, const std::string& name, std::vector<T> items) {
   e << YAML::Key << name << YAML::Value << YAML::BeginSeq;
@@ -415,6 +439,7 @@ std::string to_yaml(const Params& const_p) {
   if (!open.empty()) e << YAML::EndMap;
   emit_list(e, "bodies", p.bodies);
   emit_list(e, "walls", p.walls);
+  emit_list(e, "obstacles", p.obstacles);
   e << YAML::EndMap;
   return std::string(e.c_str()) + "\n";
 }

@@ -11,6 +11,8 @@
 //   (8 tries per step; a particle that finds no room waits for the next step).
 // box: the same walls without exit (the floor is closed), random velocities of initial_speed.
 // explicit: only bodies and walls listed in the scene.
+// Obstacles (`obstacles:`, any kind; obstacles.hpp): walls after all others; the lattice leaves out the
+// cells they come within half a pitch of, and re-injection the spots they overlap.
 // Polydisperse: equal-area diameters uniform in [diameter_min, diameter_max].
 #pragma once
 
@@ -18,6 +20,7 @@
 #include <vector>
 
 #include "exitflow/bodies.hpp"
+#include "exitflow/obstacles.hpp"
 #include "exitflow/params.hpp"
 #include "exitflow/random.hpp"
 #include "exitflow/scene_kind.hpp"
@@ -28,6 +31,8 @@ namespace exitflow {
 struct Scene {
   Bodies bodies;
   std::vector<Wall> walls;
+  std::vector<ObstacleShape> obstacles;  // `obstacles:`, whose walls are walls[first_obstacle, end)
+  int first_obstacle = 0;
   int lid = -1;               // index of the exit's lid in walls, or -1
   bool has_exit = false;      // bunker: exits are counted and particles re-injected
   double half_exit = 0;       // m

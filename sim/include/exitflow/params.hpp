@@ -222,6 +222,35 @@ struct WallParams {
   }
 };
 
+// A fixed obstacle in the bunker (bunker.hpp, obstacles.hpp), placed relative to the exit centre (0, 0):
+// its centre at (offset, h), h above the exit line into the bunker (the particles are at y > 0). A scene
+// lists them under `obstacles:`, each a map of these keys. It becomes walls (Wall, bodies.hpp): a disk is
+// one wall of length 0, a stadium or a segment one wall, a polygon one wall per edge; so it takes the
+// walls' friction (contact.mu_wall, or its own mu) and, with social.walls, repels as a wall does.
+struct ObstacleParams {
+  std::string shape = "disk";
+  double h = 1.0;
+  double offset = 0.0;
+  double radius = 0.5;
+  double length = 0.0;
+  int sides = 0;
+  double rounding = 0.0;
+  double angle = 0.0;
+  double mu = -1.0;
+
+  void keys(KeyTable& t) {
+    t.add({"shape", "", &shape, {}, {"disk", "stadium", "segment", "polygon"}, "disk, stadium (spherocylinder), segment (a stadium of radius >= 0) or regular polygon"});
+    t.add({"h", "m", &h, {}, {}, "height of the centre above the exit line (into the bunker)"});
+    t.add({"offset", "m", &offset, {}, {}, "lateral position of the centre (x; the exit centre is at 0)"});
+    t.add({"radius", "m", &radius, closed(0, 1e3), {}, "disk: radius; stadium, segment: sweeping radius; polygon: circumradius of its corners"});
+    t.add({"length", "m", &length, closed(0, 1e3), {}, "stadium, segment: length of the skeleton (the caps' centres apart)"});
+    t.add({"sides", "(polygon)", &sides, closed(0, 64), {}, "polygon: number of sides, >= 3"});
+    t.add({"rounding", "m", &rounding, closed(0, 1e3), {}, "polygon: sweeping radius of its edges (0: sharp corners)"});
+    t.add({"angle", "rad", &angle, {}, {}, "orientation: the skeleton's direction (stadium, segment) or its first corner's (polygon), from +x, counter-clockwise"});
+    t.add({"mu", "(< 0: contact.mu_wall)", &mu, closed(-1, 10), {}, "its own Coulomb friction; < 0 means that of the walls"});
+  }
+};
+
 struct IntegrationParams {
   std::string scheme = "verlet";
   double dt = 0.0;
@@ -301,8 +330,10 @@ struct Params {
   MeasureParams measure;
   std::vector<BodyParams> bodies;  // kind: explicit
   std::vector<WallParams> walls;   // extra walls (any kind)
+  std::vector<ObstacleParams> obstacles;  // fixed obstacles (any kind; obstacles.hpp)
 
-  // Every key but those of bodies and walls (BodyParams, WallParams), in the order of the resolved scene.
+  // Every key but those of bodies, walls and obstacles (BodyParams, WallParams, ObstacleParams), in the
+  // order of the resolved scene.
   void keys(KeyTable& t) {
     t.add({"kind", "", &kind, {}, {}, "what the scene is", Registered::scene_kind});
     t.add({"model", "", &model, {}, {}, "what drives the particles", Registered::model});
