@@ -1,4 +1,4 @@
-add_executable(unit_tests test_geometry.cpp test_dynamics.cpp test_scene.cpp test_integrators.cpp test_stability.cpp test_pinned.cpp test_distance_forces.cpp test_output.cpp test_checkpoint.cpp test_clog.cpp test_simd.cpp test_sort.cpp)
+add_executable(unit_tests test_geometry.cpp test_dynamics.cpp test_scene.cpp test_integrators.cpp test_stability.cpp test_pinned.cpp test_distance_forces.cpp test_output.cpp test_checkpoint.cpp test_clog.cpp test_simd.cpp test_sort.cpp test_obstacles.cpp)
 target_link_libraries(unit_tests PRIVATE exitflow_core GTest::gtest_main)
 include(GoogleTest)
 gtest_discover_tests(unit_tests WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})

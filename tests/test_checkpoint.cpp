@@ -37,7 +37,7 @@ struct Case {
 // Small scenes that between them use every part of a checkpoint: friction history, re-injection and the
 // lid (disk silo, with energies and frames in both formats); the pedestrian torque, the random force and
 // an evacuation with trajectories (stadium room); polygons with the Gear scheme's private state; the clog
-// breaker's clogs (narrow silo).
+// breaker's clogs (narrow silo); obstacles.
 const std::vector<Case>& cases() {
   static const std::vector<Case> c = {
       {"disk_silo", "scenes/granular_silo.yaml",
@@ -58,6 +58,14 @@ const std::vector<Case>& cases() {
        {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=0.72", "bunker.settle_time=0.3",
         "contact.mu=0.5", "measure.transient=0.3", "measure.window=6", "measure.blocks=2", "measure.clog_break=1.0",
         "measure.clog_time=6"}},
+      // obstacles (obstacles.hpp): a disk and a pentagon of its own friction in the pile, with the social
+      // repulsion from walls, so that their walls' contacts, springs and repulsion resume too
+      {"obstacles", "scenes/granular_silo_obstacle.yaml",
+       {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5", "bunker.settle_time=0.3",
+        "measure.transient=0.4", "measure.window=0.8", "measure.blocks=2", "forces=[social]",
+        "social={A: 20, B: 0.05, range: 0.3}",
+        "obstacles=[{shape: disk, h: 1.2, radius: 0.5}, {shape: polygon, sides: 5, radius: 0.45, rounding: 0.05, "
+        "h: 2.2, offset: 1.5, angle: 0.3, mu: 0.6}]"}},
       // renumbered by cell (contact.sort_every): the ids in every file, the parked queue, the springs, and
       // Gear's private state move with the bodies, and the checkpoint keeps the order
       {"disk_silo_sorted", "scenes/granular_silo.yaml",
