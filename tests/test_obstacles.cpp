@@ -1,13 +1,17 @@
 // Obstacles (obstacles.hpp): a body resting on a disk obstacle and one sliding down a segment against
 // their closed forms, a polygon's corner touching and repelling once, the social repulsion from a disk
 // obstacle, `obstacles: []` the same bits as none, the same bits on every contact path, the lattice kept
-// out of them, and each bad placement refused by name.
+// out of them, their walls and outlines in a run's files, and each bad placement refused by name.
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include <fmt/format.h>
 
+#include "exitflow/run.hpp"
 #include "helpers.hpp"
 
 using namespace exitflow;
@@ -228,4 +232,32 @@ TEST(Obstacles, BadPlacementsAndSizesAreClearErrors) {
   // A body inside a polygon obstacle overlaps it too.
   EXPECT_NE(error_of(one_disk(0.0, 1.0, "[{shape: polygon, sides: 6, radius: 2.0, h: 1.0}]")).find("overlaps bodies[0]"),
             std::string::npos);
+}
+
+// A run's files show them: walls.csv ends with the obstacles' walls (the disk a row of length 0 with its
+// radius, the triangle's three edges), and geometry.wkt has their outlines as a MULTIPOLYGON, the walls'
+// lines without them.
+TEST(Obstacles, TheyAreInTheWallsFileAndTheGeometry) {
+  namespace fs = std::filesystem;
+  const fs::path dir = fs::temp_directory_path() / "exitflow_test_obstacles_files";
+  fs::remove_all(dir);
+  Params p = scene(small_silo("[{h: 1.2, offset: 0.5, radius: 0.5}, {shape: polygon, sides: 3, radius: 0.4, h: 2.5}]",
+                              "measure: {transient: 0.2, window: 0.5, blocks: 1, trajectory_rate: 2}"));
+  run_scene(p, {dir.string(), false});
+  const auto slurp = [](const fs::path& f) {
+    std::ifstream in(f);
+    std::stringstream ss;
+    ss << in.rdbuf();
+    return ss.str();
+  };
+  const std::string walls = slurp(dir / "walls.csv"), wkt = slurp(dir / "geometry.wkt");
+  EXPECT_NE(walls.find("0.5,1.2,0.5,1.2,0.5\n"), std::string::npos) << walls;
+  EXPECT_NE(walls.find("0.4,2.5,"), std::string::npos) << walls;  // the triangle's first corner, at angle 0
+  int rows = 0;
+  for (char c : walls) rows += c == '\n';
+  EXPECT_EQ(rows, 1 + 5 + 1 + 3);  // header, the bunker's five walls (the lid gone), the disk, three edges
+  EXPECT_NE(wkt.find("MULTIPOLYGON (((1 1.2, "), std::string::npos) << wkt;  // the disk's outline from (1, 1.2)
+  EXPECT_NE(wkt.find("), ((0.4 2.5, "), std::string::npos) << wkt;           // the triangle's corners
+  EXPECT_EQ(wkt.find("(0.5 1.2, 0.5 1.2)"), std::string::npos) << wkt;       // not among the lines
+  fs::remove_all(dir);
 }

@@ -45,6 +45,20 @@ double gap(const ObstacleShape& o, Vec2 p) {
   return (inside(o.skeleton.data(), n, p) ? -d : d) - o.r;
 }
 
+std::vector<Vec2> outline(const ObstacleShape& o, int directions) {
+  std::vector<Vec2> out;
+  for (int k = 0; k < directions; ++k) {
+    const double a = 2 * M_PI * k / directions;
+    const Vec2 u{std::cos(a), std::sin(a)};
+    Vec2 best = o.skeleton[0];
+    for (const Vec2& v : o.skeleton) best = dot(v, u) > dot(best, u) ? v : best;
+    const Vec2 q = best + o.r * u;
+    if (out.empty() || norm(q - out.back()) > 1e-12) out.push_back(q);
+  }
+  while (out.size() > 1 && norm(out.front() - out.back()) <= 1e-12) out.pop_back();
+  return out;
+}
+
 void add_walls(const ObstacleShape& o, double mu, std::vector<Wall>& walls) {
   const std::vector<Vec2>& v = o.skeleton;
   const int n = static_cast<int>(v.size());
@@ -91,11 +105,12 @@ void check_obstacles(const Params& p, const std::vector<ObstacleShape>& obstacle
       }
     }
     // Clear of the bodies the scene lists (`bodies:`, stored from index first_given; the lattice's
-    // filling keeps out of the obstacles by itself).
+    // filling keeps out of the obstacles by itself). A body may start touching one, as a contact at
+    // rest does, by up to 1 % of its radius.
     for (int i = first_given; i < given.size(); ++i) {
       Vec2 v[kMaxEdges];
       const int nv = skeleton_vertices(given.shape(i), given.x[i], given.y[i], given.th[i], v);
-      if (distance(o, v, nv) - o.r - given.r[i] < 0)
+      if (distance(o, v, nv) - o.r - given.r[i] < -0.01 * given.r[i])
         throw SceneError(file, key, "", fmt::format("overlaps bodies[{}] at ({}, {}): move one of them", i - first_given,
                                                     given.x[i], given.y[i]));
     }

@@ -398,7 +398,8 @@ class VtkFrames final : public Writer {
 
 // trajectories.txt in the PeTrack text format PedPy's load_trajectory_from_txt reads: `#` header with
 // the frame rate and the unit, then `id frame x y` (ids from 1, frames from 0, metres) for every body in
-// the scene at every frame; geometry.wkt: the walls as a WKT MULTILINESTRING and the exit line.
+// the scene at every frame; geometry.wkt: the walls as a WKT MULTILINESTRING, the exit line, and the
+// obstacles (obstacles.hpp) as a MULTIPOLYGON of their outlines (their walls left out of the lines).
 class Trajectories final : public Writer {
  public:
   Trajectories(double rate, std::string dir) : rate_(rate), when_{1.0 / rate}, dir_(std::move(dir)) {}
@@ -423,17 +424,33 @@ class Trajectories final : public Writer {
                              "# id frame x/m y/m\n",
                              version(), rate_) +
                      rows_);
+    // The obstacles with an area as polygons (their outlines), the others (a segment of radius 0) as walls.
+    const Scene& sc = e.scene();
+    std::vector<bool> as_polygon(sc.walls.size(), false);
+    std::string polygons;
+    for (size_t k = 0, w = sc.first_obstacle; k < sc.obstacles.size(); w += wall_count(sc.obstacles[k++])) {
+      const std::vector<Vec2> ring = outline(sc.obstacles[k]);
+      if (ring.size() < 3) continue;
+      std::fill(as_polygon.begin() + w, as_polygon.begin() + w + wall_count(sc.obstacles[k]), true);
+      polygons += polygons.empty() ? "MULTIPOLYGON (" : ", ";
+      polygons += "((";
+      for (const Vec2& q : ring) polygons += fmt::format("{} {}, ", q.x, q.y);
+      polygons += fmt::format("{} {}))", ring[0].x, ring[0].y);
+    }
     std::string wkt = "MULTILINESTRING (";
     bool first = true;
-    for (const auto& w : e.scene().walls) {
-      if (!w.enabled) continue;
+    for (size_t k = 0; k < sc.walls.size(); ++k) {
+      const Wall& w = sc.walls[k];
+      if (!w.enabled || as_polygon[k]) continue;
       wkt += fmt::format("{}({} {}, {} {})", first ? "" : ", ", w.a.x, w.a.y, w.b.x, w.b.y);
       first = false;
     }
     wkt += ")\n";
-    if (e.scene().has_exit)
-      wkt += fmt::format("LINESTRING ({} 0, {} 0)\n", -e.scene().half_exit, e.scene().half_exit);
-    write_atomic(in(dir_, "geometry.wkt"), "# walls (MULTILINESTRING) and the exit line (LINESTRING), metres\n" + wkt);
+    if (sc.has_exit) wkt += fmt::format("LINESTRING ({} 0, {} 0)\n", -sc.half_exit, sc.half_exit);
+    if (!polygons.empty()) wkt += polygons + ")\n";
+    write_atomic(in(dir_, "geometry.wkt"),
+                 "# walls (MULTILINESTRING), the exit line (LINESTRING) and the obstacles (MULTIPOLYGON, if any: their "
+                 "outlines), metres\n" + wkt);
   }
 
  private:

@@ -30,13 +30,18 @@ struct ObstacleShape {
 ObstacleShape obstacle_shape(const ObstacleParams& o);
 // The distance from point p to the obstacle's surface (m): <= 0 at or inside it.
 double gap(const ObstacleShape& o, Vec2 p);
+// Its outline, counter-clockwise, not closed: the skeleton's corners pushed out by r along `directions`
+// evenly spaced directions (for each, the farthest corner along it); the corners alone when r = 0.
+std::vector<Vec2> outline(const ObstacleShape& o, int directions = 32);
+// The number of walls add_walls makes of it: 1 (disk, stadium, segment) or one per edge.
+inline int wall_count(const ObstacleShape& o) { return o.skeleton.size() >= 3 ? static_cast<int>(o.skeleton.size()) : 1; }
 // Appends the walls that make the obstacle (friction mu, < 0: the walls').
 void add_walls(const ObstacleShape& o, double mu, std::vector<Wall>& walls);
 
 // The placement checks (SceneError, naming obstacles[k]): with a container (`container`: its walls, the
 // exit of half width half_exit, 0 without), an obstacle whose centre lies outside it, or which touches
 // one of its walls or the exit line; in any scene, one that overlaps a body of `bodies:` (the bodies of
-// `given` from index first_given).
+// `given` from index first_given) by more than 1 % of the body's radius (touching is allowed).
 void check_obstacles(const Params& p, const std::vector<ObstacleShape>& obstacles, const std::vector<Wall>* container,
                      double half_exit, const Bodies& given, int first_given);
 
