@@ -6,6 +6,8 @@
 #include <cmath>
 #include <stdexcept>
 
+#include <fmt/format.h>
+
 #include "exitflow/contact_law.hpp"
 #include "exitflow/contacts.hpp"
 #include "exitflow/scene.hpp"
@@ -59,6 +61,9 @@ Box2DWorld::Box2DWorld(const exitflow::Params& p, const Box2DOptions& opt)
     if (b.h[i] != 0)
       throw exitflow::SceneError(p.source, "particles.aspect_ratio", 1.0 + b.h[i] / b.r[i],
                                  "must be 1 (disks) for the Box2D cross-check");
+  if (!p.obstacles.empty())  // their walls have radii and lie after the scene's own, which the walls below assume last
+    throw exitflow::SceneError(p.source, "obstacles", fmt::format("{} obstacles", p.obstacles.size()),
+                               "must be [] for the Box2D cross-check");
   if (!(opt.dt > 0)) throw std::invalid_argument("Box2D time step must be > 0");
 
   threshold_ = opt.restitution_threshold >= 0 ? opt.restitution_threshold
