@@ -116,6 +116,152 @@ TEST(Collision, ClampedNormalForceMatchesItsClosedForm) {
   }
 }
 
+// contact.restitution (laws/spring_dashpot.hpp): each pair's gamma_n from its own m_ij, so that every
+// head-on contact has the target e. Two disks of diameters d1, d2 and density rho meet head on at
+// relative speed 1 m/s, no gravity, or (d2 = 0) one meets an upright wall at 1 m/s; `contact` is the
+// scene's contact section; steps_per_tc: the time step (integration.steps_per_tc). Returns e, the
+// relative speed after over before, 0.5 s after they met (free flight by then: the slowest contact
+// here lasts 0.06 s).
+namespace {
+double bounce(const std::string& contact, double rho, double d1, double d2, double steps_per_tc = 70) {
+  const std::string second =
+      d2 > 0 ? fmt::format("  - {{x: {}, y: 0, vx: -0.5, diameter: {}}}\n", 0.5 * d2 + 0.002, d2) : "";
+  World w(test::scene(fmt::format(R"(
+kind: explicit
+driving: {{g: 0, v0: .inf}}
+particles: {{density: {}}}
+contact: {}
+integration: {{steps_per_tc: {}}}
+walls: [{{x1: {}, y1: -1, x2: {}, y2: 1}}]
+bodies:
+  - {{x: {}, y: 0, vx: {}, diameter: {}}}
+{})",
+                                  rho, contact, steps_per_tc, d2 > 0 ? 5.0 : 0.0, d2 > 0 ? 5.0 : 0.0, -0.5 * d1 - 0.002,
+                                  d2 > 0 ? 0.5 : 1.0, d1, second)));
+  run_for(w, 0.5);
+  const Bodies& b = w.bodies();
+  return d2 > 0 ? b.vx[1] - b.vx[0] : -b.vx[0];
+}
+double disk_mass(double rho, double d) { return rho * M_PI * 0.25 * d * d; }
+// The closed form the law inverts: gamma_n = 2 omega0 L / sqrt(pi^2 + L^2), L = -ln e.
+double gamma_for(double e, double k_n, double m_ij) {
+  const double L = -std::log(e);
+  return 2 * std::sqrt(k_n / m_ij) * L / std::sqrt(M_PI * M_PI + L * L);
+}
+SpringDashpot with_restitution(double e, bool clamp = false) {
+  ContactParams p;
+  p.coefficients = {{"restitution", e}};
+  p.clamp_normal = clamp;
+  return SpringDashpot(p);
+}
+}  // namespace
+
+// Pairs of masses 15, 51 and 153 kg (m_ij; densities 300, 1000, 3000), unclamped and clamped: the
+// target within the integration error. That is first order in dt and grows with the damping: the
+// dashpot's force jumps to m_ij gamma_n v at the touch, so where in a step the contact starts and ends
+// matters by about gamma_n dt. Measured for e = 0.3 at these masses: -3.0 % to +0.5 % at the default
+// step t_c/70, within 0.33 % at t_c/700 (0.07 % at t_c/2800); for e = 0.8 within 0.2 % at t_c/70.
+// Tolerances: 4 % at t_c/70, 0.5 % at t_c/700. dt follows each scene's t_c, so gamma_n dt is the same
+// at every mass: only the phase differs.
+TEST(Restitution, HeadOnPairsOfEveryMassHaveTheTarget) {
+  for (const double e : {0.3, 0.8})
+    for (const bool clamp : {false, true})
+      for (const double rho : {300.0, 1000.0, 3000.0}) {
+        const std::string contact = fmt::format("{{restitution: {}, clamp_normal: {}}}", e, clamp);
+        const std::string what = fmt::format("e {}, clamped {}, density {}", e, clamp, rho);
+        EXPECT_NEAR(bounce(contact, rho, 0.36, 0.36), e, 0.04 * e) << what;
+        EXPECT_NEAR(bounce(contact, rho, 0.36, 0.36, 700), e, 0.005 * e) << what << ", t_c/700";
+      }
+}
+
+// A polydisperse scene: each pair its own gamma_n. Pairs (0.3 m, 0.3 m) and (0.3 m, 0.45 m), and each
+// disk against a wall (m_ij = m_i), against the closed form, then simulated.
+TEST(Restitution, EachPairAndEachWallContactHasItsOwnGammaN) {
+  const SpringDashpot law = with_restitution(0.3);
+  const double m1 = disk_mass(1000, 0.3), m2 = disk_mass(1000, 0.45);
+  double gamma[4];
+  int k = 0;
+  for (const double m_ij : {0.5 * m1, m1 * m2 / (m1 + m2), m1, m2}) {
+    const Collision c = law.collision(m_ij);
+    EXPECT_NEAR(c.gamma_n, gamma_for(0.3, 1e6, m_ij), 1e-12 * c.gamma_n) << "m_ij " << m_ij;
+    EXPECT_NEAR(c.restitution, 0.3, 1e-12) << "m_ij " << m_ij;
+    EXPECT_EQ(c.gamma_n, law.damping_normal(1 / m_ij, 0.0));  // the time step's rate
+    gamma[k++] = c.gamma_n;
+  }
+  EXPECT_NEAR(gamma[0] / gamma[1], std::sqrt(m1 * m2 / (m1 + m2) / (0.5 * m1)), 1e-12);  // gamma_n ~ m_ij^(-1/2)
+  // One gamma_n for both pairs (the first's) would miss the target for the second.
+  EXPECT_GT(std::abs(spring_dashpot(1e6, gamma[0]).collision(m1 * m2 / (m1 + m2)).restitution - 0.3), 0.02);
+  // Simulated at t_c/700, within 0.5 % (HeadOnPairsOfEveryMassHaveTheTarget).
+  EXPECT_NEAR(bounce("{restitution: 0.3}", 1000, 0.3, 0.3, 700), 0.3, 0.0015);
+  EXPECT_NEAR(bounce("{restitution: 0.3}", 1000, 0.3, 0.45, 700), 0.3, 0.0015);
+  EXPECT_NEAR(bounce("{restitution: 0.3}", 1000, 0.3, 0, 700), 0.3, 0.0015);
+  EXPECT_NEAR(bounce("{restitution: 0.3}", 1000, 0.45, 0, 700), 0.3, 0.0015);
+  // exitflow show's spread (collision_spread): the lightest and heaviest pair and wall contact.
+  World w(test::scene(R"(
+kind: explicit
+driving: {g: 0, v0: .inf}
+contact: {restitution: 0.3}
+bodies: [{x: 0, y: 0, diameter: 0.3}, {x: 1, y: 0, diameter: 0.45}, {x: 2, y: 0, diameter: 0.3}]
+)"));
+  const CollisionSpread sp = collision_spread(w.params(), w.contact_law(), w.bodies());
+  EXPECT_NEAR(sp.m_ij[0], 0.5 * m1, 1e-12 * m1);
+  EXPECT_NEAR(sp.m_ij[1], 0.5 * m2, 1e-12 * m2);
+  EXPECT_NEAR(sp.gamma_n[0], gamma_for(0.3, 1e6, 0.5 * m2), 1e-12 * gamma[0]);
+  EXPECT_NEAR(sp.gamma_n[1], gamma[0], 1e-12 * gamma[0]);
+  EXPECT_NEAR(sp.wall_gamma_n[0], gamma[3], 1e-12 * gamma[0]);
+  EXPECT_NEAR(sp.wall_gamma_n[1], gamma[2], 1e-12 * gamma[0]);
+  for (const auto& r : {sp.restitution, sp.wall_restitution}) {
+    EXPECT_NEAR(r[0], 0.3, 1e-12);
+    EXPECT_NEAR(r[1], 0.3, 1e-12);
+  }
+}
+
+// The ends: e = 1 is no damping (gamma_n = 0, elastic), e = 0 critical damping (gamma_n = 2 omega0:
+// the pair does not part, the closed form's e is 0); clamped, g = gamma_n/omega0 solved so that the
+// clamped closed form gives the target, up to just above its lowest value e^-2.
+TEST(Restitution, TheEndsOfTheRange) {
+  const double m_ij = 0.5 * disk_mass(1000, 0.36);
+  EXPECT_EQ(with_restitution(1.0).collision(m_ij).gamma_n, 0.0);
+  EXPECT_EQ(with_restitution(1.0).collision(m_ij).restitution, 1.0);
+  EXPECT_NEAR(bounce("{restitution: 1}", 1000, 0.36, 0.36), 1.0, 1e-3);
+  const Collision critical = with_restitution(0.0).collision(m_ij);
+  EXPECT_NEAR(critical.gamma_n, 2 * std::sqrt(1e6 / m_ij), 1e-12 * critical.gamma_n);
+  EXPECT_EQ(critical.restitution, 0.0);
+  EXPECT_NEAR(bounce("{restitution: 0}", 1000, 0.36, 0.36), 0.0, 0.01);
+  for (const double e : {0.1354, 0.2, 0.6, 0.99, 1.0}) {
+    const SpringDashpot law = with_restitution(e, true);
+    EXPECT_NEAR(law.collision(m_ij).restitution, e, 1e-9) << "clamped, e " << e;
+    EXPECT_LT(law.g, 2.0);
+    EXPECT_GE(law.g, with_restitution(e).g) << "the clamped law needs more damping, e " << e;
+  }
+  EXPECT_NEAR(SpringDashpot::kClampedRestitutionMin, std::exp(-2.0), 1e-16);
+}
+
+// contact.damping_mass: particle, the dashpot with the pair's mean mass (m for equal disks: twice
+// m_ij, so twice the damping), against the closed form with that mass: e = 0.39 for the paper's
+// k_n = 1e6 N/m, gamma_n = 40 1/s and 0.36 m disks (0.64 with m_ij), simulated at t_c/700 within
+// 0.5 % (1.1 % low at t_c/70: Restitution.HeadOnPairsOfEveryMassHaveTheTarget). Against a wall the
+// mass is m_i either way: the same bits. Hertz-Mindlin's dashpot takes it too (its own head-on
+// solution, within 0.5 % at the default step as in HertzMindlin.*).
+TEST(DampingMass, ParticleMassGivesItsClosedForm) {
+  const double m = disk_mass(1000, 0.36), m1 = disk_mass(1000, 0.3), m2 = disk_mass(1000, 0.45);
+  const SpringDashpot law = spring_dashpot(1e6, 40);
+  const Collision equal = law.collision(0.5 * m, m, false);
+  EXPECT_NEAR(equal.restitution, spring_dashpot(1e6, 80).collision(0.5 * m).restitution, 1e-12);
+  EXPECT_NEAR(equal.restitution, 0.392, 0.001);
+  EXPECT_NEAR(bounce("{damping_mass: particle}", 1000, 0.36, 0.36, 700), equal.restitution, 0.005 * equal.restitution);
+  const double m_ij = m1 * m2 / (m1 + m2);
+  const Collision mixed = law.collision(m_ij, 0.5 * (m1 + m2), false);
+  EXPECT_NEAR(bounce("{damping_mass: particle}", 1000, 0.3, 0.45, 700), mixed.restitution, 0.005 * mixed.restitution);
+  EXPECT_EQ(bounce("{damping_mass: particle}", 1000, 0.36, 0), bounce("{damping_mass: reduced}", 1000, 0.36, 0));
+  ContactParams cp;
+  cp.law = "hertz_mindlin";
+  const Collision hertz = make_contact_law(cp)->collision(0.5 * m, m, false);
+  EXPECT_LT(hertz.restitution, make_contact_law(cp)->collision(0.5 * m).restitution - 0.05);
+  EXPECT_NEAR(bounce("{law: hertz_mindlin, damping_mass: particle}", 1000, 0.36, 0.36), hertz.restitution,
+              0.005 * hertz.restitution);
+}
+
 TEST(Driving, TerminalSpeedAndRelaxationTime) {
   World w(test::scene(R"(
 kind: explicit

@@ -155,6 +155,49 @@ TEST(SceneValidation, CrossFieldRules) {
   expect_error("kind: explicit\n", {"bodies", "at least one body"});
 }
 
+// contact.restitution is given instead of contact.gamma_n (Key::instead_of): both in one place is an
+// error naming the file and both keys; a --set of one replaces the other where the file gives it; a
+// null unsets it; the resolved scene has the one in use and reads back the same. The targets outside
+// [0, 1], and the combinations it has no meaning in, are errors with the allowed values.
+TEST(SceneValidation, RestitutionIsGivenInsteadOfGammaN) {
+  expect_error("contact: {gamma_n: 40, restitution: 0.3}\n", {"bad.yaml", "contact.restitution = 0.3", "contact.gamma_n"});
+  expect_error("kind: bunker\n", {"bad.yaml (with --set)", "contact.restitution = 0.3", "contact.gamma_n"},
+               {"contact.restitution=0.3", "contact.gamma_n=50"});
+  for (const char* bad : {"-0.1", "1.5", ".nan", "-.inf"})
+    expect_error(fmt::format("contact: {{restitution: {}}}\n", bad), {"contact.restitution", "must be in [0, 1]"});
+  expect_error("contact: {restitution: 0.1, clamp_normal: true}\n",
+               {"contact.restitution = 0.1", "must be in (0.135335, 1] with contact.clamp_normal: true"});
+  expect_error("contact: {restitution: 0, clamp_normal: true}\n", {"contact.restitution = 0", "(0.135335, 1]"});
+  expect_error("contact: {restitution: 0.3, law: hertz_mindlin}\n",
+               {"contact.restitution = 0.3", "spring_dashpot only", "contact.hertz_gamma_n"});
+  expect_error("contact: {restitution: 0.3, law: helbing}\n", {"contact.restitution = 0.3", "spring_dashpot only"});
+  expect_error("contact: {restitution: 0.3, damping_mass: particle}\n",
+               {"contact.restitution = 0.3", "contact.damping_mass: reduced"});
+  expect_error("contact: {damping_mass: mean}\n", {"contact.damping_mass = mean", "reduced, particle"});
+  expect_error("contact: {damping_mass: particle, law: helbing}\n", {"contact.damping_mass = particle", "helbing"});
+  // The ends are allowed: 1 (no damping), 0 (critical damping); clamped, 0.14.
+  for (const char* ok : {"{restitution: 1}", "{restitution: 0}", "{restitution: 0.14, clamp_normal: true}"})
+    EXPECT_EQ(error_of(fmt::format("contact: {}\n", ok)), "") << ok;
+  // A --set of one replaces the file's other, either way; a null unsets it (the file's gamma_n then).
+  const std::string with_gamma = "contact: {gamma_n: 50}\n", with_e = "contact: {restitution: 0.3}\n";
+  const auto e_of = [](const Params& p) { return p.contact.coefficients.at("restitution"); };
+  EXPECT_EQ(e_of(parse_scene(with_gamma, "a.yaml", {"contact.restitution=0.5"})), 0.5);
+  const Params back = parse_scene(with_e, "a.yaml", {"contact.gamma_n=20"});
+  EXPECT_TRUE(std::isnan(e_of(back)));
+  EXPECT_EQ(back.contact.coefficients.at("gamma_n"), 20.0);
+  const Params unset = parse_scene(with_gamma, "a.yaml", {"contact.restitution=null"});
+  EXPECT_TRUE(std::isnan(e_of(unset)));
+  EXPECT_EQ(unset.contact.coefficients.at("gamma_n"), 50.0);
+  // The resolved scene: the key in use, not the other; it reads back the same.
+  for (const Params& p : {parse_scene(with_e, "a.yaml"), parse_scene(with_gamma, "a.yaml")}) {
+    const std::string text = to_yaml(p);
+    const bool by_e = !std::isnan(e_of(p));
+    EXPECT_EQ(text.find("  restitution:") != std::string::npos, by_e) << text;
+    EXPECT_EQ(text.find("  gamma_n:") != std::string::npos, !by_e) << text;
+    EXPECT_EQ(to_yaml(parse_scene(text, "b.yaml")), text);
+  }
+}
+
 TEST(SceneValidation, PolygonShapes) {
   expect_error("particles: {sides: 2}\n", {"particles.sides = 2", "[3, 64]"});
   expect_error("particles: {sides: 4, aspect_ratio: 2}\n", {"particles.aspect_ratio = 2", "must be 1 for a polygon"});

@@ -8,6 +8,7 @@
 #include <cmath>
 #include <cstdio>
 #include <cstring>
+#include <map>
 #include <random>
 
 #include "exitflow/contacts.hpp"
@@ -75,9 +76,11 @@ struct Forces {
 // the scalar narrow phase, scattered in list order among the pairs; these check that the mix keeps the
 // bits. The mu_wall case has walls slippery enough that it differs from mu_wall = mu.
 Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, double mu_wall = -1,
-                      const std::string& law = "spring_dashpot") {
+                      const std::string& law = "spring_dashpot", const std::map<std::string, double>& coefficients = {},
+                      bool mean_mass = false) {
   ContactParams p;
   p.law = law;
+  p.coefficients = coefficients;
   p.mu = mu;
   p.mu_wall = mu_wall;
   p.clamp_normal = clamp;
@@ -89,6 +92,7 @@ Forces contact_forces(Bodies b, bool simd, int threads, double mu, bool clamp, d
   Contacts c(p, 1e9, b);
   Neighbours nb(0.05, true);
   nb.threads = threads;
+  nb.mean_mass = mean_mass;
   nb.update(b, walls, true);
   for (size_t k = 0; k < nb.list().xi.size(); ++k) nb.list().xi[k] = 1e-5 * static_cast<double>(k % 11) - 4e-5;
   c.compute(b, walls, nb.list(), 1e-4, nullptr);
@@ -189,6 +193,38 @@ TEST(Simd, ForcesMatchTheScalarLoopsBitForBitOnEveryInstructionSet) {
         const std::string what = std::string(k.name) + ", " + law + " on " + simd::target_name(t);
         expect_same(contact_forces(b, true, 1, k.mu, k.clamp, k.mu_wall, law), scalar, what);
         expect_same(contact_forces(b, true, 2, k.mu, k.clamp, k.mu_wall, law), scalar, what + ", 2 threads");
+      }
+      simd::force_target(0);
+    }
+}
+
+// contact.restitution (each pair's gamma_n from its own m_ij: a square root per contact) and
+// contact.damping_mass: particle (the list's mean masses) on the vector kernels of disks, stadia and
+// polygons: the scalar loops' bits, and not those of the default damping.
+TEST(Simd, RestitutionAndMeanMassMatchTheScalarLoopsBitForBit) {
+  struct Case {
+    const char* name;
+    std::map<std::string, double> coefficients;
+    bool mean_mass, clamp;
+  };
+  const Case cases[] = {{"restitution 0.3", {{"restitution", 0.3}}, false, false},
+                        {"restitution 0.3, clamped", {{"restitution", 0.3}}, false, true},
+                        {"damping_mass particle", {}, true, false},
+                        {"damping_mass particle, gamma_t", {{"gamma_t", 20.0}}, true, false}};
+  const Bodies piles[] = {pile(false, false, 11), pile(true, true, 11), polygon_pile(13)};
+  for (const Case& k : cases)
+    for (const Bodies& b : piles) {
+      const Forces scalar = contact_forces(b, false, 1, 0.3, k.clamp, -1, "spring_dashpot", k.coefficients, k.mean_mass);
+      const Forces plain = contact_forces(b, false, 1, 0.3, k.clamp, -1, "spring_dashpot",
+                                          k.coefficients.count("gamma_t") ? k.coefficients : std::map<std::string, double>{});
+      EXPECT_FALSE(same_bits(scalar.fx, plain.fx)) << k.name << ": the damping is not the default one";
+      for (std::int64_t t : simd::targets()) {
+        simd::force_target(t);
+        const std::string what = std::string(k.name) + " on " + simd::target_name(t);
+        expect_same(contact_forces(b, true, 1, 0.3, k.clamp, -1, "spring_dashpot", k.coefficients, k.mean_mass), scalar,
+                    what);
+        expect_same(contact_forces(b, true, 2, 0.3, k.clamp, -1, "spring_dashpot", k.coefficients, k.mean_mass), scalar,
+                    what + ", 2 threads");
       }
       simd::force_target(0);
     }

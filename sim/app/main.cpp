@@ -100,6 +100,13 @@ int main(int argc, char** argv) {
                 << fmt::format("# particles {}  dt {:.6g} s  dt_limit {:.6g} s  t_c {:.6g} s  restitution {:.4f} "
                                "(m_ij {:.4g} kg)\n",
                                w.bodies().size(), w.dt(), ts.dt_limit, ts.t_c, ts.restitution, ts.m_pair);
+      const exitflow::CollisionSpread s = exitflow::collision_spread(p, w.contact_law(), w.bodies());
+      std::cout << fmt::format("# head-on, pairs: m_ij {:.4g}..{:.4g} kg  gamma_n {:.4g}..{:.4g}  restitution "
+                               "{:.4f}..{:.4f}\n# head-on, against a wall: m {:.4g}..{:.4g} kg  gamma_n {:.4g}..{:.4g}  "
+                               "restitution {:.4f}..{:.4f}\n",
+                               s.m_ij[0], s.m_ij[1], s.gamma_n[0], s.gamma_n[1], s.restitution[0], s.restitution[1],
+                               s.wall_m[0], s.wall_m[1], s.wall_gamma_n[0], s.wall_gamma_n[1], s.wall_restitution[0],
+                               s.wall_restitution[1]);
       const std::string path = w.contact_path();
       std::cout << fmt::format("# contacts: law {}, path {}{}\n", w.contact_law().name(), path,
                                path == "scalar" ? "" : " (" + exitflow::simd::target() + ")");

@@ -225,7 +225,7 @@ void Neighbours::build(const Bodies& b, const std::vector<Wall>& walls) {
     for (int k = list_.start[i]; k < list_.start[i + 1]; ++k) {
       const int j = list_.j[k];
       list_.i[k] = i;
-      list_.m_ij[k] = j < 0 ? b.m[i] : b.m[i] * b.m[j] / (b.m[i] + b.m[j]);
+      list_.m_ij[k] = dashpot_mass(mean_mass, b.m[i], j < 0 ? 0.0 : b.m[j]);
     }
   });
   list_.version = old_.version + 1;

@@ -71,6 +71,10 @@ nlohmann::json show_json(const std::string& scene, const Params& p, const World&
                   {"m_pair", ts.m_pair},            {"contact_law", w.contact_law().name()},
                   {"contact_path", w.contact_path()},
                   {"neighbour_extra_range", w.neighbours().extra_range()}};
+  const CollisionSpread s = collision_spread(p, w.contact_law(), w.bodies());
+  j["derived"]["collisions"] = {
+      {"pairs", {{"m_ij", s.m_ij}, {"gamma_n", s.gamma_n}, {"restitution", s.restitution}}},
+      {"walls", {{"m", s.wall_m}, {"gamma_n", s.wall_gamma_n}, {"restitution", s.wall_restitution}}}};
   if (std::find(p.forces.begin(), p.forces.end(), "social") != p.forces.end())
     j["derived"]["social_truncation"] = std::exp(-p.social.range / p.social.B);
   return j;

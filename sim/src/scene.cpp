@@ -65,6 +65,9 @@ std::string scalar_text(const YAML::Node& n) {
   return e.c_str();
 }
 
+// The key that `k` is given instead of (Key::instead_of), in k's section: contact.gamma_n.
+std::string replaced_key(const Key& k) { return k.key.substr(0, k.key.rfind('.') + 1) + k.instead_of; }
+
 std::string join(const std::vector<std::string>& v) {
   std::string s;
   for (const auto& x : v) s += (s.empty() ? "" : ", ") + x;
@@ -112,6 +115,10 @@ class Reader {
         [&](auto* ptr) {
           using T = std::remove_pointer_t<decltype(ptr)>;
           if constexpr (std::is_same_v<T, double>) {
+            if (!f.instead_of.empty() && n.IsNull()) {  // not given (keys.hpp)
+              *ptr = NAN;
+              return;
+            }
             *ptr = number(n, key);
             check(*ptr, f.range, key, f.unit);
           } else if constexpr (std::is_same_v<T, std::uint64_t>) {
@@ -259,6 +266,25 @@ Params parse_scene(const std::string& text, const std::string& source, const std
       for (size_t i = 0; i < value.size(); ++i)
         if (value[i].IsMap()) file_reader.entries(value[i], fmt::format("{}[{}]", key, i));
   }
+  // A --set of a key given instead of another (Key::instead_of) replaces that other where the file
+  // gives it: `--set contact.restitution=0.3` on a scene with contact.gamma_n, and back (a null, which
+  // unsets the key, replaces nothing). Both in the file, or both by --set, is an error (below).
+  Params blank;
+  for (const Key& k : fields(blank)) {
+    if (k.instead_of.empty()) continue;
+    for (const auto& o : overrides) {
+      const auto eq = o.find('=');
+      const std::string path = o.substr(0, eq), other = path == k.key ? replaced_key(k) : k.key;
+      if (eq == std::string::npos || (path != k.key && path != replaced_key(k))) continue;
+      bool unset = false;
+      try {
+        unset = YAML::Load(o.substr(eq + 1)).IsNull();
+      } catch (const YAML::Exception&) {  // apply_override says so
+      }
+      YAML::Node section = root[other.substr(0, other.find('.'))];
+      if (!unset && section.IsDefined() && section.IsMap()) section.remove(other.substr(other.find('.') + 1));
+    }
+  }
   for (const auto& o : overrides) apply_override(root, o);
   const std::string where = overrides.empty() ? source : source + " (with --set)";
 
@@ -274,6 +300,7 @@ Params parse_scene(const std::string& text, const std::string& source, const std
   }
   sections.push_back("bodies");
   sections.push_back("walls");
+  std::vector<std::string> given;  // the keys the file and --set give (of the sections)
   for (const auto& [key, value] : reader.entries(root, "")) {
     if (key == "bodies") {
       reader.read_list(value, key, p.bodies);
@@ -301,7 +328,17 @@ Params parse_scene(const std::string& text, const std::string& source, const std
       for (const auto& c : table) f = c.key == full ? &c : f;
       if (!f) throw SceneError(where, full, scalar_text(sub), "unknown key; allowed in '" + key + "': " + join(allowed));
       reader.read(*f, sub);
+      given.push_back(full);
     }
+  }
+  // A key given instead of another (Key::instead_of) and that other: not both.
+  for (const auto& f : table) {
+    if (f.instead_of.empty() || std::isnan(*std::get<double*>(f.ptr))) continue;
+    const std::string other = replaced_key(f);
+    if (std::find(given.begin(), given.end(), other) != given.end())
+      throw SceneError(where, f.key, *std::get<double*>(f.ptr),
+                       "is given together with " + other + ": give one of the two (" + f.key + " is instead of " +
+                           other + ")");
   }
   validate(p);
   return p;
@@ -361,6 +398,27 @@ void validate(const Params& p) {
                                  3 * p.social.B, std::exp(-p.social.range / p.social.B)));
   if (!kind.container && p.bodies.empty())
     throw SceneError(f, "bodies", "[]", "kind: explicit needs at least one body");
+  if (p.contact.damping_mass != "reduced" && p.contact.law == HelbingContact::kName)
+    throw SceneError(f, "contact.damping_mass", p.contact.damping_mass,
+                     "must be reduced for contact.law: helbing (it has no dashpot whose mass it could set)");
+  const auto e = p.contact.coefficients.find("restitution");
+  if (e != p.contact.coefficients.end() && !std::isnan(e->second)) {  // given (laws/spring_dashpot.hpp)
+    const std::string key = "contact.restitution";
+    if (p.contact.law != SpringDashpot::kName)
+      throw SceneError(f, key, e->second,
+                       "applies to contact.law: spring_dashpot only, not " + p.contact.law +
+                           (p.contact.law == HertzMindlin::kName ? " (its restitution depends on the impact speed: give "
+                                                                   "contact.hertz_gamma_n)"
+                                                                 : ""));
+    if (p.contact.damping_mass != "reduced")
+      throw SceneError(f, key, e->second,
+                       "needs contact.damping_mass: reduced (the damping then follows from e for each pair's m_ij)");
+    if (p.contact.clamp_normal && !(e->second > SpringDashpot::kClampedRestitutionMin))
+      throw SceneError(f, key, e->second,
+                       fmt::format("must be in ({:.6f}, 1] with contact.clamp_normal: true (e^-2, the clamped law's "
+                                   "restitution at critical damping; a lower one needs an overdamped contact)",
+                                   SpringDashpot::kClampedRestitutionMin));
+  }
 }
 
 namespace {
@@ -400,7 +458,13 @@ std::string to_yaml(const Params& const_p) {
   e.SetDoublePrecision(17);
   e << YAML::BeginMap;
   std::string open;
-  for (const Key& k : fields(p)) {
+  // Of a key and the one given instead of it (Key::instead_of), the resolved scene has the one in use.
+  const std::vector<Key> keys = fields(p);
+  std::vector<std::string> unused;
+  for (const Key& k : keys)
+    if (!k.instead_of.empty()) unused.push_back(std::isnan(*std::get<double*>(k.ptr)) ? k.key : replaced_key(k));
+  for (const Key& k : keys) {
+    if (std::find(unused.begin(), unused.end(), k.key) != unused.end()) continue;
     const auto dot = k.key.find('.');
     const std::string section = dot == std::string::npos ? "" : k.key.substr(0, dot);
     const std::string name = dot == std::string::npos ? k.key : k.key.substr(dot + 1);

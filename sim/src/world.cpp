@@ -38,23 +38,56 @@ TimeStepInfo timestep_info(const Params& p, const ContactLaw& law, const Bodies&
     inv_m = std::max(inv_m, b.inv_m[i]);
   }
   const double pair = b.size() > 1 ? 2.0 : 1.0;  // two of the lightest bodies, or one against a wall
+  const bool mean = p.contact.damping_mass == "particle";
   TimeStepInfo ts{};
   const double omega_n = law.omega_normal(pair * inv_n), omega_t = law.omega_tangential(pair * inv_t);
   ts.omega_max = std::max(omega_n, omega_t);
   ts.t_c = law.contact_time(ts.omega_max);
   ts.dt_auto = ts.t_c / p.integration.steps_per_tc;
-  // The scheme's limit for each spring with its own dashpot (the dashpot acts on the relative velocity
-  // with m_ij, so its rate is gamma), from the spectral radius of one step (integrate.hpp).
+  // The scheme's limit for each spring with its own dashpot, from the spectral radius of one step
+  // (integrate.hpp). The dashpot acts on the relative velocity with its mass m_d (contact.damping_mass),
+  // so its rate is gamma m_d / m_ij: gamma with m_d = m_ij; with the mean mass at most
+  // (m_lo + m_hi)^2 / (2 m_lo m_hi) times gamma, for the lightest body against the heaviest (2 for equal ones).
   const double delta_max = b.size() ? p.measure.max_overlap * smallest_radius(b) : 0.0;  // larger overlaps stop the run
-  ts.dt_limit = std::min(scheme.stable_dt(omega_n, law.damping_normal(pair * inv_n, delta_max)),
-                         scheme.stable_dt(omega_t, law.damping_tangential(pair * inv_t, delta_max)));
+  double ratio = 1.0;
+  if (mean && b.size() > 1) {
+    const auto [lo, hi] = std::minmax_element(b.m.begin(), b.m.end());
+    ratio = dashpot_mass(true, *lo, *hi) / dashpot_mass(false, *lo, *hi);
+  }
+  ts.dt_limit = std::min(scheme.stable_dt(omega_n, ratio * law.damping_normal(pair * inv_n, delta_max)),
+                         scheme.stable_dt(omega_t, ratio * law.damping_tangential(pair * inv_t, delta_max)));
   // The automatic step never exceeds 0.4 of that limit: in a dense pile contacts act together and the
   // measured limit is 0.44-0.8 of the one-contact limit (study/stability_map). Matters only for gear5
   // with strong damping; Verlet's default (t_c/70) is 0.04 of its limit.
   ts.dt_auto = std::min(ts.dt_auto, 0.4 * ts.dt_limit);
   ts.m_pair = 1.0 / (pair * inv_m);
-  ts.restitution = law.collision(ts.m_pair).restitution;
+  ts.restitution = law.collision(ts.m_pair, mean && pair == 2 ? 2 * ts.m_pair : ts.m_pair, law.clamped()).restitution;
   return ts;
+}
+
+CollisionSpread collision_spread(const Params& p, const ContactLaw& law, const Bodies& b) {
+  CollisionSpread s{};
+  if (b.size() == 0) return s;
+  const bool mean = p.contact.damping_mass == "particle";
+  const auto [lo, hi] = std::minmax_element(b.m.begin(), b.m.end());
+  const auto widen = [](std::array<double, 2>& r, double v, bool first) {
+    r = first ? std::array<double, 2>{v, v} : std::array<double, 2>{std::min(r[0], v), std::max(r[1], v)};
+  };
+  const double pairs[3][2] = {{*lo, *lo}, {*hi, *hi}, {*lo, *hi}};
+  for (int k = 0; k < 3; ++k) {
+    const double m_i = pairs[k][0], m_j = pairs[k][1], m_ij = dashpot_mass(false, m_i, m_j);
+    const Collision c = law.collision(m_ij, dashpot_mass(mean, m_i, m_j), law.clamped());
+    widen(s.m_ij, m_ij, k == 0);
+    widen(s.gamma_n, c.gamma_n, k == 0);
+    widen(s.restitution, c.restitution, k == 0);
+  }
+  for (const double m : {*lo, *hi}) {
+    const Collision c = law.collision(m, m, law.clamped());
+    widen(s.wall_m, m, m == *lo);
+    widen(s.wall_gamma_n, c.gamma_n, m == *lo);
+    widen(s.wall_restitution, c.restitution, m == *lo);
+  }
+  return s;
 }
 
 World::World(const Params& p)
@@ -74,6 +107,7 @@ World::World(const Params& p)
   integrator_ = make_integrator(p.integration.scheme, scene_.bodies);
   integrator_->threads = contacts_.threads();
   neighbours_.threads = contacts_.threads();
+  neighbours_.mean_mass = p.contact.damping_mass == "particle";
   ts_ = timestep_info(p_, contacts_.law(), scene_.bodies, *integrator_);
   dt_ = p.integration.dt > 0 ? p.integration.dt : ts_.dt_auto;
   if (dt_ > ts_.dt_limit)

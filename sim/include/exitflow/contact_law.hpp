@@ -17,9 +17,10 @@
 //   [[gnu::always_inline]] inline void force(D d, V delta, V vn, V vt, V m_ij, double mu, double dt,
 //                                            V& xi, V& fn, V& ft) const;
 // d: the tag of V (Set(d, x): the constant x); delta: overlap (m, > 0); vn, vt: normal and tangential
-// contact velocity of A relative to B (m/s); m_ij: reduced mass (kg); mu: Coulomb coefficient of the
-// pair; dt: increment of the tangential spring xi (m, kept per contact; 0: evaluate without advancing
-// it); out: fn (N, along n from B to A, > 0 repels) and ft (N, along t = (-n_y, n_x)).
+// contact velocity of A relative to B (m/s); m_ij: the dashpots' mass (kg; the neighbour list's
+// dashpot_mass, neighbours.hpp): the reduced mass, or with contact.damping_mass: particle the pair's
+// mean mass; mu: Coulomb coefficient of the pair; dt: increment of the tangential spring xi (m, kept
+// per contact; 0: evaluate without advancing it); out: fn (N, along n from B to A, > 0 repels) and ft (N, along t = (-n_y, n_x)).
 // Friction = false: the scene has no friction (xi unused). Branches on V are IfThenElse, so that every
 // lane takes its own (each path gets the same bits: tests/test_simd.cpp).
 #pragma once
@@ -40,6 +41,7 @@ struct Collision {
   double omega_d;      // 1/s, damped frequency; 0 when overdamped
   double t_c;          // s, contact duration
   double restitution;  // -, normal restitution e (0 when overdamped)
+  double gamma_n;      // the normal dashpot's coefficient of this pair (spring_dashpot: 1/s; 0: none)
 };
 
 class ContactLaw {
@@ -61,11 +63,15 @@ class ContactLaw {
   virtual double damping_tangential(double inv_m, double delta_max) const = 0;
   // s, damped duration of a contact whose spring has natural frequency omega (1/s).
   virtual double contact_time(double omega) const = 0;
-  // Head-on collision of reduced mass m_ij (kg); clamped: with F_n = max(0, F_n) in the force.
-  virtual Collision collision(double m_ij, bool clamped) const = 0;
+  // Head-on collision of reduced mass m_ij (kg) whose dashpots use the mass m_d (kg: m_ij, or with
+  // contact.damping_mass: particle the pair's mean mass, dashpot_mass in neighbours.hpp); clamped: with
+  // F_n = max(0, F_n) in the force.
+  virtual Collision collision(double m_ij, double m_d, bool clamped) const = 0;
   // Whether the scene clamps F_n (contact.clamp_normal); collision(m_ij) uses it.
   virtual bool clamped() const = 0;
-  Collision collision(double m_ij) const { return collision(m_ij, clamped()); }
+  // The same with m_d = m_ij (contact.damping_mass: reduced).
+  Collision collision(double m_ij, bool clamped) const { return collision(m_ij, m_ij, clamped); }
+  Collision collision(double m_ij) const { return collision(m_ij, m_ij, clamped()); }
 };
 
 // A law's coefficients as the scene sets them: its struct of keys (laws/*.hpp: the members with their

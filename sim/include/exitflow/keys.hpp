@@ -38,6 +38,10 @@ struct Key {
   std::vector<std::string> choices;  // names, where they are fixed here
   std::string doc;                   // what the key means
   Registered names = Registered::none;  // names, where a registry holds them
+  // A number given instead of the key `instead_of` of its section (contact.restitution instead of
+  // contact.gamma_n): NaN, its default, or null in a scene file, means not given. A scene that gives
+  // both is an error, and the resolved scene writes the one in use (scene.cpp).
+  std::string instead_of = "";
 };
 
 // The keys of one scene, in order: each struct adds its own into the section it is read from.

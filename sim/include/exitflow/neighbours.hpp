@@ -25,11 +25,19 @@
 
 namespace exitflow {
 
+// kg, the mass of the contact laws' dashpots for bodies of masses m_i and m_j (m_j = 0: a wall), as
+// contact.damping_mass says (params.hpp): the reduced mass m_i m_j / (m_i + m_j), or (mean) the mean
+// mass (m_i + m_j) / 2; m_i against a wall.
+inline double dashpot_mass(bool mean, double m_i, double m_j) {
+  if (m_j == 0) return m_i;
+  return mean ? 0.5 * (m_i + m_j) : m_i * m_j / (m_i + m_j);
+}
+
 struct PairList {
   std::vector<int> start;  // row i is [start[i], start[i+1])
   std::vector<int> i;      // row of each entry (so a step can run over the entries as one flat loop)
   std::vector<int> j;      // partner: j > i a particle, j < 0 the wall -1 - j; sorted within a row
-  std::vector<double> m_ij;  // kg, reduced mass of the pair (m_i against a wall): saves a division per contact
+  std::vector<double> m_ij;  // kg, the pair's dashpot_mass (m_ij, or the mean mass): saves a division per contact
   std::vector<double> xi;  // m, tangential spring of the contact (empty when the scene has no friction)
   long version = 0;        // incremented at every rebuild (lets users cache structures derived from j)
   int rows() const { return static_cast<int>(start.size()) - 1; }
@@ -57,6 +65,7 @@ class Neighbours {
   double skin() const { return skin_; }
   double extra_range() const { return range_; }
   int threads = 1;  // contact.threads: the displacement check and the build (grid and rows)
+  bool mean_mass = false;  // contact.damping_mass: particle (the list's m_ij is then the mean mass)
   // Checkpoints: the list (pairs, order, contact history, version), the rebuild count and the
   // positions of the last build, so that a resumed run rebuilds at the same steps.
   void save(CheckpointOut& out) const;

@@ -29,6 +29,13 @@ struct ContactParams {
   // false: F_n is used as written (Eq. 4-6); true: F_n = max(0, F_n) in the force itself.
   // The friction cap always uses max(0, F_n).
   bool clamp_normal = false;
+  // The mass of the dashpots' m_ij gamma v (laws/spring_dashpot.hpp, hertz_mindlin.hpp; the springs and
+  // the inertia keep the reduced mass): "reduced", m_ij = m_i m_j / (m_i + m_j) as the paper's Eq. (6)
+  // is written; "particle", the reading that the dashpot uses the particle's mass: for a pair their mean
+  // mass (m_i + m_j) / 2, the same on both bodies so that Newton's third law holds, m for equal masses
+  // (twice m_ij: twice the damping); against a wall both are m_i. A law without a dashpot (helbing)
+  // ignores it.
+  std::string damping_mass = "reduced";
   // The laws' own keys that the scene sets (contact.NAME -> value; laws/*.hpp declare them with their
   // unit, default and range, and read them: a key not here has its default).
   std::map<std::string, double> coefficients;
@@ -56,6 +63,9 @@ struct ContactParams {
     t.add({"mu", "", &mu, closed(0, 10), {}, "Coulomb friction mu: |k_t xi| <= mu F_n"});
     t.add({"mu_wall", "(< 0: same as mu)", &mu_wall, closed(-1, 10), {}, "friction against walls; < 0 means \"same as mu\""});
     t.add({"clamp_normal", "", &clamp_normal, {}, {}, "true: F_n = max(0, F_n) in the force itself (the friction cap always clamps)"});
+    t.add({"damping_mass", "", &damping_mass, {}, {"reduced", "particle"},
+           "mass of the dashpots m gamma v: reduced, m_ij (Eq. 6 as written); particle, the mean mass (m_i + m_j)/2 "
+           "of the pair (m for equal masses; m_i against a wall)"});
     t.add({"threads", "", &threads, closed(1, 256), {}, "OpenMP threads of the step's loops (results bit-identical for any value)"});
     t.add({"simd", "", &simd, {}, {}, "vector instructions for disk and stadium contacts, polygons' segment tests and stadia's forces at a distance (results bit-identical to false)"});
     t.add({"sort_every", "rebuilds (0: off)", &sort_every, closed(0, 1e9), {}, "renumber the bodies by cell at every this many list builds (performance; ids in outputs unchanged; not bit-identical to 0)"});

@@ -14,6 +14,7 @@
 // Each stage is timed into StageTimes, which the benchmark and summary.json report.
 #pragma once
 
+#include <array>
 #include <memory>
 #include <random>
 #include <stdexcept>
@@ -44,6 +45,15 @@ struct TimeStepInfo {
   double dt_limit;     // s, stability limit of the scheme for the stiffest spring with its dashpot
   double m_pair;       // kg, reduced mass of the lightest pair (head-on, through the centres)
   double restitution;  // -, normal restitution of that pair (the law's closed form, with the scene's clamp)
+};
+
+// The head-on contacts over a scene's masses (exitflow show), each a [lo, hi]: of particle pairs, the
+// lightest two, the heaviest two and the lightest with the heaviest (so m_ij from half the lightest
+// mass to half the heaviest); of a particle against a wall, the lightest and the heaviest. With the
+// scene's clamp and dashpot mass (contact.clamp_normal, contact.damping_mass).
+struct CollisionSpread {
+  std::array<double, 2> m_ij, gamma_n, restitution;           // pairs: kg, Collision::gamma_n (1/s), -
+  std::array<double, 2> wall_m, wall_gamma_n, wall_restitution;  // against a wall: the particle's mass, ...
 };
 
 class World final : public Engine {
@@ -129,5 +139,6 @@ class World final : public Engine {
 
 // From the law's closed forms (contact_law.hpp) for the stiffest, lightest contact of the scene.
 TimeStepInfo timestep_info(const Params& p, const ContactLaw& law, const Bodies& b, const Integrator& scheme);
+CollisionSpread collision_spread(const Params& p, const ContactLaw& law, const Bodies& b);
 
 }  // namespace exitflow

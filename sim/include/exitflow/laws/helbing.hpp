@@ -60,8 +60,8 @@ class HelbingContact final : public ContactLaw {
   double contact_time(double omega) const override { return M_PI / omega; }
   bool clamped() const override { return false; }
   using ContactLaw::collision;
-  Collision collision(double m_ij, bool) const override {
-    Collision c;
+  Collision collision(double m_ij, double, bool) const override {
+    Collision c{};
     c.omega0 = c.omega_d = std::sqrt(k / m_ij);
     c.t_c = M_PI / c.omega0;
     c.restitution = 1.0;

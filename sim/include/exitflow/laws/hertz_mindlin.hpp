@@ -4,10 +4,10 @@
 //   F_n = sqrt(delta) (k_n delta - m_ij gamma_n v_n)                       (Hertz: k_n delta^(3/2))
 //   F_t = sqrt(delta) (-k_t xi - m_ij gamma_t v_t),  |k_t sqrt(delta) xi| <= mu max(0, F_n)
 //
-// delta, v_n, v_t, m_ij and the spring xi (Cundall-Strack: advanced by v_t dt, cut back to the Coulomb
-// limit when it slides) as in laws/spring_dashpot.hpp; contact.clamp_normal clamps F_n at zero as
-// there. The stiffnesses grow as sqrt(delta), the width of a Hertz contact, so the contact stiffens as
-// it is pressed: a collision is shorter and shallower at higher speed. k_n = (4/3) E* sqrt(R*) for
+// delta, v_n, v_t, m_ij (the dashpots' mass: contact.damping_mass) and the spring xi (Cundall-Strack:
+// advanced by v_t dt, cut back to the Coulomb limit when it slides) as in laws/spring_dashpot.hpp;
+// contact.clamp_normal clamps F_n at zero as there. The stiffnesses grow as sqrt(delta), the width of a
+// Hertz contact, so the contact stiffens as it is pressed: a collision is shorter and shallower at higher speed. k_n = (4/3) E* sqrt(R*) for
 // spheres of effective modulus E* and radius R*; the defaults give the stiffness and damping of the
 // paper's spring_dashpot (k_n = 1e6 N/m, gamma_n = 40 1/s, k_t = 1e5 N/m) at an overlap of 1 mm.
 //
@@ -100,18 +100,20 @@ class HertzMindlin final : public ContactLaw {
   double contact_time(double omega) const override { return 2 * duration_integral() * std::sqrt(15.0 / 8.0) / omega; }
   bool clamped() const override { return clamp_normal; }
   using ContactLaw::collision;
-  // The head-on contact at v_ref: m_ij delta'' = -F_n(delta, delta') from delta = 0, by fourth-order
-  // Runge-Kutta in steps of 1/4000 of the undamped duration, until delta = 0 (clamped: until F_n = 0),
-  // the end found by linear interpolation within the last step. omega_d: pi / t_c.
-  Collision collision(double m_ij, bool clamped) const override {
-    Collision c;
+  // The head-on contact at v_ref: m_ij delta'' = -F_n(delta, delta') from delta = 0, the dashpot's
+  // mass m_d (contact.damping_mass), by fourth-order Runge-Kutta in steps of 1/4000 of the undamped
+  // duration, until delta = 0 (clamped: until F_n = 0), the end found by linear interpolation within
+  // the last step. omega_d: pi / t_c.
+  Collision collision(double m_ij, double m_d, bool clamped) const override {
+    Collision c{};
+    c.gamma_n = gamma_n;
     c.omega0 = omega_normal(1 / m_ij);
     const double t0 = 2 * duration_integral() * largest_overlap(m_ij, v_ref) / v_ref;
     c.t_c = t0;
     c.restitution = 1.0;
     if (gamma_n > 0) {
-      // delta' = u, m_ij u' = -F_n; F_n = sqrt(delta) (k_n delta + m_ij gamma_n u), v_n = -u.
-      const auto force_n = [&](double x, double u) { return x > 0 ? std::sqrt(x) * (k_n * x + m_ij * gamma_n * u) : 0.0; };
+      // delta' = u, m_ij u' = -F_n; F_n = sqrt(delta) (k_n delta + m_d gamma_n u), v_n = -u.
+      const auto force_n = [&](double x, double u) { return x > 0 ? std::sqrt(x) * (k_n * x + m_d * gamma_n * u) : 0.0; };
       const auto ended = [&](double x, double u) { return x <= 0 || (clamped && force_n(x, u) <= 0); };
       const double h = t0 / 4000;
       double x = 0, u = v_ref, t = 0;
