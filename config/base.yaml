@@ -8,6 +8,16 @@
 # see docs/pipeline.md. The sizes (seeds, exit widths, windows) are the profiles'.
 published: config/published.yaml
 
+# Every sweep run (the experiments below) also coarse-grains its fields on the exit line, for the study of
+# the flow rates (workflow/studies/flowrates.py); fields only read the state, so the trajectories and Q are
+# the same bits with or without them. The profiles' `defaults:` add the windows.
+defaults:
+  measure.fields: exit
+  measure.fields_width: 0.18       # m, the Gaussian's standard deviation: d/2 (R/w = 1.5 D/d)
+  measure.fields_margin: 0.54      # m, 3 w beyond each edge: the line takes in all of the smoothed flux
+  measure.fields_points: 41        # along the line
+  measure.fields_interval: 0.01    # s, a sample about every 30 steps
+
 fit: {seed: 1, fixed_beta: 1.5}   # bootstrap: the profiles'; fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
 
 experiments:
@@ -69,6 +79,15 @@ experiments:
 table1: {experiment: table1}
 fig1: {variant: pedestrian-2.0, seed: 1, snapshot: 0}
 fig2d: {seed: 1}
+
+# Why the flow rates are what they are (workflow/studies/flowrates.py, paper/sections/flowrates.tex): the
+# exit-line fields of the sweeps' own runs (measure.fields: exit in `defaults:` above) against Janda et al.'s
+# profiles, and Janda's Q(D) beside the power law and Beverloo's.
+flowrates:
+  fitted: [fig2a, fig2b, pedexp]
+  profiles: [fig2a, fig2b, pedexp, table1]
+  tolerance: 0.03                # |Q_CG / Q_counted - 1|
+  alpha: 0.05                    # a form fits a series when P(chi2 >= chi2_fit) >= alpha
 
 # Helbing, Farkas & Vicsek's escape-panic room (workflow/rules/helbing.smk, paper/sections/helbing.tex):
 # 200 pedestrians leave the room of scenes/helbing_room.yaml; the escape time against the desired speed
@@ -194,7 +213,7 @@ bunker_size:
     disk-D12: {experiment: fig2a, value: "0.5", D_over_d: 12}                       # 4.32 m, the widest sweep exit
   headroom: 1.0                  # m, added to the height that the fill and re-injection band need, where the scene's is too low
   tolerance: 0.01                # -, "deep/wide enough": Q within this fraction of its fitted limit
-  set: {measure.force_times: [], measure.snapshot_times: []}   # no force files; the windows are the profiles'
+  set: {measure.force_times: [], measure.snapshot_times: [], measure.fields: none}   # no force files or fields; the windows are the profiles'
 
 # Sensitivity of Table 1 to the reproduction's open choices (issue 15, item 2; workflow/rules/fidelity.smk):
 # each choice changes the scene keys of `set` from the default for the Table 1 models it names (default: all
@@ -203,7 +222,7 @@ bunker_size:
 sensitivity:
   models: [granular-1.1, granular-2.0, pedestrian-1.1, pedestrian-2.0]
   headroom: 1.0                  # m, as bunker_size.headroom
-  set: {measure.force_times: [], measure.snapshot_times: []}
+  set: {measure.force_times: [], measure.snapshot_times: [], measure.fields: none}
   choices:
     size_rule: {set: {particles.size_rule: equal_width}}         # default equal_area
     target_depth: {set: {pedestrian.target_depth: 2.0}, models: [pedestrian-1.1, pedestrian-2.0]}   # m, default 0.5
@@ -213,6 +232,10 @@ sensitivity:
     steps_25: {set: {integration.steps_per_tc: 25}}              # -, default 70
     steps_200: {set: {integration.steps_per_tc: 200}}            # -, default 70
     count_1200: {set: {particles.count: 1200}}                   # -, default 600 (the scenes' fill)
-    # The paper's own statements (issue 31, item 2): its text's d = 0.3 m at Table 1's 2.73 m exit (9.1
-    # diameters instead of 7.6), the fill's area kept (600 (0.36/0.3)^2 = 864 particles)
-    diameter_300mm: {set: {particles.diameter: 0.3, particles.count: 864}}   # m, default 0.36
+    # The paper's own statements (issue 31, item 2): its e_n = 0.3 (gamma_n per pair from the closed form:
+    # about 100 1/s for the disks' pairs instead of 40); its dashpot read with the particle's mass instead of
+    # m_ij (e_n 0.39 for an equal pair); its d = 0.3 m at Table 1's 2.73 m exit (9.1 diameters instead of
+    # 7.6), the fill's area kept (600 (0.36/0.3)^2 = 864 particles)
+    paper_restitution: {set: {contact.restitution: 0.3}}                  # -, default: gamma_n = 40 1/s
+    particle_mass_dashpot: {set: {contact.damping_mass: particle}}        # default reduced (m_ij)
+    paper_diameter: {set: {particles.diameter: 0.3, particles.count: 864}}   # m, default 0.36

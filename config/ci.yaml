@@ -140,4 +140,5 @@ sensitivity:
     steps_25: ~
     steps_200: ~
     count_1200: ~
-    diameter_300mm: ~
+    particle_mass_dashpot: ~
+    paper_diameter: ~

@@ -380,6 +380,22 @@ properties:
           replicates: {type: integer, minimum: 100, description: "bootstrap replicates (the runs resampled within each v0)"}
           seed: {type: integer, minimum: 0, description: "seed of numpy's random Generator for the bootstrap"}
       set: {$ref: "#/definitions/overrides"}
+  flowrates:
+    type: object
+    description: "why the flow rates are what they are (workflow/studies/flowrates.py): the exit's profiles and Janda's Q(D)"
+    additionalProperties: false
+    required: [fitted, profiles]
+    properties:
+      fitted:
+        type: array
+        items: {type: string}
+        description: "experiments whose Q(D) fits (data/<exp>_fit.json) the three forms are compared on"
+      profiles:
+        type: array
+        items: {type: string}
+        description: "experiments whose runs' exit-line fields (measure.fields: exit, in the config's defaults) are read"
+      tolerance: {type: number, exclusiveMinimum: 0, default: 0.03, description: "|Q_CG / Q - 1| allowed (dimensionless)"}
+      alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "a form fits when P(chi2 >= its chi2) >= alpha"}
   social:
     type: object
     description: "the paper's model with social repulsion, clogging statistics, claim C8 (workflow/rules/social.smk; run paths: workflow/scripts/social_design.py)"

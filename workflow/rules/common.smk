@@ -177,7 +177,7 @@ def movie_runs():
     kind, width = sweeps.widths(T1)[0]
     for v in MV["table1"]:
         sets = sweeps.overrides(config, TABLE1, v, kind, width)
-        sets.update({"measure.force_times": [], "measure.snapshot_times": []})
+        sets.update({"measure.force_times": [], "measure.snapshot_times": [], "measure.fields": "none"})
         runs[v] = (sweeps.scene_of(config, TABLE1, v), sets)
     if MV.get("helbing"):
         v0 = MV["helbing"]["v0"]

@@ -113,6 +113,14 @@ def fill_point(bunker, sensitivity):
                  (f"only {', '.join(tex(c) for c in prod)} produces" if prod else "none produces") +
                  " the published granular ordering (aspect 1.1 faster than 2.0) at this precision" +
                  (f", and {', '.join(tex(c) for c in rev)} reverses it" if rev else "") + ".")
+        within = [r["choice"] for r in rows if r.get("table1_all_within")]
+        best = max(rows, key=lambda r: r.get("table1_within", 0))
+        n = len(best.get("models", {}))
+        text += (" Of the readings of the paper's own statements and our choices, "
+                 + (f"{', '.join(tex(c) for c in within)} bring{'s' if len(within) == 1 else ''} all {n} Table~1 "
+                    "values within" if within else f"none brings all {n} Table~1 values within")
+                 + f" {fnum(sensitivity.get('sigmas', 2), 0)} standard errors of the published ones (at most "
+                 + f"{best.get('table1_within', 0)} of {n}, {tex(best['choice'])}).")
     return text
 
 
