@@ -14,8 +14,8 @@ published: config/published.yaml
 defaults:
   measure.fields: exit
   measure.fields_width: 0.18       # m, the Gaussian's standard deviation: d/2 (R/w = 1.5 D/d)
-  measure.fields_margin: 0.54      # m, 3 w beyond each edge: the line takes in all of the smoothed flux
-  measure.fields_points: 41        # along the line
+  measure.fields_margin: 1.08      # m, 6 w beyond each edge: the smoothed flux of the grains that converge on the exit from the side
+  measure.fields_points: 61        # along the line
   measure.fields_interval: 0.01    # s, a sample about every 30 steps
 
 fit: {seed: 1, fixed_beta: 1.5}   # bootstrap: the profiles'; fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
