@@ -33,7 +33,9 @@
 //   (i) silo_disks_fields_exit, _grid: silo_disks with coarse-grained fields (measure.fields) sampled every
 //       10 steps, as `exitflow run` samples them (its writers): on the exit line (50 points, w = 0.36 m,
 //       margin 3 w) and on the default grid over the silo (33 x 39 cells, w = 0.36 m); and _grid_100,
-//       the grid every 100 steps: the cost of fields against silo_disks.
+//       the grid every 100 steps: the cost of fields against silo_disks; _exit_pipeline: the exit line as
+//       the pipeline's sweeps measure it (w = 0.18 m, margin 6 w, 61 points, measure.fields_stress false:
+//       no contact records, so the vector contact path every step).
 //   (h) wide_silo_1e5_shuffled, _1e6_shuffled: the same with the bodies stored in a random order, as a
 //       long discharge with re-injection leaves them; run with --set contact.sort_every=K to renumber them
 //       by cell (docs/performance.md, round two, part six).
@@ -222,6 +224,9 @@ std::vector<Case> suite(bool quick) {
       {"silo_disks_fields_exit", "scenes/granular_silo.yaml",
        {"measure.fields=exit", "measure.fields_margin=1.08", "measure.fields_window=[0, 1e6]"}, warm, steps, false,
        {}, false, 10},
+      {"silo_disks_fields_exit_pipeline", "scenes/granular_silo.yaml",
+       {"measure.fields=exit", "measure.fields_width=0.18", "measure.fields_margin=1.08", "measure.fields_points=61",
+        "measure.fields_stress=false", "measure.fields_window=[0, 1e6]"}, warm, steps, false, {}, false, 10},
       {"silo_disks_fields_grid", "scenes/granular_silo.yaml", {"measure.fields=grid", "measure.fields_window=[0, 1e6]"},
        warm, steps, false, {}, false, 10},
       {"silo_disks_fields_grid_100", "scenes/granular_silo.yaml",

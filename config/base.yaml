@@ -17,6 +17,7 @@ defaults:
   measure.fields_margin: 1.08      # m, 6 w beyond each edge: the smoothed flux of the grains that converge on the exit from the side
   measure.fields_points: 61        # along the line
   measure.fields_interval: 0.01    # s, a sample about every 30 steps
+  measure.fields_stress: false     # the study needs no contact stress: no contact records, the vector path every step
 
 fit: {seed: 1, fixed_beta: 1.5}   # bootstrap: the profiles'; fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
 

@@ -356,3 +356,39 @@ TEST(Fields, ExitFluxMatchesTheCountedFlowRate) {
   EXPECT_NEAR(q_cg * window, q * window, 2.0);  // within two particles of the count
   EXPECT_EQ(r.summary["fields"]["exit_line"][0], -0.75 - 0.54);
 }
+
+// measure.fields_stress: false records no contacts on sample steps (the vector contact path every step):
+// the same trajectory and the same density, velocity, flux and kinetic stress, the contact stress nan.
+TEST(Fields, WithoutStressTheOtherFieldsAreTheSameBits) {
+  namespace fs = std::filesystem;
+  const auto run_with = [](const std::string& stress) {
+    const fs::path dir = fs::temp_directory_path() / ("exitflow_test_fields_stress_" + stress);
+    fs::remove_all(dir);
+    const Params p = load_scene("scenes/granular_silo.yaml",
+                                {"particles.count=150", "bunker.width=6", "bunker.height=8", "bunker.exit_width=1.5",
+                                 "bunker.settle_time=0.3", "measure.transient=1", "measure.window=2",
+                                 "measure.fields=exit", "measure.fields_width=0.18", "measure.fields_interval=0.005",
+                                 "measure.fields_stress=" + stress});
+    RunOptions opt;
+    opt.out_dir = dir.string();
+    const RunResult r = run_scene(p, opt);
+    std::ifstream csv(dir / "fields.csv");
+    std::vector<std::vector<std::string>> rows;
+    for (std::string line; std::getline(csv, line);) {
+      std::vector<std::string> cells;
+      std::stringstream ss(line);
+      for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+      rows.push_back(cells);
+    }
+    return std::make_pair(r.summary, rows);
+  };
+  const auto [with, a] = run_with("true");
+  const auto [without, b] = run_with("false");
+  EXPECT_EQ(with["exits_in_window"], without["exits_in_window"]);
+  EXPECT_EQ(with["fields"]["exit_flux"], without["fields"]["exit_flux"]);
+  ASSERT_EQ(a.size(), b.size());
+  for (size_t k = 1; k < a.size(); ++k) {
+    for (int c = 0; c < 12; ++c) EXPECT_EQ(a[k][c], b[k][c]) << "row " << k << " column " << a[0][c];  // x .. sk_yy
+    for (int c = 12; c < 16; ++c) EXPECT_EQ(b[k][c], "nan") << "row " << k << " column " << a[0][c];
+  }
+}

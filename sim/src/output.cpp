@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -465,7 +466,8 @@ class Trajectories final : public Writer {
 // fields.csv, and for a grid fields.vti, with measure.fields (fields.hpp): the coarse-grained fields at
 // the region's points, averaged over the samples, one every fields_interval s (whole steps, counted from
 // step 0) in fields_window; summary.json's `fields` says which files, how many samples, and for the exit
-// line the flux through it. A sample step records the contacts (wants_contacts), as a force output's.
+// line the flux through it. A sample step records the contacts (wants_contacts), as a force output's,
+// unless fields_stress is false: then no contact enters, and the contact stress is written as nan.
 class FieldsWriter final : public Writer {
  public:
   FieldsWriter(const Params& p, const Engine& e, std::string dir)
@@ -473,14 +475,18 @@ class FieldsWriter final : public Writer {
         region_(p.measure.fields.region),
         dt_(e.dt()),
         stride_(std::max(1L, std::lround(p.measure.fields.interval / e.dt()))),
+        stress_(p.measure.fields.stress),
         dir_(std::move(dir)) {
     const std::vector<double>& w = p.measure.fields.window;
     t0_ = w.empty() ? e.exit_open_time() + p.measure.transient : w[0];
     t1_ = w.empty() ? t0_ + p.measure.window : w[1];
   }
-  bool wants_contacts(double t) const override { return due(std::lround(t / dt_), t); }
+  bool wants_contacts(double t) const override { return stress_ && due(std::lround(t / dt_), t); }
   void after_step(const Engine& e, const std::vector<ContactRecord>* rec) override {
-    if (rec && due(e.steps(), e.time())) cg_.sample(e.bodies(), *rec);
+    static const std::vector<ContactRecord> none;
+    if (!due(e.steps(), e.time())) return;
+    if (stress_ && rec) cg_.sample(e.bodies(), *rec);
+    if (!stress_) cg_.sample(e.bodies(), none);
   }
   void describe(nlohmann::json& summary) const override {
     const std::vector<std::string> files = cg_.points().grid ? std::vector<std::string>{"fields.csv", "fields.vti"}
@@ -498,7 +504,9 @@ class FieldsWriter final : public Writer {
     summary["fields"] = f;
   }
   void finish(const Engine&, const RunResult&) override {
-    const std::vector<FieldValues> v = cg_.averages();
+    std::vector<FieldValues> v = cg_.averages();
+    if (!stress_)
+      for (FieldValues& a : v) a.sc_xx = a.sc_xy = a.sc_yx = a.sc_yy = std::numeric_limits<double>::quiet_NaN();
     std::string s = "x,y,phi,rho,n,vx,vy,jx,jy,sk_xx,sk_xy,sk_yy,sc_xx,sc_xy,sc_yx,sc_yy,samples\n";
     for (int k = 0; k < cg_.points().size(); ++k) {
       const Vec2 r = cg_.points().at(k);
@@ -523,8 +531,9 @@ class FieldsWriter final : public Writer {
         "<?xml version=\"1.0\"?>\n<VTKFile type=\"ImageData\" version=\"0.1\" byte_order=\"LittleEndian\">\n";
     s += fmt::format("<ImageData WholeExtent=\"0 {0} 0 {1} 0 0\" Origin=\"{2} {3} 0\" Spacing=\"{4} {5} 1\">\n"
                      "<Piece Extent=\"0 {0} 0 {1} 0 0\">\n"
-                     "<PointData Scalars=\"phi\" Vectors=\"velocity\" Tensors=\"stress\">\n",
-                     p.nx - 1, p.ny - 1, p.origin.x, p.origin.y, p.step.x, p.step.y);
+                     "<PointData Scalars=\"phi\" Vectors=\"velocity\" Tensors=\"{6}\">\n",
+                     p.nx - 1, p.ny - 1, p.origin.x, p.origin.y, p.step.x, p.step.y,
+                     stress_ ? "stress" : "kinetic_stress");
     std::vector<double> phi, rho, n, vel, flux, sk, sc, st;
     for (const FieldValues& a : v) {
       phi.push_back(a.phi);
@@ -543,8 +552,10 @@ class FieldsWriter final : public Writer {
     data_array(s, "Float64", "velocity", 3, vel);
     data_array(s, "Float64", "number_flux", 3, flux);
     data_array(s, "Float64", "kinetic_stress", 9, sk);
-    data_array(s, "Float64", "contact_stress", 9, sc);
-    data_array(s, "Float64", "stress", 9, st);
+    if (stress_) {
+      data_array(s, "Float64", "contact_stress", 9, sc);
+      data_array(s, "Float64", "stress", 9, st);
+    }
     s += "</PointData>\n</Piece>\n</ImageData>\n</VTKFile>\n";
     return s;
   }
@@ -552,6 +563,7 @@ class FieldsWriter final : public Writer {
   std::string region_;
   double dt_, t0_ = 0, t1_ = 0;
   long stride_;
+  bool stress_;
   std::string dir_;
 };
 }  // namespace

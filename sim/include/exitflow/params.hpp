@@ -292,6 +292,7 @@ struct FieldsParams {
   std::vector<double> from = {0, 0}, to = {1, 0};  // line
   int points = 50;             // line, exit
   double margin = 0.0;         // exit
+  bool stress = true;          // the contact stress (a sample step then records the contacts)
 
   void keys(KeyTable& t) {
     t.add({"fields", "", &region, {}, {"none", "grid", "line", "exit"}, "coarse-grained fields (fields.csv; a grid also fields.vti): none (off), a grid, a line, or the exit line y = 0 from -D/2 - fields_margin to D/2 + fields_margin"});
@@ -307,6 +308,7 @@ struct FieldsParams {
     t.add({"fields_to", "m", &to, {}, {}, "line: [x, y] of its last point"});
     t.add({"fields_points", "", &points, closed(2, 1e6), {}, "line, exit: points, evenly spaced, both ends included"});
     t.add({"fields_margin", "m", &margin, closed(0, 1e3), {}, "exit: the line reaches this far beyond each edge of the exit (3 fields_width takes in all of the flux)"});
+    t.add({"fields_stress", "", &stress, {}, {}, "the contact stress: a sample step records the contacts (the scalar contact loop; false: sc_* are nan, the vector path every step)"});
   }
 };
 
