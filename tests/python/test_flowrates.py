@@ -51,7 +51,8 @@ class Series(unittest.TestCase):
     def test_carrier(self):
         self.assertEqual(flowrates.carrier(0.9, 0.02, 0.05, 0.02), "velocity")
         self.assertEqual(flowrates.carrier(0.5, 0.02, 0.4, 0.02), "density")
-        self.assertEqual(flowrates.carrier(0.7, 0.1, 0.2, 0.1), "both")
+        self.assertEqual(flowrates.carrier(0.7, 0.05, 0.2, 0.05), "both")
+        self.assertEqual(flowrates.carrier(0.3, 0.02, -0.1, 0.02), "no excess")
         self.assertEqual(flowrates.carrier(math.nan, 0.1, 0.2, 0.1), "undecided")
 
     def test_passes(self):

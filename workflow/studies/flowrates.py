@@ -159,11 +159,15 @@ def saturation(xs, ys):
 
 
 def carrier(beta_v, beta_v_se, beta_phi, beta_phi_se):
-    """Which factor carries the exponent of Q beyond Beverloo's 3/2 (Q ~ phi_c v_c D; v_c ~ D^(1/2))."""
+    """Which factor carries the exponent of Q beyond Beverloo's 3/2 (Q ~ phi_c v_c D; v_c ~ D^(1/2)): the
+    excess is (beta_v - 1/2) + beta_phi; none when it is not above twice its error, else the larger part,
+    or both when the two parts lie within twice their combined error."""
     ev, ep = beta_v - 0.5, beta_phi
     if not (math.isfinite(ev) and math.isfinite(ep)):
         return "undecided"
     err = math.hypot(beta_v_se, beta_phi_se)
+    if ev + ep <= 2 * err:
+        return "no excess"
     if abs(ev - ep) <= 2 * err:
         return "both"
     return "velocity" if ev > ep else "density"
