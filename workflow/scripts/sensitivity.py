@@ -189,13 +189,13 @@ def main():
         for m in models:
             v = r["models"][m]
             if r["choice"] == "default":
-                cells.append(f"{fd(v['Q'])} $\\pm$ {fd(v['err'])}")
+                cells.append(f"{fd(v['Q'], 1)}$\\pm${fd(v['err'], 1)}")
             elif not v["run"]:
                 cells.append("--")
             else:
-                cells.append(f"{v['dQ']:+.2f} $\\pm$ {fd(v['dQ_err'])}")
+                cells.append(f"{v['dQ']:+.1f}$\\pm${fd(v['dQ_err'], 1)}")
         go = r["orderings"].get("granular-1.1 > granular-2.0")
-        gtxt = f"{go['diff']:+.2f} $\\pm$ {fd(go['err'])}" if go else "--"
+        gtxt = f"{go['diff']:+.1f}$\\pm${fd(go['err'], 1)}" if go else "--"
         label = "default: $Q$ (1/s)" if r["choice"] == "default" else esc(r["choice"])
         t.append(f"{label} & " + " & ".join(cells) + f" & {gtxt} & {r['granular_c5']} & "
                  f"{r['table1_within']}/{len(models)} \\\\")
