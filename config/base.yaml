@@ -136,6 +136,31 @@ social:
     level: 0.95                    # interval of alpha
     fig2a: {experiment: fig2a, D_over_d: [4]}   # fig2a's narrowest widths, analysed as they are
 
+# Obstacles before the exit (issue 32; workflow/studies/obstacles/, paper/sections/obstacles.tex): Q against a
+# disk obstacle's height h (its centre, in exit widths D) and size (its diameter / D) for a model = a value of a
+# sweep experiment (its scene and overrides at that exit width, the config's `defaults:` included), then the
+# model's `set`, then the obstacle; the obstacle-free point (h = infinity) is the sweep's own run. Claims C9 (an
+# obstacle can raise Q) and C10 (it reduces clogging), each judged by the criterion the module states.
+# A model may narrow the grid with its own D_over_d, sizes, heights, seeds.
+obstacles:
+  models:
+    granular: {experiment: fig2a, value: "0.5"}               # the disks of Fig. 2a, mu = 0.5, clog breaker 2 s
+    pedestrian: {experiment: pedexp, value: "2"}              # stadia of aspect 2, contacts only
+    pedestrian-social:                                        # the same with Helbing's repulsion (scenes/social_room.yaml's A, B)
+      experiment: pedexp
+      value: "2"
+      set: {forces: [social], social.A: 2545.0, social.B: 0.048, social.range: 0.48, social.walls: true}
+  D_over_d: [3, 5]               # a narrow exit, where obstacles matter, and a wider one
+  sizes: [0.5, 1]                # obstacle diameter / D
+  heights: [0.75, 1, 1.5, 2, 3]  # h / D, the obstacle's centre above the exit line
+  seeds: 3
+  alpha: 0.05                    # one-sided tests (Welch for Q, binomial for the clog rate), Holm over each family
+  delta: 0.05                    # the relative change of Q the power calculation sizes for (and C9's margin)
+  power: 0.8
+  level: 0.95                    # intervals (the ratio's upper bound is one-sided at this level)
+  budget_core_min: 30            # the full profile's cap on the study's own simulations (core-minutes)
+  clogging: {model: granular, D_over_d: 3, tmin_factor: 5, burst_factor: 5}   # the width of the clogging statistics
+
 # Numerics study (issue 5, workflow/rules/numerics.smk): small enough for the quick profile.
 numerics:
   collisions: {steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}

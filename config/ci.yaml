@@ -62,6 +62,10 @@ social:
       measure.transient: 2.0
       measure.window: 5.0
       measure.blocks: 4
+obstacles:
+  sizes: [1]
+  heights: [1, 2]
+  seeds: 2
 numerics:
   collisions:
     phases: 3

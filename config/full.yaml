@@ -58,6 +58,11 @@ social:
   clogging:
     fig2a:
       D_over_d: [4, 5]
+obstacles:             # within budget_core_min (measured: docs/pipeline.md)
+  seeds: 6
+  models:
+    pedestrian: {sizes: [0.5, 1], heights: [1, 1.5, 2], seeds: 3}
+    pedestrian-social: {sizes: [1], heights: [1, 1.5, 2], seeds: 2}
 numerics:
   collisions:
     phases: 100

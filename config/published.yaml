@@ -1,6 +1,6 @@
 # Copied verbatim from the project's shared/reference/published.yaml (the paper's published values and
-# claims C1-C8) so that a clone of this repository runs on its own; configs point here. The one
-# addition, helbing_escape_panic at the end, is another paper's (this project's external anchor).
+# claims C1-C8) so that a clone of this repository runs on its own; configs point here. The additions:
+# helbing_escape_panic at the end, another paper's (this project's external anchor), and claims C9, C10 (other papers').
 # Values published in the paper (shared/paper/scaling-laws-granular-pedestrian-flow.md).
 # The reproduction compares its own measurements against these; it never copies them into results.
 source: "Scaling Laws in Granular Flow and Pedestrian Flow (Powders & Grains 2013)"
@@ -51,6 +51,14 @@ claims:                # qualitative results, each to be reproduced or refuted w
     text: "Pedestrian-like particles deviate from Beverloo: exponent 1.9 +- 0.1."
   - id: C8
     text: "Future work proposed by the paper: a social repulsive force (Helbing et al.) may produce faster-is-slower."
+  # Not from the Powders & Grains paper: the paper's ref. [2] and a silo experiment, added by this project for the
+  # obstacles study (workflow/studies/obstacles/), which judges them; workflow/scripts/claims.py judges C1-C8 only.
+  - id: C9
+    text: "An obstacle before the exit can raise the flow rate."
+    source: "F. Alonso-Marroquin, S. I. Azeezullah, S. A. Galindo-Torres and L. M. Olsen-Kettle, Bottlenecks in granular flow: when does an obstacle increase the flow rate in an hourglass?, Phys. Rev. E 85, 020301(R) (2012); the paper's ref. [2]"
+  - id: C10
+    text: "An obstacle above the outlet reduces clogging (up to about two orders of magnitude fewer clogs) with little change of the flow rate."
+    source: "I. Zuriguel, A. Janda, A. Garcimartin, C. Lozano, R. Arevalo and D. Maza, Silo clogging reduction by the presence of an obstacle, Phys. Rev. Lett. 107, 278001 (2011)"
 
 # Not from the Powders & Grains paper: the external anchor of the escape-panic room (scenes/helbing_room.yaml,
 # workflow/rules/helbing.smk), added by this project; the rest of this file is the copy of shared/.

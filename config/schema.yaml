@@ -396,6 +396,49 @@ properties:
         description: "experiments whose runs' exit-line fields (measure.fields: exit, in the config's defaults) are read"
       tolerance: {type: number, exclusiveMinimum: 0, default: 0.03, description: "|Q_CG / Q - 1| allowed (dimensionless)"}
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "a form fits when P(chi2 >= its chi2) >= alpha"}
+  obstacles:
+    type: object
+    description: "obstacles before the exit (workflow/studies/obstacles/): Q, phi_c, v_c and clogging against a disk obstacle's height and size; claims C9, C10"
+    additionalProperties: false
+    required: [models, D_over_d, sizes, heights, seeds, clogging]
+    properties:
+      models:
+        type: object
+        minProperties: 1
+        description: "model name -> a value of a sweep experiment, its overrides, optionally its own grid"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [experiment, value]
+          properties:
+            experiment: {type: string, description: "a sweep experiment (experiments:)"}
+            value: {type: [string, number], description: "one of its values (as in its run paths)"}
+            set:                 # as definitions/overrides, but a key may name a capital symbol (social.A, social.B)
+              type: object
+              propertyNames: {pattern: "^[a-z_]+(\\.[A-Za-z_0-9]+)*$"}
+              additionalProperties: {type: [number, string, boolean, array]}
+            D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+            sizes: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+            heights: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+            seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}]}
+      D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "exit widths in the experiment's d"}
+      sizes: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "obstacle diameter / D"}
+      heights: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "h / D, the obstacle's centre above the exit line"}
+      seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}], description: "n (1..n) or a list"}
+      alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "level of the one-sided tests, Holm over each family"}
+      delta: {type: number, exclusiveMinimum: 0, default: 0.05, description: "relative change of Q sized for (power) and C9's margin"}
+      power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.8}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "level of the intervals"}
+      budget_core_min: {type: number, exclusiveMinimum: 0, default: 30, description: "the full profile's cap on the study's simulations (core-minutes), stated in the paper"}
+      clogging:
+        type: object
+        additionalProperties: false
+        required: [model, D_over_d]
+        properties:
+          model: {type: string, description: "a model of models: (with the clog breaker on)"}
+          D_over_d: {type: number, exclusiveMinimum: 0, description: "one of its exit widths"}
+          tmin_factor: {type: number, exclusiveMinimum: 0, default: 5, description: "lapse tail fit above this x the median lapse"}
+          burst_factor: {type: number, exclusiveMinimum: 0, default: 5, description: "a burst ends at a lapse longer than this x the median lapse"}
   social:
     type: object
     description: "the paper's model with social repulsion, clogging statistics, claim C8 (workflow/rules/social.smk; run paths: workflow/scripts/social_design.py)"
