@@ -43,16 +43,19 @@ do for [term = 1:2] {
     set multiplot layout 1, 2 title plottitle noenhanced
     set ylabel "<s> (exits per clog)"
     set logscale y
-    plot clogfile using (strcol("size") eq "" ? NaN : column("h")):(finite(column("s_mean"))) \
+    # the sizes side by side: h/D shifted by 0.1 (size - 0.75)
+    plot clogfile using (strcol("size") eq "" ? NaN : column("h") + 0.1 * (column("size") - 0.75)):(finite(column("s_mean"))) \
            with points pt 7 ps 0.6 lc rgb "#1f77b4" title "with an obstacle", \
          clogfile using (strcol("size") eq "" ? 0.6 : NaN):(finite(column("s_mean"))) \
            with points pt 5 ps 0.8 lc rgb "black" title "none (drawn at h/D = 0.6)"
     set ylabel "R (clog rate none / obstacle)"
-    plot clogfile using (strcol("size") eq "" ? NaN : column("h")):(finite(column("R"))):(finite(column("R_lo"))):(finite(column("R_hi"))) \
+    set yrange [0.1:1000]
+    plot clogfile using (strcol("size") eq "" ? NaN : column("h") + 0.1 * (column("size") - 0.75)):(finite(column("R"))):(finite(column("R_lo"))):(finite(column("R_hi"))) \
            with yerrorbars pt 7 ps 0.6 lc rgb "#d62728" title "R [interval]", \
          zuriguel with lines dt 2 lc rgb "#555555" title "Zuriguel et al. (~100)", \
          1 with lines lc rgb "#aaaaaa" notitle
     unset logscale y
+    set autoscale y
     unset multiplot
   }
   set output
