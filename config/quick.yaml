@@ -44,10 +44,10 @@ social:
       measure.clog_time: 15.0
   silo:
     D_over_d: [2.5, 3]
-obstacles:             # reduced (the paper says what the power calculation asks for): the pedestrians at one size, two heights
-  models:
+obstacles:             # reduced (the paper says what the power calculation asks for): the pedestrians at one size and two
+  models:                # heights; the social repulsion (about 55 s a run, 3.5x the contacts-only model) only in full
     pedestrian: {sizes: [1], heights: [1, 2], seeds: 2}
-    pedestrian-social: {sizes: [1], heights: [1, 2], seeds: 2}
+    pedestrian-social: ~
 numerics:
   collisions:
     phases: 20

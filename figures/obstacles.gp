@@ -10,7 +10,7 @@ set datafile missing ""
 set datafile columnheaders
 set grid lc rgb "#dddddd"
 set key outside right top font ",7" noenhanced
-if (!exists("zuriguel")) zuriguel = 100
+zuriguel = exists("zuriguel") ? real(zuriguel) : 100   # given as a string by the rule
 n = words(series)
 sel(i) = strcol("series") eq word(series, i)
 colour(i) = word("#1f77b4 #d62728 #2ca02c #ff7f0e #9467bd #8c564b #e377c2 #7f7f7f #bcbd22 #17becf", (i - 1) % 10 + 1)
@@ -49,10 +49,10 @@ do for [term = 1:2] {
          clogfile using (strcol("size") eq "" ? 0.6 : NaN):(finite(column("s_mean"))) \
            with points pt 5 ps 0.8 lc rgb "black" title "none (drawn at h/D = 0.6)"
     set ylabel "R (clog rate none / obstacle)"
-    set yrange [0.1:1000]
+    set yrange [0.01:1000]
     plot clogfile using (strcol("size") eq "" ? NaN : column("h") + 0.1 * (column("size") - 0.75)):(finite(column("R"))):(finite(column("R_lo"))):(finite(column("R_hi"))) \
            with yerrorbars pt 7 ps 0.6 lc rgb "#d62728" title "R [interval]", \
-         zuriguel with lines dt 2 lc rgb "#555555" title "Zuriguel et al. (~100)", \
+         zuriguel + 0 * x with lines dt 2 lc rgb "#555555" title "Zuriguel et al. (~100)", \
          1 with lines lc rgb "#aaaaaa" notitle
     unset logscale y
     set autoscale y

@@ -48,6 +48,13 @@ class Ratio(unittest.TestCase):
         self.assertTrue(math.isnan(flow.ratio(1.0, 0.1, 0.0, 0.1)[0]))
 
 
+class Q(unittest.TestCase):
+    def test_the_flowing_rate_only_with_the_breaker(self):
+        s = {"flow_rate": 3.0, "flow_rate_stderr": 0.3, "flow_rate_flowing": 4.0, "flow_rate_flowing_stderr": 0.4}
+        self.assertEqual(flow.q_of(s, 2.0), (4.0, 0.4))
+        self.assertEqual(flow.q_of(s, 0.0), (3.0, 0.3))
+
+
 class Power(unittest.TestCase):
     def test_closed_form(self):
         # sigma = delta Q0, alpha 0.05 one-sided, power 0.8: 2 (1.6449 + 0.8416)^2 = 12.37 -> 13
@@ -82,6 +89,15 @@ class C9(unittest.TestCase):
         pts = finish([point("g", None, None, [10.0, 10.02, 9.98, 10.01]), point("g", 1, 1, [9.0, 9.02, 8.98, 9.01]),
                       point("g", 1, 2, [10.0, 10.01, 9.99, 10.0])])
         self.assertEqual(flow.judge_c9(pts, 0.05, 0.05)["verdict"], "not reproduced")
+
+    def test_a_point_that_clogs_for_good_is_no_raise(self):
+        pts = finish([point("g", None, None, [10.0, 10.02, 9.98]), point("g", 1, 1, [30.0]),
+                      point("g", 1, 2, [10.0, 10.01, 9.99])])
+        pts[1]["stuck"] = 2
+        out = flow.judge_c9(pts, 0.05, 0.05)
+        self.assertEqual(out["family"], 2)
+        self.assertFalse(pts[1]["raised"])
+        self.assertEqual(out["verdict"], "not reproduced")
 
     def test_a_wide_null_is_inconclusive(self):
         pts = finish([point("g", None, None, [10.0, 12.0]), point("g", 1, 1, [9.0, 12.0])])

@@ -73,7 +73,7 @@ def analyse(config, inputs, out):
     c10 = clog.judge_c10(crows, float(b["alpha"]))
     write_csv(out.runs, ["model", "D_over_d", "size", "h", "seed", "status", "Q", "Q_stderr", "clogs", "exits",
                          "sim_time", "wall_seconds", "dir"], runs)
-    cols = ["model", "D_over_d", "size", "h", "runs", "n", "Q_mean", "Q_sd", "Q_se", "Q_block", "Q0", "n0",
+    cols = ["model", "D_over_d", "size", "h", "runs", "n", "stuck", "Q_mean", "Q_sd", "Q_se", "Q_block", "Q0", "n0",
             "ratio", "ratio_se", "upper", "p", "raised", "phi_c", "v_c", "phi_ratio", "v_ratio", "clogs", "exits",
             "s_mean", "wall_seconds"]
     for p in pts:

@@ -1,7 +1,8 @@
 """Clogging with an obstacle, and claim C10: at the clogging width (the block's clogging.model at
 clogging.D_over_d, the clog breaker on), per point:
 
-    clogs, exits      summed over its seeds (summary.json: clogs_in_window, exits_in_window)
+    clogs, exits      summed over its stable seeds (summary.json: clogs_in_window, exits_in_window; a run
+                      that clogged for good, status clogged, adds its last clog: `stuck` counts them)
     <s> = exits / clogs   the mean avalanche size (exits between clogs)
     rho               the clog rate per exit against the obstacle-free point's, (k / E) / (k0 / E0); given
                       K = k + k0 clogs, k ~ Binomial(K, pi) with pi = E rho / (E rho + E0), so the exact
@@ -65,7 +66,7 @@ def rows(points, model, D, level, tmin_factor, burst_factor, paths):
         key = (p["model"], p["D_over_d"], p["size"], p["h"])
         runs = [clogging.read_run(s) for s in paths[key]]
         lapse, _ = clogging.analyse(runs[0]["set"], runs, tmin_factor, burst_factor, level)
-        out.append({"size": p["size"], "h": p["h"], "n": p["n"], "clogs": p["clogs"], "exits": p["exits"],
+        out.append({"size": p["size"], "h": p["h"], "n": p["n"], "stuck": p["stuck"], "clogs": p["clogs"], "exits": p["exits"],
                     "s_mean": p["s_mean"], "rho": rho, "R": inv(rho), "R_lo": inv(hi), "R_hi": inv(lo),
                     "p": pv if p["size"] is not None else math.nan, "ratio": p["ratio"], "ratio_se": p["ratio_se"],
                     "median_lapse": lapse["median"], "alpha": lapse["alpha"], "alpha_lo": lapse["alpha_lo"],

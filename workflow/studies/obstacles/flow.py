@@ -27,7 +27,9 @@ from studies.flowrates import centre_fits, read_profile
 CRITERION_C9 = (
     "The family: every obstacle point (model, $D/d$, size, $h$) with at least 2 seeds there and at the "
     "obstacle-free point of its model and width. At each, a one-sided Welch test of $Q(h) > Q_0$ on the seeds' "
-    "$Q$; Holm's correction over the whole family at $\\alpha = {alpha:g}$ (decided before the runs). "
+    "$Q$; Holm's correction over the whole family at $\\alpha = {alpha:g}$ (decided before the runs); $Q$ "
+    "is the runs' flowing-state rate, and a point where a run clogged for good (the clog breaker did not "
+    "restart the flow) counts as no raise ($p = 1$, and its bound as below the margin). "
     "Reproduced when some point's test rejects; not reproduced when none does and at every point the "
     "one-sided {level:g}\\,\\% upper bound of $Q/Q_0$ (its propagated error, Student $t$ with "
     "$\\min(n, n_0) - 1$ degrees of freedom) lies below $1 + \\delta$, $\\delta = {delta_pct:g}\\,\\%$ "
@@ -36,11 +38,11 @@ CRITERION_C9 = (
 )
 
 
-def q_of(s):
-    """A run's Q and its block error: the flowing-state rate with the clog breaker on, else the plain one."""
-    if float(s.get("clog_break") or 0) > 0 or s.get("flow_rate_flowing") is not None:
-        if s.get("flow_rate_flowing") is not None:
-            return float(s["flow_rate_flowing"]), float(s.get("flow_rate_flowing_stderr") or math.nan)
+def q_of(s, clog_break):
+    """A run's Q and its block error: the flowing-state rate with the clog breaker on (clog_break > 0, s),
+    else the plain one (workflow/scripts/aggregate.py's choice)."""
+    if clog_break > 0 and s.get("flow_rate_flowing") is not None:
+        return float(s["flow_rate_flowing"]), float(s.get("flow_rate_flowing_stderr") or math.nan)
     q = s.get("flow_rate")
     return (float(q) if q is not None else math.nan), float(s.get("flow_rate_stderr") or math.nan)
 
@@ -50,7 +52,7 @@ def read(points, summaries):
     rows = []
     for p, path in zip(points, summaries):
         s, scene, prof = read_profile(path)
-        q, q_err = q_of(s)
+        q, q_err = q_of(s, float((scene.get("measure") or {}).get("clog_break") or 0))
         rows.append({"model": p["model"], "D_over_d": p["D_over_d"], "size": p["size"], "h": p["h"],
                      "seed": p["seed"], "status": s.get("status", "missing"), "Q": q, "Q_stderr": q_err,
                      "clogs": int(s.get("clogs_in_window") or 0), "exits": int(s.get("exits_in_window") or 0),
@@ -100,8 +102,12 @@ def summarise(rows):
             v = -np.mean([p["vy"] for p in prof], axis=0)
             phi = np.mean([p["phi"] for p in prof], axis=0)
             vc, _, phic, _ = centre_fits(x, v, phi, ok[0]["exit_width"] / 2)
-        clogs, exits = sum(r["clogs"] for r in ok), sum(r["exits"] for r in ok)
-        out.append({"model": model, "D_over_d": D, "size": size, "h": h, "runs": len(rs), "n": n,
+        # clogging counts every stable run; a run that clogged for good (the breaker did not restart it:
+        # status clogged) adds its last clog
+        stable = [r for r in rs if r["status"] in ("ok", "clogged")]
+        stuck = sum(r["status"] == "clogged" for r in rs)
+        clogs, exits = sum(r["clogs"] for r in stable) + stuck, sum(r["exits"] for r in stable)
+        out.append({"model": model, "D_over_d": D, "size": size, "h": h, "runs": len(rs), "n": n, "stuck": stuck,
                     "Q_mean": float(np.mean(q)) if n else math.nan, "Q_sd": sd,
                     "Q_se": sd / math.sqrt(n) if n >= 2 else math.nan, "Q_block": block,
                     "phi_c": phic, "v_c": vc, "clogs": clogs, "exits": exits,
@@ -139,15 +145,17 @@ def power_rows(points, delta, alpha, power, m, seeds):
 def judge_c9(points, alpha, delta, level=0.95):
     """Holm over the family, then the verdict of every model and overall (CRITERION_C9). Sets each
     point's `raised` (True, False, None: not in the family) and `upper` (the ratio's upper bound)."""
-    family = [p for p in points if p["size"] is not None and p["n"] >= 2 and p["n0"] >= 2
-              and math.isfinite(p["p"])]
-    for p, rej in zip(family, holm([p["p"] for p in family], alpha)):
-        p["raised"] = bool(rej)
-    for p in points:
-        if p["size"] is not None and p["n"] >= 2 and p["n0"] >= 2 and math.isfinite(p["ratio_se"]):
+    for p in points:  # a point where a run clogged for good is no raise: p = 1, its bound below any margin
+        if p["size"] is not None and p.get("stuck", 0) > 0:
+            p["p"], p["upper"] = 1.0, -math.inf
+        elif p["size"] is not None and p["n"] >= 2 and p["n0"] >= 2 and math.isfinite(p["ratio_se"]):
             p["upper"] = p["ratio"] + stats.t.ppf(level, min(p["n"], p["n0"]) - 1) * p["ratio_se"]
         else:
             p["upper"] = math.nan
+    family = [p for p in points if p["size"] is not None and p["n0"] >= 2 and math.isfinite(p["p"])
+              and (p["n"] >= 2 or p.get("stuck", 0) > 0)]
+    for p, rej in zip(family, holm([p["p"] for p in family], alpha)):
+        p["raised"] = bool(rej)
 
     def verdict(ps):
         fam = [p for p in ps if p["raised"] is not None]

@@ -62,14 +62,15 @@ def interval(lo, hi):
 
 
 def clog_table(crows):
-    t = [HEADER, r"\begin{tabular}{@{}rrrrrlrrl@{}}",
-         r"\toprule size & $h/D$ & clogs & exits & $\langle s\rangle$ & $R$ [interval] & $p$ & $Q/Q_0$ & "
+    t = [HEADER, r"\begin{tabular}{@{}rrrrrrlrrl@{}}",
+         r"\toprule size & $h/D$ & stuck & clogs & exits & $\langle s\rangle$ & $R$ [interval] & $p$ & $Q/Q_0$ & "
          r"$\alpha$ (tail) \\ \midrule"]
     for r in crows:
-        R = "1" if r["size"] is None else (f(r["R"], 2) if math.isfinite(r["R"]) else r"$\infty$")
+        R = "1" if r["size"] is None else (f(r["R"], 2) if math.isfinite(r["R"]) else
+                                           "--" if math.isnan(r["R"]) else r"$\infty$")
         pv = p_value(r["p"])
         alpha = f(r["alpha"]) if r["alpha"] is not None else "--"
-        t.append(f"{fmt(r['size']) if r['size'] is not None else 'none'} & {h_text(r['h'])} & {r['clogs']} & "
+        t.append(f"{fmt(r['size']) if r['size'] is not None else 'none'} & {h_text(r['h'])} & {r['stuck']} & {r['clogs']} & "
                  f"{r['exits']} & {f(r['s_mean'])} & {R} {interval(r['R_lo'], r['R_hi']) if r['size'] else ''} & "
                  f"{bold(pv, r['reduced'])} & {fd(r['ratio'], 3)} & {alpha} \\\\")
     t += [r"\bottomrule", r"\end{tabular}"]
@@ -115,8 +116,8 @@ def write_all(config, pts, peaks, power, crows, c9, c10, runs, out):
          macro("ObHeights", listing(fmt(x) for x in b["heights"])),
          macro("ObSeeds", "; ".join(f"{esc(x)}: {seeds[x]}" for x in models)),
          macro("ObGrids", "; ".join(
-             f"{esc(x)}: $D/d$ = {listing(fmt(v) for v in design.grid(b, x)['D_over_d'])}, sizes "
-             f"{listing(fmt(v) for v in design.grid(b, x)['sizes'])}, $h/D$ = "
+             f"{esc(x)}: $D/d$ = {listing(fmt(v) for v in design.grid(b, x)['D_over_d'])}, size "
+             f"{listing(fmt(v) for v in design.grid(b, x)['sizes'])}~$D$, $h/D$ = "
              f"{listing(fmt(v) for v in design.grid(b, x)['heights'])}, {seeds[x]} seeds" for x in models)),
          macro("ObRuns", len(runs)), macro("ObPoints", len(pts)),
          macro("ObCoreMin", fd(sum(r["wall_seconds"] for r in runs) / 60, 1)),
@@ -141,6 +142,8 @@ def write_all(config, pts, peaks, power, crows, c9, c10, runs, out):
          macro("ObSNone", f(base["s_mean"])), macro("ObZuriguel", f"{clog.ZURIGUEL:g}"),
          macro("ObMagnitude", c10["magnitude"]),
          macro("ObReducedPoints", sum(bool(r["reduced"]) for r in crows)),
+         macro("ObStuckPoints", sum(p["stuck"] > 0 for p in pts)),
+         macro("ObStuckRuns", sum(p["stuck"] for p in pts)),
          ]
     if best:
         m += [macro("ObBestSeries", f"{esc(best['model'])}, $D/d = {fmt(best['D_over_d'])}$, size {fmt(best['size'])}~$D$"),
