@@ -8,6 +8,7 @@ import unittest
 import numpy as np
 
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow"))
+from pipeline import profiles  # noqa: E402
 from studies import flowrates  # noqa: E402
 
 
@@ -17,7 +18,7 @@ class Profiles(unittest.TestCase):
         x = np.linspace(-R - 0.3, R + 0.3, 81)
         u = np.clip(1 - (x / R) ** 2, 0, None)
         v, phi = 2.1 * np.sqrt(u), 0.8 * u ** (1 / 2.5)
-        vc, v_rms, phic, inv_nu = flowrates.centre_fits(x, v, phi, R)
+        vc, v_rms, phic, inv_nu = profiles.centre_fits(x, v, phi, R)
         self.assertAlmostEqual(vc, 2.1, places=6)
         self.assertLess(v_rms, 1e-9)
         self.assertAlmostEqual(phic, 0.8, places=4)
@@ -26,7 +27,7 @@ class Profiles(unittest.TestCase):
     def test_a_flat_velocity_profile_is_not_janda_s(self):
         R = 0.5
         x = np.linspace(-R, R, 41)
-        vc, v_rms, _, _ = flowrates.centre_fits(x, np.ones_like(x), np.full_like(x, 0.8), R)
+        vc, v_rms, _, _ = profiles.centre_fits(x, np.ones_like(x), np.full_like(x, 0.8), R)
         self.assertGreater(v_rms, 0.1)
 
 

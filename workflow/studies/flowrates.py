@@ -30,12 +30,12 @@ ratios of phi_c, v_c and the profiles' shape (the rest).
 import json
 import math
 import os
-import sys
 
 import numpy as np
 from scipy import optimize, stats
 
-from pipeline.results import get, read_run_files, write_csv
+from pipeline.profiles import centre_fits, read_profile
+from pipeline.results import get, write_csv
 from pipeline.sweeps import experiment, param_values, summaries
 from pipeline.tex import esc, f, fd, finite, macro, macro_name, read_csv, write
 
@@ -78,31 +78,6 @@ def figures(config):
 
 
 # --- one run, one point ------------------------------------------------------------------------------
-
-def read_profile(path):
-    """(summary, scene, rows of fields.csv as arrays by column) of one run."""
-    s, scene, _, _ = read_run_files(path)
-    fields = os.path.join(os.path.dirname(path), "fields.csv")
-    if not os.path.isfile(fields) or get(scene, "measure.fields") != "exit":
-        sys.exit(f"flowrates: {os.path.dirname(path)} has no exit-line fields: set measure.fields: exit in the "
-                 "config's defaults (config/base.yaml)")
-    rows = read_csv(fields)
-    return s, scene, {k: np.array([float(r[k]) for r in rows]) for k in rows[0]}
-
-
-def centre_fits(x, v, phi, R):
-    """v_c, its relative rms residual, phi_c and 1/nu of the profiles on |x| < R."""
-    inside = np.abs(x) < R
-    s = np.sqrt(1 - (x[inside] / R) ** 2)
-    vc = float(np.dot(v[inside], s) / np.dot(s, s))
-    v_rms = float(np.sqrt(np.mean((v[inside] - vc * s) ** 2)) / vc) if vc > 0 else math.nan
-    try:
-        (pc, inv_nu), _ = optimize.curve_fit(lambda u, a, b: a * np.power(1 - u * u, b), x[inside] / R, phi[inside],
-                                             p0=(max(phi[inside].max(), 1e-3), 0.5), bounds=([0, 0], [1, 10]))
-    except (RuntimeError, ValueError):
-        pc, inv_nu = float(phi[inside].max()), math.nan
-    return vc, v_rms, float(pc), float(inv_nu)
-
 
 def point(exp_name, value, group):
     """One exit width of one series: the seeds' profiles averaged, Janda's fits, Q_CG against Q."""

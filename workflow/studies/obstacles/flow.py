@@ -6,7 +6,7 @@ the clogs and exits in the window; the exit-line fields (fields.csv).
 Per point (model, D/d, size, h; its seeds): Q mean, SD, SE = SD / sqrt(n); the ratio r = Q / Q0 to the
 obstacle-free point of the same model and width (same seeds, independent runs) with its error by
 propagation, se_r = r sqrt((se / Q)^2 + (se0 / Q0)^2); the one-sided Welch p of Q > Q0; the seeds' fields
-averaged and fitted with Janda's profiles (studies.flowrates.centre_fits: v_c, phi_c), their ratios to the
+averaged and fitted with Janda's profiles (pipeline.profiles.centre_fits: v_c, phi_c), their ratios to the
 obstacle-free point's.
 Power (per model and width, from the obstacle-free point as the pilot): sigma, the seeds' SD of Q0 with 3
 seeds or more, else the RMS of the runs' block errors (a run's own estimate of its scatter); the seeds per
@@ -22,7 +22,7 @@ import numpy as np
 from scipy import stats
 
 from pipeline.stats import holm, welch_p
-from studies.flowrates import centre_fits, read_profile
+from pipeline.profiles import centre_fits, read_profile
 
 CRITERION_C9 = (
     "The family: every obstacle point (model, $D/d$, size, $h$) with at least 2 seeds there and at the "
