@@ -161,6 +161,16 @@ obstacles:
   level: 0.95                    # intervals (the ratio's upper bound is one-sided at this level)
   budget_core_min: 30            # the full profile's cap on the study's own simulations (core-minutes)
   clogging: {model: granular, D_over_d: 3, tmin_factor: 5, burst_factor: 5}   # the width of the clogging statistics
+  # Forces on people with and without a column (issue 32, item 4; workflow/studies/obstacles/loads.py): the force
+  # bands of Fig. 2d and the largest load at the door, in the pedestrian models above and in Helbing's room.
+  loads:
+    models: [pedestrian, pedestrian-social]  # of `models` above (those the profile keeps), at D_over_d
+    D_over_d: 3
+    column: {size: 1, h: 1.5, offset: 0.5}   # diameter, centre height, lateral offset (in D): off the door's axis, as Helbing et al.'s column
+    seeds: 3
+    snapshots: 5                 # force snapshots per pedestrian run, evenly over its measurement window
+    door: 1.5                    # "at the door": a centre within door x D of the exit's centre
+    helbing: {v0: [1.5, 5], seeds: 5, times: [10, 20, 30, 40]}   # m/s (the helbing block's room and tau); s after the door opened
 
 # Numerics study (issue 5, workflow/rules/numerics.smk): small enough for the quick profile.
 numerics:

@@ -66,6 +66,7 @@ obstacles:
   sizes: [1]
   heights: [1, 2]
   seeds: 2
+  loads: {seeds: 2, snapshots: 2, helbing: {v0: [5], seeds: 2, times: [1, 2], set: {particles.count: 30}}}   # 30: the column's cells leave too few rows for 40
 numerics:
   collisions:
     phases: 3

@@ -400,7 +400,7 @@ properties:
     type: object
     description: "obstacles before the exit (workflow/studies/obstacles/): Q, phi_c, v_c and clogging against a disk obstacle's height and size; claims C9, C10"
     additionalProperties: false
-    required: [models, D_over_d, sizes, heights, seeds, clogging]
+    required: [models, D_over_d, sizes, heights, seeds, clogging, loads]
     properties:
       models:
         type: object
@@ -439,6 +439,34 @@ properties:
           D_over_d: {type: number, exclusiveMinimum: 0, description: "one of its exit widths"}
           tmin_factor: {type: number, exclusiveMinimum: 0, default: 5, description: "lapse tail fit above this x the median lapse"}
           burst_factor: {type: number, exclusiveMinimum: 0, default: 5, description: "a burst ends at a lapse longer than this x the median lapse"}
+      loads:
+        type: object
+        description: "forces on people with and without a column (workflow/studies/obstacles/loads.py)"
+        additionalProperties: false
+        required: [models, D_over_d, column, seeds, snapshots, door, helbing]
+        properties:
+          models: {type: array, items: {type: string}, description: "pedestrian models of models: (those absent in a profile are left out)"}
+          D_over_d: {type: number, exclusiveMinimum: 0, description: "their exit width, in the experiment's d"}
+          column:
+            type: object
+            additionalProperties: false
+            required: [size, h]
+            properties:
+              size: {type: number, exclusiveMinimum: 0, description: "diameter / D"}
+              h: {type: number, exclusiveMinimum: 0, description: "centre above the exit line / D"}
+              offset: {type: number, default: 0, description: "lateral offset of the centre / D"}
+          seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}]}
+          snapshots: {type: integer, minimum: 1, description: "force snapshots per pedestrian run, evenly over its window"}
+          door: {type: number, exclusiveMinimum: 0, description: "the door: centres within door x D of the exit's centre"}
+          helbing:
+            type: object
+            additionalProperties: false
+            required: [v0, seeds, times]
+            properties:
+              v0: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "m/s, in the helbing block's room"}
+              seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}]}
+              times: {type: array, minItems: 1, items: {type: number, minimum: 0}, description: "s after the door opened"}
+              set: {type: object, description: "overrides of these runs, after the helbing block's (both arms)"}
   social:
     type: object
     description: "the paper's model with social repulsion, clogging statistics, claim C8 (workflow/rules/social.smk; run paths: workflow/scripts/social_design.py)"

@@ -5,6 +5,8 @@
 #           (model:D/d:size); the obstacle-free point is 1 (h = infinity, not drawn).
 # clogging: the mean avalanche size <s> (exits per clog) and the reduction factor R of the clog rate with its
 #           interval against h/D at the clogging width, every size; Zuriguel's ~100 dashed.
+# loads:    (loadsfile="data/obstacles_loads.csv", one row per scene) the largest load at the door and the share
+#           of people at risk (in danger or worse, Fig. 2d's bands) without and with the column, +- SE.
 set datafile separator comma
 set datafile missing ""
 set datafile columnheaders
@@ -23,6 +25,30 @@ do for [term = 1:2] {
   } else {
     set terminal pngcairo enhanced color size 1300,560 font "Helvetica,11"
     set output png
+  }
+  if (panel eq "loads") {
+    set multiplot layout 1, 2 title plottitle noenhanced
+    unset xlabel
+    set xrange [-0.5:*]
+    set offsets 0, 0.5, 0, 0
+    set xtics rotate by 20 right font ",8" noenhanced
+    set key top right font ",7"
+    set boxwidth 0.35
+    set style fill solid 0.6 border -1
+    set ylabel "largest load at the door (kN)"
+    set yrange [0:*]
+    plot loadsfile using (column(0) - 0.18):(column("door_max_none") / 1e3):(column("door_max_none_se") / 1e3):xtic(strcol("label")) \
+           with boxerrorbars lc rgb "#1f77b4" title "no column", \
+         loadsfile using (column(0) + 0.18):(column("door_max_column") / 1e3):(column("door_max_column_se") / 1e3) \
+           with boxerrorbars lc rgb "#d62728" title "column"
+    set ylabel "people at risk (%): in danger or worse"
+    plot loadsfile using (column(0) - 0.18):(100 * column("share_risk_none")):(100 * column("share_risk_none_se")):xtic(strcol("label")) \
+           with boxerrorbars lc rgb "#1f77b4" title "no column", \
+         loadsfile using (column(0) + 0.18):(100 * column("share_risk_column")):(100 * column("share_risk_column_se")) \
+           with boxerrorbars lc rgb "#d62728" title "column"
+    unset multiplot
+    set output
+    continue
   }
   set xlabel "h/D"
   set xrange [0.5:3.5]

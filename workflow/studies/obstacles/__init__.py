@@ -12,15 +12,15 @@ paper/sections/obstacles.tex; figures: figures/obstacles.gp.
     design.py   the runs (model x D/d x obstacle size x height x seed, and the obstacle-free point)
     flow.py     per run and per point: Q, Q/Q0 with its error, phi_c and v_c, the power calculation, C9
     clog.py     the avalanche size, the clog rate's reduction factor, the lapse statistics, C10
-    report.py   data/obstacles*.csv|json, paper/generated/obstacles_{vars,table,clog_table,power_table}.tex
-
-Forces on people with a column (issue 32, item 4) are not part of this study.
+    loads.py    forces on people with and without a column (issue 32, item 4): the pedestrian models and
+                Helbing's room, the force bands of Fig. 2d, the largest load at the door, Helbing's T_k
+    report.py   data/obstacles*.csv|json, paper/generated/obstacles_{vars,table,clog_table,power_table,loads_table}.tex
 """
 
 import math
 
 from pipeline.results import write_csv
-from studies.obstacles import clog, design, flow, report
+from studies.obstacles import clog, design, flow, loads, report
 
 BLOCK = "obstacles"
 OUTPUTS = {
@@ -28,16 +28,19 @@ OUTPUTS = {
     "runs": "data/obstacles_runs.csv",
     "clogging": "data/obstacles_clogging.csv",
     "power": "data/obstacles_power.csv",
+    "loads": "data/obstacles_loads.csv",
+    "loads_runs": "data/obstacles_loads_runs.csv",
     "json": "data/obstacles.json",
     "vars": "paper/generated/obstacles_vars.tex",
     "table": "paper/generated/obstacles_table.tex",
     "clog_table": "paper/generated/obstacles_clog_table.tex",
     "power_table": "paper/generated/obstacles_power_table.tex",
+    "loads_table": "paper/generated/obstacles_loads_table.tex",
 }
 
 
 def runs(config):
-    return [(p["dir"], p["run"]) for p in design.points(config)]
+    return [(p["dir"], p["run"]) for p in design.points(config) + loads.points(config)]
 
 
 def figures(config):
@@ -52,13 +55,22 @@ def figures(config):
                                {"panel": "clogging", "series": series, "zuriguel": clog.ZURIGUEL,
                                 "plottitle": f"Clogging against the obstacle's height, D/d = "
                                              f"{design.fmt(b['clogging']['D_over_d'])} {tail}"}),
+        "obstacles_loads": ("figures/obstacles.gp", {"pointsfile": "points", "clogfile": "clogging", "loadsfile": "loads"},
+                            {"panel": "loads", "series": series,
+                             "plottitle": f"Loads on people without and with a column {tail}"}),
     }
 
 
 def analyse(config, inputs, out):
     b, c = config[BLOCK], config[BLOCK]["clogging"]
-    points = design.points(config)
-    runs = flow.read(points, list(inputs.summaries))
+    points, lpoints = design.points(config), loads.points(config)
+    summaries = list(inputs.summaries)
+    runs = flow.read(points, summaries[:len(points)])
+    bands = report.bands(config["published"])
+    L = b["loads"]
+    lruns = loads.read(lpoints, summaries[len(points):], bands, float(L["door"]),
+                       float(config["helbing"]["fraction"]))
+    lpts = loads.summarise(lruns, bands)
     pts = flow.summarise(runs)
     c9 = flow.judge_c9(pts, float(b["alpha"]), float(b["delta"]), float(b["level"]))
     family = sum(p["size"] is not None for p in pts)
@@ -83,4 +95,8 @@ def analyse(config, inputs, out):
     write_csv(out.points, ["series"] + cols, pts)
     write_csv(out.power, list(power[0]), power)
     write_csv(out.clogging, list(crows[0]), crows)
-    report.write_all(config, pts, peaks, power, crows, c9, c10, runs, out)
+    write_csv(out.loads_runs, list(lruns[0]), lruns)
+    lwide = loads.wide(lpts)
+    write_csv(out.loads, list(lwide[-1]), lwide)
+    report.write_all(config, pts, peaks, power, crows, c9, c10, runs, out,
+                     extra=report.write_loads(config, bands, lpts, lruns, out))

@@ -77,7 +77,8 @@ def clog_table(crows):
     return "\n".join(t) + "\n"
 
 
-def write_all(config, pts, peaks, power, crows, c9, c10, runs, out):
+def write_all(config, pts, peaks, power, crows, c9, c10, runs, out, extra=()):
+    """Everything but the loads' table; `extra`: more macros for obstacles_vars.tex (write_loads's)."""
     b, c = config["obstacles"], config["obstacles"]["clogging"]
     alpha, delta, level = float(b["alpha"]), float(b["delta"]), float(b["level"])
     clog_break = float(next((r["run"].keys().get("measure.clog_break", 0) for r in design.points(config)
@@ -161,7 +162,86 @@ def write_all(config, pts, peaks, power, crows, c9, c10, runs, out):
           macro("ObTopRatio", fd(t.get("ratio", math.nan), 3)), macro("ObTopS", f(t.get("s_mean", math.nan)))]
     for k, v in c9["models"].items():
         m.append(macro(macro_name("ObCNine", k.title()), v))
-    write(out.vars, "\n".join(m) + "\n")
+    write(out.vars, "\n".join(m + list(extra)) + "\n")
     print(f"obstacles: {len(runs)} runs, {len(pts)} points; C9 {c9['verdict']} {c9['models']}; "
           f"C10 {c10['verdict']} (R = {t.get('R')} [{t.get('R_lo')}, {t.get('R_hi')}], {c10['magnitude']} "
           f"Zuriguel's {clog.ZURIGUEL:g}) -> {out.json}")
+
+
+# --- forces on people with a column (loads.py) --------------------------------------------------------
+
+def bands(published):
+    """The force bands of the paper's Fig. 2d, name -> (lo, hi) in N (published.yaml force_categories)."""
+    with open(published) as fh:
+        return {k: (float(lo), float(hi)) for k, (lo, hi) in yaml.safe_load(fh)["force_categories"].items()}
+
+
+def pct(x, se=None):
+    if not math.isfinite(x):
+        return "--"
+    return f"{100 * x:.1f}" + (f" $\\pm$ {100 * se:.1f}" if se is not None and math.isfinite(se) else "")
+
+
+SHORT = {"in_danger": "danger", "severely_injured": "injured"}   # the bands' headers (published.yaml's names)
+
+
+def loads_table(bands, lpts):
+    names = list(bands)
+    t = [HEADER, r"\begin{tabular}{@{}llr" + "r" * len(names) + "rrrr@{}}",
+         r"\toprule scene & column & $n$ & " + " & ".join(esc(SHORT.get(n, n)) for n in names) +
+         r" & $F_{\mathrm{door}}$ (kN) & $p$ & $T_k$ (s) & $p$ \\ \midrule"]
+    for r in lpts:
+        door = f"{f(r['door_max'] / 1e3)} $\\pm$ {f(r['door_max_se'] / 1e3, 2)}" if math.isfinite(r["door_max"]) else "--"
+        tk = f"{f(r['Tk'])} $\\pm$ {f(r['Tk_se'], 2)}" if math.isfinite(r["Tk"]) else "--"
+        t.append(f"{esc(r['label']) if not r['column'] else ''} & {'yes' if r['column'] else 'no'} & {r['n']} & " +
+                 " & ".join(pct(r[f'share_{n}']) for n in names) +
+                 f" & {door} & {p_value(r['p_door_max']) if r['column'] else ''} & {tk} & "
+                 f"{p_value(r['p_Tk']) if r['column'] and math.isfinite(r['Tk']) else ''} \\\\")
+    t += [r"\bottomrule", r"\end{tabular}"]
+    return "\n".join(t) + "\n"
+
+
+def change(r, base, key, unit, scale, alpha):
+    """'x to y unit (p = ..., significant|not)' of one quantity, without the column to with it."""
+    if not (math.isfinite(base[key]) and math.isfinite(r[key])):
+        return "--"
+    sig = "significant" if r["p_" + key] <= alpha else "not significant"
+    return (f"{f(base[key] * scale)} to {f(r[key] * scale)}~{unit} ({p_is(r['p_' + key])}, {sig} at "
+            f"$\\alpha = {alpha:g}$)")
+
+
+def write_loads(config, bands, lpts, lruns, out):
+    """Writes paper/generated/obstacles_loads_table.tex; returns the loads' macros (for write_all)."""
+    b = config["obstacles"]
+    L, alpha = b["loads"], float(b["alpha"])
+    c = L["column"]
+    write(out.loads_table, loads_table(bands, lpts))
+    base = {r["label"]: r for r in lpts if not r["column"]}
+    ped = [r for r in lpts if r["column"] and r["scene"] != "helbing"]
+    hel = [r for r in lpts if r["column"] and r["scene"] == "helbing"]
+    door = "; ".join(f"{esc(r['label'])}: {change(r, base[r['label']], 'door_max', 'kN', 1e-3, alpha)}"
+                     for r in ped + hel) or "--"
+    risk = "; ".join(f"{esc(r['label'])}: {pct(base[r['label']]['share_risk'])} to {pct(r['share_risk'])}\\,\\%"
+                     for r in ped + hel) or "--"
+    tk = "; ".join(f"$v_0 = {fmt(r['v0'])}$~m/s: {change(r, base[r['label']], 'Tk', 's', 1.0, alpha)}"
+                   for r in hel) or "--"
+    lower = sum(1 for r in ped + hel if r["door_max"] < base[r["label"]]["door_max"]
+                and r["p_door_max"] <= alpha)
+    higher = sum(1 for r in ped + hel if r["door_max"] > base[r["label"]]["door_max"]
+                 and r["p_door_max"] <= alpha)
+    m = [macro("ObLoadsColumn", f"a disk of diameter {fmt(c['size'])}~$D$ centred {fmt(c['h'])}~$D$ above the exit "
+                                f"line and {fmt(c.get('offset', 0))}~$D$ to the side"),
+         macro("ObLoadsModels", listing(esc(x) for x in L["models"] if x in b["models"]) if any(
+             x in b["models"] for x in L["models"]) else "none"),
+         macro("ObLoadsD", fmt(L["D_over_d"])), macro("ObLoadsSeeds", len(design.sweeps.seeds(L))),
+         macro("ObLoadsSnapshots", L["snapshots"]), macro("ObLoadsDoor", fmt(L["door"])),
+         macro("ObLoadsHelbingVzero", listing(fmt(v) for v in L["helbing"]["v0"])),
+         macro("ObLoadsHelbingSeeds", len(design.sweeps.seeds(L["helbing"]))),
+         macro("ObLoadsHelbingTimes", listing(fmt(t) for t in L["helbing"]["times"])),
+         macro("ObLoadsRuns", len(lruns)),
+         macro("ObLoadsCoreMin", fd(sum(r["wall_seconds"] for r in lruns) / 60, 1)),
+         macro("ObLoadsDoorText", door), macro("ObLoadsRiskText", risk), macro("ObLoadsTkText", tk),
+         macro("ObLoadsLower", lower), macro("ObLoadsHigher", higher), macro("ObLoadsPairs", len(ped + hel))]
+    print(f"obstacles (loads): {len(lruns)} runs; door load lower with the column at {lower}, higher at {higher} "
+          f"of {len(ped + hel)} scenes -> {out.loads}")
+    return m
