@@ -238,6 +238,30 @@ pedflow:
 # claims keys keep their schema defaults (config/schema.yaml).
 claims: {alpha: 0.05}
 
+# Precision targets (issue 30, item 1): for each claim, the quantity that decides it and the resolution it
+# needs, with the reason; the claims table sets the precision each profile reached beside it, and what
+# reaching it would cost (workflow/pipeline/claims/precision.py says how each is measured).
+precision:
+  power: 0.8                     # the power every "smallest detectable" difference is sized for
+  budget_core_hours: 2.0         # per claim: a claim needing more is reported as "would need N core-hours"
+  close_rms: 0.01                # a form chi2 rejects is "close" below this relative rms misfit (C1, C7)
+  C1: {needed: 0.2, what: "largest half-width of a granular exponent's interval",
+       why: "Beverloo's 1.5 and the paper's pedestrian 1.9 are 0.4 apart: a half-width below 0.2 excludes one of them"}
+  C2: {needed: 0.1, what: "half-width of TOST's 90 % interval of the mu != 0 difference, over Q",
+       why: "TOST can show equivalence within the claims' 10 % margin (claims.similar) only when this interval fits inside it"}
+  C3: {needed: 0.05, what: "smallest poly - mono gap detected with power 0.8, over Q",
+       why: "a polydispersity gain under 5 % of Q is smaller than the seed-to-seed scatter the paper's Fig. 2b shows"}
+  C4: {needed: 0.05, what: "smallest decrease between neighbouring v0 detected with power 0.8 (Holm), over Q",
+       why: "'no significant decrease' means little unless a decrease of 5 % of Q would have shown"}
+  C5: {needed: 1.0, what: "smallest difference detected with power 0.8, over the published gap (worst ordering)",
+       why: "an ordering of Table 1 is decided only where the published gap would show with power 0.8"}
+  C6: {needed: 0.02, what: "smallest change of a band's share between force times detected with power 0.8",
+       why: "a change of 2 points in the share of particles in a force band is the resolution of the paper's Fig. 2d"}
+  C7: {needed: 0.2, what: "largest half-width of a pedestrian exponent's interval",
+       why: "as C1: the published 1.9 +- 0.1 against Beverloo's 1.5"}
+  C8: {needed: 0.05, what: "smallest rise of Helbing's T_k from its minimum to the largest v0 detected with power 0.8, over T_k",
+       why: "faster-is-slower is a clear minimum in Helbing et al.'s figure; a rise under 5 % of T_k would not be one"}
+
 # Bunker size (issue 15, item 1; workflow/rules/fidelity.smk, paper/sections/fidelity.tex): Q against the fill
 # (particles.count at the scene's bunker.width) and against the bunker width (bunker.width, the count scaled
 # with it so that the fill height stays the scene's), for each model: a variant of an experiment at one exit

@@ -147,6 +147,24 @@ properties:
       max_interval: {type: number, exclusiveMinimum: 0, default: 0.6, description: "an exponent's 95 % interval must be narrower than this to count (conclusive)"}
       majority: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "fraction of exit widths on which a comparison must hold"}
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "level (dimensionless) of the claims' tests: TOST, Welch with Holm, ANOVA, chi2 goodness of fit, one-sided t bounds"}
+  precision:
+    type: object
+    description: "each claim's precision target (workflow/pipeline/claims/precision.py): what decides it, the resolution it needs, why"
+    additionalProperties: false
+    required: [power, budget_core_hours, close_rms, C1, C2, C3, C4, C5, C6, C7, C8]
+    properties:
+      power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      budget_core_hours: {type: number, exclusiveMinimum: 0, description: "per claim"}
+      close_rms: {type: number, minimum: 0, description: "relative rms misfit below which a rejected form is close"}
+    patternProperties:
+      "^C[0-9]+$":
+        type: object
+        additionalProperties: false
+        required: [needed, what, why]
+        properties:
+          needed: {type: number, exclusiveMinimum: 0}
+          what: {type: string}
+          why: {type: string}
   numerics:
     type: object
     description: "the numerics study (workflow/rules/numerics.smk, issue 5)"

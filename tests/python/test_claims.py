@@ -345,7 +345,9 @@ class FasterIsSlower(unittest.TestCase):
 class Report(unittest.TestCase):
     def test_outputs(self):
         results = {"C1": {"verdict": "reproduced", "criterion": "c1", "evidence": "e1"},
-                   "C2": {"verdict": "not tested", "criterion": "c2", "evidence": "e2"}}
+                   "C2": {"verdict": "not tested", "criterion": "c2", "evidence": "e2",
+                          "precision": {"reached": 0.2, "needed": 0.1, "status": "needs more runs", "factor": 4.0,
+                                        "core_hours_needed": 30.0, "affordable": False}}}
         criteria = {"sigmas": 2.0, "majority": 0.8, "similar": 0.1, "max_interval": 0.6, "alpha": 0.05}
         with tempfile.TemporaryDirectory() as d:
             report.write_json(os.path.join(d, "c.json"), results, {"C1": "Q ~ D^1.5"}, criteria)
@@ -360,8 +362,9 @@ class Report(unittest.TestCase):
         self.assertEqual(out["C1"]["text"], "Q ~ D^1.5")
         self.assertEqual(out["C2"]["text"], "")
         self.assertEqual(out["_criteria"], criteria)
-        self.assertIn(r"C1 & Q \textasciitilde{} D\textasciicircum{}1.5 & \textbf{reproduced} & "
+        self.assertIn(r"C1 & Q \textasciitilde{} D\textasciicircum{}1.5 & \textbf{reproduced} & -- & "
                       r"\emph{Criterion:} c1. \emph{Evidence:} e1. \\", table)
+        self.assertIn(r"20\% (needs $\leq$ 10\%); would need 30 core-h (4.0$\times$)", table)
         for line in (r"\newcommand{\ClaimsReproduced}{1}", r"\newcommand{\ClaimsNotTested}{1}",
                      r"\newcommand{\ClaimsPartly}{0}", r"\newcommand{\ClaimMajority}{80\%}",
                      r"\newcommand{\VerdictCOne}{reproduced}", r"\newcommand{\VerdictCTwo}{not tested}"):

@@ -1,4 +1,6 @@
 # Aggregation of each experiment, power-law fits, force statistics and the claims C1-C8.
+import json  # noqa: E402  (the claims rule passes config `precision:` as JSON)
+
 
 
 rule aggregate:
@@ -76,6 +78,7 @@ rule claims:
         forces="data/forces.csv",
         # C8: faster-is-slower (workflow/studies/helbing.py, workflow/studies/social/)
         helbing_verdict="data/helbing_verdict.json",
+        helbing_means="data/helbing.csv",
         social_verdict="data/social_verdict.json",
         fits=expand("data/{exp}_fit.json", exp=FITTED),
         means=expand("data/{exp}.csv", exp=FITTED),
@@ -86,6 +89,8 @@ rule claims:
         json="data/claims.json",
         tex="paper/generated/claims.tex",
         vars="paper/generated/claims_vars.tex",
+        scorecard="paper/generated/scorecard.tex",
+        precision="paper/generated/claims_precision.tex",
     params:
         python=PYTHON,
         pedestrian=config["claims"]["pedestrian"],
@@ -94,6 +99,7 @@ rule claims:
         similar=config["claims"]["similar"],
         max_interval=config["claims"]["max_interval"],
         alpha=config["claims"]["alpha"],
+        precision=json.dumps(config["precision"]),  # the claims' precision targets (config `precision:`)
     log:
         "logs/claims.log",
     conda:
@@ -103,8 +109,10 @@ rule claims:
         " --friction-runs {input.friction_runs} --speed-runs {input.speed_runs}"
         " --speed {input.speed} --table1 {input.table1} --forces {input.forces}"
         " --helbing-verdict {input.helbing_verdict} --social-verdict {input.social_verdict}"
+        " --helbing-means {input.helbing_means} --precision {params.precision:q}"
         " --pedestrian {params.pedestrian} --published {input.published}"
         " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
         " --max-interval {params.max_interval} --alpha {params.alpha}"
         " --json {output.json} --tex {output.tex} --vars {output.vars}"
+        " --scorecard {output.scorecard} --precision-table {output.precision}"
         " {input.fits} > {log} 2>&1"

@@ -146,6 +146,8 @@ rule paper:
             "paper/generated/exponents_vars.tex",
             "paper/generated/claims.tex",
             "paper/generated/claims_vars.tex",
+            "paper/generated/scorecard.tex",
+            "paper/generated/claims_precision.tex",
             "paper/generated/vars.tex",
             "paper/generated/runtime.tex",
             "paper/generated/choices.tex",

@@ -62,9 +62,28 @@ def compare(a, b, sigmas):
     return common, higher, lower
 
 
+def form_value(fit, x):
+    """A fitted form at x = D/d (analysis/src/fit.cpp): C (x - k)^beta (power: k = 0; beverloo, beverloo_fixed),
+    or Janda's C (1 - a1 exp(-x / (2 a2))) x^beta (beta fixed)."""
+    if fit["model"] == "janda":
+        return fit["C"] * (1 - fit["a1"] * math.exp(-x / (2 * fit["a2"]))) * x ** fit["beta"]
+    z = x - (fit.get("k") or 0.0)
+    return fit["C"] * z ** fit["beta"] if z > 0 else math.nan
+
+
+def rms_relative(fit, points):
+    """The relative rms residual sqrt(mean(((Q - form) / form)^2)) of a converged fit over the series'
+    means [(D/d, Q)]: how large its misfit is in practice (NaN without a fit)."""
+    if not fit.get("converged") or not points:
+        return math.nan
+    r = [(q - form_value(fit, x)) / form_value(fit, x) for x, q in points]
+    return float(math.sqrt(np.mean(np.square(r)))) if all(math.isfinite(v) for v in r) else math.nan
+
+
 def load_fits(paths):
-    """[(experiment, group, model, {"power": fit, "beverloo": fit, "beverloo_fixed": fit})] of
-    every fitted series, failed fits included (they count)."""
+    """[(experiment, group, model, {"power": fit, "beverloo": fit, "beverloo_fixed": fit, "janda": fit})] of
+    every fitted series, failed fits included (they count); each fit gains rms_rel (rms_relative over the
+    series' means in data/<exp>.csv)."""
     out = []
     for p in paths:
         exp = os.path.basename(p)[: -len("_fit.json")]
@@ -72,8 +91,13 @@ def load_fits(paths):
             fits = json.load(fh)["fits"]
         means = read_csv(os.path.join(os.path.dirname(p), f"{exp}.csv"))
         model_of = {r["value"]: r["model"] for r in means}
+        points = {}
+        for r in means:
+            if math.isfinite(num(r.get("Q_mean", "nan"))):
+                points.setdefault(r["value"], []).append((num(r["D_over_d"]), num(r["Q_mean"])))
         groups = {}
         for fit in fits:
+            fit["rms_rel"] = rms_relative(fit, points.get(fit["group"], []))
             groups.setdefault(fit["group"], {})[fit["model"]] = fit
         for g, forms in groups.items():
             out.append((exp, g, model_of.get(g, ""), forms))

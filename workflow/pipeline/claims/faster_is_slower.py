@@ -52,6 +52,8 @@ def judge_c8(helbing_path, social_path):
                 + ", ".join(f"{v:g}" for v in so["v0"]) + " m/s (Table~\\ref{tab:social})")
     return {
         "verdict": verdict,
+        "reason": (f"Helbing's room: {hb['verdict']}; the paper's model: seen in {len(seen)} of {len(rep)} variants "
+                   f"with repulsion, {len(bare_seen)} of {len(bare)} without"),
         "criterion": "faster-is-slower in a model variant (data/social\\_verdict.json): for some pair of "
                      "neighbouring $v_0$, $Q$ significantly lower or the escape time $T_k$ significantly higher at "
                      f"the larger $v_0$ (one-sided Welch, $p < {so['alpha']:g}/m$, Bonferroni over the $m$ tests of "

@@ -22,7 +22,7 @@ def judge_c6(rows, alpha):
     """rows: data/forces.csv. Per variant: relative top-10 share >= TOP10_SHARE (t bound over
     seeds) and some band fraction varying over the force times beyond the seeds' scatter (ANOVA)."""
     band_cols = [c for c in rows[0] if c.startswith("frac_")] if rows else []
-    parts, ev = [], []
+    parts, ev, tally = [], [], {"nondemo": 0, "varies": 0, "models": 0}
     by_var = {}
     for r in rows:
         by_var.setdefault(r["variant"], []).append(r)
@@ -56,12 +56,17 @@ def judge_c6(rows, alpha):
         else:
             nvary, varies = 0, NOT_TESTED
         parts += [nondemo, varies]
+        tally["models"] += 1
+        tally["nondemo"] += nondemo == HOLDS
+        tally["varies"] += varies == HOLDS
         ev.append(f"{esc(v)}: top 10\\% carry {f(raw * 100, 2)}\\% ({f(m * 100, 2)}\\% relative, bounds over "
                   f"{len(per_seed)} seeds {f(lo_b * 100, 2)}--{f(hi_b * 100, 2)}\\%, {nondemo}); bands varying "
                   f"{nvary} of {len(pvals)} ("
                   + (f"smallest {p_is(min(pvals))}" if pvals else "none testable") + f", {varies})")
     return {
         "verdict": combine(parts),
+        "reason": (f"non-democratic in {tally['nondemo']} of {tally['models']} models, varying with time in "
+                   f"{tally['varies']} of {tally['models']}"),
         "criterion": f"in every model of the original Table 1 the 10\\% largest relative loads (summed contact force "
                      f"over a quadratic fit of it to the particle's position, so that a load growing only with depth "
                      f"is democratic) carry $\\geq{f(TOP10_SHARE * 100, 2)}$\\% of the relative load (twice an equal "

@@ -17,7 +17,7 @@ def judge_c2(means, runs, sigmas, majority, similar, alpha):
     """mu != 0 similar (TOST), mu = 0 significantly higher."""
     zero = [v for v in means if num(v) == 0]
     nonzero = [v for v in means if num(v) != 0 and math.isfinite(num(v))]
-    parts, ev = [], []
+    parts, ev, short = [], [], []
     if len(nonzero) >= 2:
         for i in range(len(nonzero)):
             for j in range(i + 1, len(nonzero)):
@@ -32,6 +32,7 @@ def judge_c2(means, runs, sigmas, majority, similar, alpha):
                 n = len(common)
                 parts.append(NOT_TESTED if not n else HOLDS if eq >= majority * n
                              else FAILS if n - diff < majority * n else INCONCLUSIVE)
+                short.append(f"$\\mu={nonzero[i]}$ vs {nonzero[j]} equivalent at {eq} of {n} widths, different at {diff}")
                 ev.append(f"$\\mu={nonzero[i]}$ vs {nonzero[j]}: equivalent within $\\pm${f(similar * 100, 2)}\\% "
                           f"(TOST, $p<{f(alpha, 2)}$) at {eq} of {n} widths, different beyond it at {diff} ({parts[-1]})")
     else:
@@ -42,8 +43,10 @@ def judge_c2(means, runs, sigmas, majority, similar, alpha):
             common, higher, lower = compare(means[zero[0]], means[v], sigmas)
             parts.append(HOLDS if common and higher / len(common) >= majority else FAILS if common else NOT_TESTED)
             ev.append(f"$\\mu=0$ above $\\mu={v}$ at {higher} of {len(common)} widths")
+            short.append(ev[-1])
     return {
         "verdict": combine(parts),
+        "reason": "; ".join(short) or "no series",
         "criterion": f"$\\mu\\neq0$ series equivalent within $\\pm{f(similar * 100, 2)}$\\% of the flow rate (TOST of "
                      f"two one-sided Welch tests on the seeds, $p<{f(alpha, 2)}$) and $\\mu=0$ significantly higher "
                      f"({f(sigmas, 2)} combined standard errors), each at $\\geq{f(majority * 100, 2)}$\\% of the widths",

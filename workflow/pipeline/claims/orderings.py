@@ -54,6 +54,8 @@ def judge_c5(t1, pub_t1, sigmas):
             ev.append(f"{what}: {text}")
     return {
         "verdict": combine(parts),
+        "reason": (f"of the 4 orderings {parts.count(HOLDS)} hold, {parts.count(FAILS)} fail, "
+                   f"{parts.count(UNTESTABLE)} untestable") if parts else "not the four Table 1 models",
         "criterion": f"each of the four orderings of the original Table 1 significant ({f(sigmas, 2)} combined "
                      f"standard errors); where our difference is not significant, untestable at this precision if its "
                      f"95\\% interval (Student $t$) is wider than the published gap",

@@ -31,6 +31,7 @@ def judge_c3(po, sigmas, majority):
             ev.append(f"slope of the gap vs $D/d$: {f(slope)} $\\pm$ {f(se)} s$^{{-1}}$")
     return {
         "verdict": combine(parts),
+        "reason": "; ".join(ev) or "no mono and poly series",
         "criterion": f"poly significantly above mono at $\\geq{f(majority * 100, 2)}$\\% of the widths, and the "
                      f"weighted slope of the gap vs $D/d$ positive by more than {f(sigmas, 2)} standard errors",
         "evidence": "; ".join(ev),

@@ -3,6 +3,7 @@ published text, and the criteria's thresholds), the claims table paper/generated
 macros paper/generated/claims_vars.tex (the verdicts counted, each verdict, the thresholds)."""
 
 import json
+import math
 
 from pipeline.claims.common import VERDICTS
 from pipeline.tex import esc, f, macro_name, write
@@ -16,14 +17,36 @@ def write_json(path, results, texts, criteria):
     write(path, json.dumps(out, indent=1) + "\n")
 
 
+PERCENT = ("C2", "C3", "C4", "C6", "C8")  # precisions that are shares or relative to Q or T_k (precision.py)
+
+
+def amount(claim, x):
+    if not math.isfinite(x):
+        return "--" if math.isnan(x) else r"$\infty$"
+    return f"{f(100 * x, 2)}\\%" if claim in PERCENT else f(x, 2)
+
+
+def precision_text(claim, pr):
+    """'reached (needed)' and what reaching it would take (precision.cost's status)."""
+    head = f"{amount(claim, pr['reached'])} (needs $\\leq$ {amount(claim, pr['needed'])})"
+    st = pr["status"]
+    if st == "needs more runs":
+        more = (f"{f(pr['factor'], 2)}$\\times$ the runs, {f(pr['core_hours_needed'], 2)} core-h" if pr["affordable"]
+                else f"would need {f(pr['core_hours_needed'], 2)} core-h ({f(pr['factor'], 2)}$\\times$)")
+        return f"{head}; {more}"
+    return f"{head}; {st}"
+
+
 def write_table(path, results, texts):
     lines = [HEADER,
-             r"\begin{longtable}{@{}p{0.06\linewidth}>{\raggedright}p{0.23\linewidth}>{\raggedright}p{0.14\linewidth}"
-             r"p{0.49\linewidth}@{}}",
-             r"\toprule claim & published & verdict & criterion and evidence \\ \midrule \endhead"]
+             r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.13\linewidth}"
+             r">{\raggedright}p{0.15\linewidth}p{0.39\linewidth}@{}}",
+             r"\toprule claim & published & verdict & precision reached (needed) & criterion and evidence \\ \midrule \endhead"]
     for k in sorted(results):
         r = results[k]
+        pr = r.get("precision")
         lines.append(f"{k} & {esc(texts.get(k, ''))} & \\textbf{{{r['verdict']}}} & "
+                     f"{precision_text(k, pr) if pr else '--'} & "
                      f"\\emph{{Criterion:}} {r['criterion']}. \\emph{{Evidence:}} {r['evidence']}. \\\\")
     lines += [r"\bottomrule", r"\end{longtable}"]
     write(path, "\n".join(lines) + "\n")
@@ -46,4 +69,60 @@ def write_vars(path, results, criteria):
     ]
     for k, r in results.items():
         lines.append(f"\\newcommand{{\\{macro_name('Verdict', k)}}}{{{r['verdict']}}}")
+    write(path, "\n".join(lines) + "\n")
+
+
+def exponent_cell(fit):
+    if not fit or not fit.get("converged") or not fit.get("beta_ci_cov"):
+        return "--"
+    lo, hi = fit["beta_ci_cov"]
+    chi = f(fit["chi2"] / fit["dof"], 2) if fit.get("dof") else "--"
+    rms = f"{f(100 * fit['rms_rel'], 2)}\\%" if math.isfinite(fit.get("rms_rel", math.nan)) else "--"
+    return f"{f(fit['beta'])} [{f(lo)}, {f(hi)}] & {chi} & {rms}"
+
+
+def write_scorecard(path, results, fits):
+    """The scorecard (paper/generated/scorecard.tex): every fitted series' exponents with the two forms the
+    claims judge (fits: common.load_fits's), then each claim's verdict, one-line reason and precision."""
+    lines = [HEADER, r"\begin{center}\footnotesize", r"\begin{tabular}{@{}llllllll@{}}",
+             r"\toprule & & \multicolumn{3}{c}{plain $C(D/d)^\beta$} & \multicolumn{3}{c}{Beverloo $C(D/d-k)^\beta$} \\ "
+             r"\cmidrule(lr){3-5} \cmidrule(lr){6-8}",
+             r"series & model & $\beta$ [95\%] & $\chi^2/\nu$ & rms & $\beta$ [95\%] & $\chi^2/\nu$ & rms \\ \midrule"]
+    for exp, group, model, forms in fits:
+        cells = [exponent_cell(forms.get(k)) for k in ("power", "beverloo")]
+        cells = [c if c != "--" else "-- & -- & --" for c in cells]
+        lines.append(f"{esc(exp)} {esc(group)} & {esc(model)} & {cells[0]} & {cells[1]} \\\\")
+    lines += [r"\bottomrule", r"\end{tabular}", r"\end{center}",
+              r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.13\linewidth}>{\raggedright}p{0.47\linewidth}"
+             r">{\raggedright\arraybackslash}p{0.27\linewidth}@{}}",
+             r"\toprule claim & verdict & why & precision reached (needed) \\ \midrule \endhead"]
+    for k in sorted(results):
+        r = results[k]
+        pr = r.get("precision")
+        lines.append(f"{k} & \\textbf{{{r['verdict']}}} & {r.get('reason', '--')} & "
+                     f"{precision_text(k, pr) if pr else '--'} \\\\")
+    lines += [r"\bottomrule", r"\end{longtable}"]
+    write(path, "\n".join(lines) + "\n")
+
+
+def write_precision_table(path, results, budget):
+    """Each claim's precision target and what this profile reached (paper/generated/claims_precision.tex)."""
+    lines = [HEADER,
+             r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.25\linewidth}>{\raggedright}p{0.33\linewidth}"
+             r">{\raggedright}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.15\linewidth}@{}}",
+             r"\toprule claim & quantity & why this resolution & reached (needed) & seeds, core-h: now $\to$ needed \\ "
+             r"\midrule \endhead"]
+    for k in sorted(results):
+        pr = results[k].get("precision")
+        if not pr:
+            continue
+        if pr["status"] == "needs more runs":
+            size = f"{pr['seeds']} $\\to$ {pr['seeds_needed']}, {f(pr['core_hours'], 2)} $\\to$ {f(pr['core_hours_needed'], 2)}"
+            if pr["core_hours_needed"] > budget:
+                size += f" (over the {f(budget, 2)} core-h budget)"
+        else:
+            size = f"{pr['seeds']}, {f(pr['core_hours'], 2)} ({pr['status']})"
+        lines.append(f"{k} & {esc(pr['what'])} & {esc(pr['why'])} & {amount(k, pr['reached'])} "
+                     f"({amount(k, pr['needed'])}) & {size} \\\\")
+    lines += [r"\bottomrule", r"\end{longtable}"]
     write(path, "\n".join(lines) + "\n")

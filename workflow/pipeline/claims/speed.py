@@ -43,6 +43,8 @@ def judge_c4(means, runs, sigmas, majority, alpha):
                   f"{f(alpha, 2)}): {rejected}" + (f", smallest {p_is(pmin)}" if pmin is not None else ""))
     return {
         "verdict": combine(parts),
+        "reason": (f"$v_0={vs[-1]}$ above $v_0={vs[0]}$ at {higher} of {len(common)} widths; {rejected} of {m} "
+                   f"neighbouring pairs decrease significantly") if len(vs) >= 2 else "fewer than two speeds",
         "criterion": f"largest $v_0$ significantly above smallest at $\\geq{f(majority * 100, 2)}$\\% of the widths, "
                      f"and no decrease between neighbouring $v_0$ significant after Holm's correction over all "
                      f"pairs and widths (family-wise level {f(alpha, 2)})",
