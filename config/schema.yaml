@@ -147,6 +147,10 @@ properties:
       max_interval: {type: number, exclusiveMinimum: 0, default: 0.6, description: "an exponent's 95 % interval must be narrower than this to count (conclusive)"}
       majority: {type: number, minimum: 0, maximum: 1, default: 0.8, description: "fraction of exit widths on which a comparison must hold"}
       alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.05, description: "level (dimensionless) of the claims' tests: TOST, Welch with Holm, ANOVA, chi2 goodness of fit, one-sided t bounds"}
+  design_overlay: {type: string, description: "a design overlay (tools/design.py) merged after the profile: its seeds and windows"}
+  design:
+    type: object
+    description: "the design's record (tools/design.py): the pilot, the budget and each claim's decision; the paper prints it"
   precision:
     type: object
     description: "each claim's precision target (workflow/pipeline/claims/precision.py): what decides it, the resolution it needs, why"

@@ -27,6 +27,21 @@ class Merge(unittest.TestCase):
         self.assertEqual(config.merge({}, {"m": {"a": None, "b": 1}}), {"m": {"b": 1}})
 
 
+class Design(unittest.TestCase):
+    def test_the_design_overlay_is_merged_last(self):
+        import tempfile
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "design.yaml")
+            with open(path, "w") as fh:
+                fh.write("experiments: {fig2a: {seeds: 17}}\ndesign: {pilot: {commit: abc}}\n")
+            out = config.with_design({"design_overlay": path, "experiments": {"fig2a": {"seeds": 2, "d": 0.36}}})
+        self.assertEqual(out["experiments"]["fig2a"], {"seeds": 17, "d": 0.36})
+        self.assertEqual(out["design"]["pilot"]["commit"], "abc")
+        self.assertEqual(config.with_design({"a": 1}), {"a": 1})
+        with self.assertRaises(SystemExit):
+            config.with_design({"design_overlay": "/nonexistent/design.yaml"})
+
+
 class Profiles(unittest.TestCase):
     def test_every_profile_loads_and_validates(self):
         from snakemake.utils import validate  # Debian's snakemake, the workflow's interpreter

@@ -4,7 +4,8 @@ config/ci.yaml, quick.yaml and full.yaml hold only what differs from config/base
 mapping is merged into the base's key by key (recursively); any other value (a number, a string, a
 list) replaces the base's; `~` (null) removes the base's key. Keys keep the base's order, and keys the
 base lacks follow in the overlay's order, so a merged config lists experiments, variants and choices in
-the order the base gives them.
+the order the base gives them. A profile may name a design overlay (`design_overlay: config/design/X.yaml`,
+written by tools/design.py from a pilot): it is merged last, so the seeds and windows it sizes win.
 """
 
 import copy
@@ -27,16 +28,29 @@ def merge(base, overlay):
     return out
 
 
+def with_design(config):
+    """The config with the design overlay it names (`design_overlay:`, written by tools/design.py) merged on
+    top: the seeds and windows the design step sized from a pilot. A missing file is an error."""
+    path = config.get("design_overlay")
+    if not path:
+        return config
+    try:
+        with open(path) as fh:
+            return merge(config, yaml.safe_load(fh) or {})
+    except FileNotFoundError:
+        raise SystemExit(f"config: design_overlay = {path}: no such file (write it with tools/design.py --pilot DIR)")
+
+
 def load(path, base=BASE):
-    """The config of the overlay file `path` (e.g. config/full.yaml) on the base."""
+    """The config of the overlay file `path` (e.g. config/full.yaml) on the base, and its design overlay."""
     with open(base) as fb, open(path) as fo:
-        return merge(yaml.safe_load(fb) or {}, yaml.safe_load(fo) or {})
+        return with_design(merge(yaml.safe_load(fb) or {}, yaml.safe_load(fo) or {}))
 
 
 def apply_base(config, base=BASE):
     """Snakemake's `config` (the overlay from --configfile, and --config's values) put on the base, in
     place: the Snakefile calls this once before validating."""
     with open(base) as fb:
-        merged = merge(yaml.safe_load(fb) or {}, config)
+        merged = with_design(merge(yaml.safe_load(fb) or {}, config))
     config.clear()
     config.update(merged)

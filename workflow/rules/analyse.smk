@@ -1,6 +1,11 @@
 # Aggregation of each experiment, power-law fits, force statistics and the claims C1-C8.
 import json  # noqa: E402  (the claims rule passes config `precision:` as JSON)
 
+# the full profile's design overlay (tools/design.py), if config/full.yaml names one: the claims table says
+# what the full profile spends on each claim
+with open("config/full.yaml") as _fh:
+    FULL_DESIGN = (yaml.safe_load(_fh) or {}).get("design_overlay") or ""
+
 
 
 rule aggregate:
@@ -83,6 +88,8 @@ rule claims:
         fits=expand("data/{exp}_fit.json", exp=FITTED),
         means=expand("data/{exp}.csv", exp=FITTED),
         published=PUBLISHED,
+        # what the full profile spends on each claim (its design overlay, tools/design.py), where it has one
+        full_design=[p for p in [FULL_DESIGN] if p and os.path.exists(p)],
         script=f"{SCRIPTS}/claims.py",
         lib=lib_of("claims"),  # what it imports from the workflow (pipeline.deps)
     output:
@@ -100,6 +107,7 @@ rule claims:
         max_interval=config["claims"]["max_interval"],
         alpha=config["claims"]["alpha"],
         precision=json.dumps(config["precision"]),  # the claims' precision targets (config `precision:`)
+        design=json.dumps(config.get("design") or {}),  # where this profile's seeds come from (tools/design.py)
     log:
         "logs/claims.log",
     conda:
@@ -109,7 +117,8 @@ rule claims:
         " --friction-runs {input.friction_runs} --speed-runs {input.speed_runs}"
         " --speed {input.speed} --table1 {input.table1} --forces {input.forces}"
         " --helbing-verdict {input.helbing_verdict} --social-verdict {input.social_verdict}"
-        " --helbing-means {input.helbing_means} --precision {params.precision:q}"
+        " --helbing-means {input.helbing_means} --precision {params.precision:q} --design {params.design:q}"
+        " --full-design '{input.full_design}'"
         " --pedestrian {params.pedestrian} --published {input.published}"
         " --sigmas {params.sigmas} --majority {params.majority} --similar {params.similar}"
         " --max-interval {params.max_interval} --alpha {params.alpha}"

@@ -22,6 +22,8 @@ def main():
               "json", "tex", "vars", "pedestrian", "helbing-verdict", "social-verdict", "helbing-means", "precision",
               "scorecard", "precision-table"):
         ap.add_argument("--" + k, required=True)
+    ap.add_argument("--design", default="{}", help="this profile's design record (config `design:`), JSON")
+    ap.add_argument("--full-design", default="", help="the full profile's design overlay (tools/design.py), if any")
     ap.add_argument("--sigmas", type=float, default=2.0)
     ap.add_argument("--majority", type=float, default=0.8)
     ap.add_argument("--similar", type=float, default=0.1)
@@ -40,9 +42,13 @@ def main():
                 "max_interval": a.max_interval, "alpha": a.alpha}
     report.write_json(a.json, results, texts, criteria)
     report.write_table(a.tex, results, texts)
-    report.write_vars(a.vars, results, criteria)
+    report.write_vars(a.vars, results, criteria, json.loads(a.design))
     report.write_scorecard(a.scorecard, results, load_fits(a.fits))
-    report.write_precision_table(a.precision_table, results, float(a.precision["budget_core_hours"]))
+    full = {}
+    if a.full_design:
+        with open(a.full_design) as fh:
+            full = (yaml.safe_load(fh) or {}).get("design") or {}
+    report.write_precision_table(a.precision_table, results, float(a.precision["budget_core_hours"]), full)
     print(json.dumps({k: v["verdict"] for k, v in results.items()}))
 
 

@@ -93,9 +93,9 @@ def judge(a, pub):
         seeds, hours = size_of(sources[c])
         needed = float(P[c]["needed"])
         k, n, h, status = precision.cost(reached[c], needed, seeds, hours, misfit.get(c, False))
-        r["precision"] = {"what": P[c]["what"], "why": P[c]["why"], "reached": reached[c], "needed": needed,
-                          "seeds": seeds, "core_hours": hours, "factor": k, "seeds_needed": n,
-                          "core_hours_needed": h, "status": status,
-                          "affordable": status in ("reached",) or (status == "needs more runs"
-                                                                   and h <= float(P["budget_core_hours"]))}
+        r["precision"] = {"what": P[c]["what"], "why": P[c]["why"], "reached": float(reached[c]), "needed": needed,
+                          "seeds": seeds, "core_hours": float(hours), "factor": float(k), "seeds_needed": n,
+                          "core_hours_needed": float(h), "status": status,
+                          "affordable": bool(status == "reached" or (status == "needs more runs"
+                                                                      and h <= float(P["budget_core_hours"])))}
     return results

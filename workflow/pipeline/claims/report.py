@@ -52,7 +52,17 @@ def write_table(path, results, texts):
     write(path, "\n".join(lines) + "\n")
 
 
-def write_vars(path, results, criteria):
+def design_text(design):
+    """Where this profile's seeds and windows come from (config `design:`, tools/design.py's record)."""
+    if not design:
+        return "chosen by hand (the profile names no design overlay)"
+    p = design.get("pilot", {})
+    return (f"sized by the design step (tools/design.py) from the pilot {esc(str(p.get('profile', '?')))} profile at "
+            f"{esc(str(p.get('commit', '?')))}, within {f(float(design.get('budget_core_hours', math.nan)), 2)} "
+            f"core-hours per claim")
+
+
+def write_vars(path, results, criteria, design=None):
     counts = {v: sum(r["verdict"] == v for r in results.values()) for v in VERDICTS}
     lines = [HEADER]
     lines += [
@@ -66,6 +76,7 @@ def write_vars(path, results, criteria):
         f"\\newcommand{{\\ClaimMajority}}{{{f(criteria['majority'] * 100, 2)}\\%}}",
         f"\\newcommand{{\\ClaimAlpha}}{{{f(criteria['alpha'], 2)}}}",
         f"\\newcommand{{\\ClaimSimilar}}{{{f(criteria['similar'] * 100, 2)}\\%}}",
+        f"\\newcommand{{\\DesignSource}}{{{design_text(design)}}}",
     ]
     for k, r in results.items():
         lines.append(f"\\newcommand{{\\{macro_name('Verdict', k)}}}{{{r['verdict']}}}")
@@ -105,8 +116,21 @@ def write_scorecard(path, results, fits):
     write(path, "\n".join(lines) + "\n")
 
 
-def write_precision_table(path, results, budget):
-    """Each claim's precision target and what this profile reached (paper/generated/claims_precision.tex)."""
+def full_decision(row):
+    """A claim's line in the full profile's design record (tools/design.py)."""
+    d = row.get("decision", "")
+    if d == "sized":
+        return f"full: sized, {f(row['core_hours'], 2)} core-h"
+    if d.startswith("would need"):
+        return f"full: would need {f(row['core_hours'], 2)} core-h"
+    return "full: not sized (" + esc(str(row.get("status"))) + ")"
+
+
+def write_precision_table(path, results, budget, full_design=None):
+    """Each claim's precision target and what this profile reached (paper/generated/claims_precision.tex);
+    full_design: the full profile's design record (config/design/full.yaml's `design:`), whose decision on
+    each claim is added (what the full profile spends on it)."""
+    full = {r["claim"]: r for r in (full_design or {}).get("claims", [])}
     lines = [HEADER,
              r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.25\linewidth}>{\raggedright}p{0.33\linewidth}"
              r">{\raggedright}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.15\linewidth}@{}}",
@@ -122,6 +146,8 @@ def write_precision_table(path, results, budget):
                 size += f" (over the {f(budget, 2)} core-h budget)"
         else:
             size = f"{pr['seeds']}, {f(pr['core_hours'], 2)} ({pr['status']})"
+        if k in full:
+            size += "; " + full_decision(full[k])
         lines.append(f"{k} & {esc(pr['what'])} & {esc(pr['why'])} & {amount(k, pr['reached'])} "
                      f"({amount(k, pr['needed'])}) & {size} \\\\")
     lines += [r"\bottomrule", r"\end{longtable}"]

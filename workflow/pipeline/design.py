@@ -1,0 +1,69 @@
+"""The design step (issue 30, item 2): from a pilot's runs, each experiment's variance per seed and per second of
+window, its cost, and the seeds and window that reach its claims' precision targets; stdlib + numpy.
+
+Model of a run's flow rate (relative to its point's mean, so that points of different Q pool):
+
+    Var(Q_run / Q) = s_b^2 + s_T^2 / T
+
+s_T^2 / T is the scatter a finite window T leaves (a stationary flow: what the run's own block error
+Q_stderr estimates, so s_T^2 = mean over runs of (Q_stderr / Q)^2 T); s_b^2 is what seeds add beyond it (the
+initial packing, a clog): the pooled variance between a point's seeds less the mean within-run part, floored
+at 0. The mean over n seeds of one point then has Var = (s_b^2 + s_T^2 / T) / n.
+
+Cost of a run, in core-seconds: c0 + c1 T, c1 = wall_seconds / sim_time (the engine's cost per simulated
+second, the pilot's median), c0 = c1 (sim_time - T) (the settle and the transient before the window).
+
+Allocation, for a target relative standard error e of a point's mean: the window minimising n (c0 + c1 T) under
+(s_b^2 + s_T^2 / T) / n <= e^2 is T* = sqrt(c0 s_T^2 / (c1 s_b^2)) (the classical two-stage optimum; any T when
+s_b = 0 makes longer windows cheaper, so T* = the cap), kept within [the pilot's window, max_window]; then
+n = max(min_seeds, ceil((s_b^2 + s_T^2 / T) / e^2)).
+"""
+
+import math
+
+import numpy as np
+
+
+def estimate(runs):
+    """{s_b2, s_T2, c0, c1, T, n, points, se_rel} of one experiment from its pilot runs: dicts with point
+    (any hashable), Q, Q_stderr, T (window, s), wall_seconds, sim_time. se_rel: the pilot's mean relative
+    standard error of a point's mean over its seeds."""
+    by = {}
+    for r in runs:
+        if all(math.isfinite(r[k]) for k in ("Q", "Q_stderr", "T")) and r["Q"] > 0:
+            by.setdefault(r["point"], []).append(r)
+    within, between, dof, se = [], 0.0, 0, []
+    for rs in by.values():
+        q = np.array([r["Q"] for r in rs])
+        within += [(r["Q_stderr"] / r["Q"]) ** 2 * r["T"] for r in rs]
+        if len(rs) >= 2:
+            between += float(np.sum((q / q.mean() - 1) ** 2))
+            dof += len(rs) - 1
+            se.append(float(np.std(q / q.mean(), ddof=1)) / math.sqrt(len(rs)))
+    T = float(np.median([r["T"] for rs in by.values() for r in rs])) if by else math.nan
+    s_T2 = float(np.mean(within)) if within else math.nan
+    pooled = between / dof if dof else math.nan
+    s_b2 = max(0.0, pooled - s_T2 / T) if math.isfinite(pooled) else math.nan
+    c1 = float(np.median([r["wall_seconds"] / r["sim_time"] for rs in by.values() for r in rs if r["sim_time"] > 0]))
+    c0 = c1 * max(0.0, float(np.median([r["sim_time"] - r["T"] for rs in by.values() for r in rs])))
+    return {"s_b2": s_b2, "s_T2": s_T2, "c0": c0, "c1": c1, "T": T, "points": len(by),
+            "n": max((len(rs) for rs in by.values()), default=0), "se_rel": float(np.mean(se)) if se else math.nan}
+
+
+def allocate(est, target_se, min_seeds=3, max_window=math.inf):
+    """(n, T, core-hours of the whole experiment) reaching `target_se` (relative SE of a point's mean)."""
+    s_b2, s_T2, c0, c1 = est["s_b2"], est["s_T2"], est["c0"], est["c1"]
+    lo = est["T"]
+    if s_b2 > 0 and c1 > 0:
+        T = math.sqrt(c0 * s_T2 / (c1 * s_b2))
+    else:
+        T = max_window if math.isfinite(max_window) else lo
+    T = min(max(T, lo), max(lo, max_window))
+    n = max(min_seeds, math.ceil((s_b2 + s_T2 / T) / target_se ** 2))
+    return n, T, est["points"] * n * (c0 + c1 * T) / 3600
+
+
+def seeds_only(n_pilot, factor, min_seeds=3):
+    """Seeds for a quantity that only seeds shrink (an evacuation time, a share over force times): the pilot's
+    times (reached / needed)^2."""
+    return max(min_seeds, math.ceil(n_pilot * factor))
