@@ -1,0 +1,134 @@
+#!/usr/bin/env python3
+"""The equivalence test of a bit-changing engine commit (issue 29, "the rule for changing bits"): the previous and
+the new engine run the same scenes and seeds, and Q must be equivalent within +-margin by TOST (two one-sided
+Welch tests, pipeline.stats.tost), and the new build's closed-form tests must pass at their present tolerances.
+
+    /usr/bin/python3 bench/equivalence.py --old OLD/build/exitflow --new build/exitflow \\
+        [--seeds 20] [--margin 0.01] [--alpha 0.05] [--jobs 2] [--out docs/equivalence/NAME.md] [--label TEXT]
+
+Scenes (SCENES below): the 600-disk silo, the aspect-2 pedestrian room and the rounded-square polygon silo,
+each with its windows (the polygon silo's shortened: its narrow phase is slow). Each (scene, seed) runs once per
+engine in a scratch directory; Q is summary.json's flow_rate. The table (Markdown, for docs/performance.md)
+gives per scene: the seeds, both means +- SE, the relative difference with its 90 % interval (TOST's), p of
+equivalence, the verdict, and each engine's mean wall time (its speed, on this machine, as the runs interleave).
+The closed forms: the new build's unit_tests with the collision, restitution, incline, conservation, driving,
+Helbing- and Hertz-law suites (--unit-tests; default: beside --new, tests/unit_tests). Exit status 0 when every
+scene is equivalent and the closed forms pass, 1 otherwise.
+"""
+
+import argparse
+import concurrent.futures as cf
+import json
+import math
+import os
+import subprocess
+import sys
+import tempfile
+
+import numpy as np
+from scipy import stats
+
+ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+sys.path.insert(0, os.path.join(ROOT, "workflow"))
+from pipeline.stats import tost  # noqa: E402
+
+SCENES = {  # name -> (scene file, overrides)
+    "disk silo (600)": ("scenes/granular_silo.yaml", {}),
+    "pedestrian room, aspect 2": ("scenes/pedestrian_room_aspect2.yaml", {"measure.transient": 5.0, "measure.window": 20.0}),
+    "polygon silo (squares)": ("scenes/granular_silo_squares.yaml", {"measure.transient": 3.0, "measure.window": 8.0,
+                                                                      "measure.blocks": 4}),
+}
+CLOSED_FORMS = "Collision.*:Restitution.*:DampingMass.*:Incline.*:Conservation.*:Driving.*:HelbingLaw.*:HertzMindlin.*"
+
+
+def run(engine, scene, sets, seed, scratch):
+    """(Q, wall seconds) of one run."""
+    out = tempfile.mkdtemp(dir=scratch)
+    cmd = [engine, "run", os.path.join(ROOT, scene), "--out", out, "--seed", str(seed), "--quiet"]
+    for k, v in sets.items():
+        cmd += ["--set", f"{k}={v}"]
+    r = subprocess.run(cmd, capture_output=True, text=True)
+    if r.returncode != 0:
+        raise SystemExit(f"equivalence: {' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()[-400:]}")
+    with open(os.path.join(out, "summary.json")) as fh:
+        s = json.load(fh)
+    return float(s["flow_rate"]), float(s.get("wall_seconds") or math.nan)
+
+
+def compare(old, new, margin, alpha):
+    """One scene's row: means, SEs, the relative difference and its (1 - 2 alpha) interval, TOST's p."""
+    a, b = np.asarray(new), np.asarray(old)
+    m = 0.5 * (a.mean() + b.mean())
+    p_eq, p_diff = tost(a, b, margin * m)
+    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
+    se = math.sqrt(va + vb)
+    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if se > 0 else len(a) + len(b) - 2
+    hw = float(stats.t.ppf(1 - alpha, dof)) * se
+    d = a.mean() - b.mean()
+    return {"n": len(a), "old": b.mean(), "old_se": math.sqrt(vb), "new": a.mean(), "new_se": math.sqrt(va),
+            "rel": d / m, "lo": (d - hw) / m, "hi": (d + hw) / m, "p_eq": p_eq, "p_diff": p_diff,
+            "equivalent": bool(p_eq < alpha) or (se == 0 and d == 0)}
+
+
+def closed_forms(unit_tests):
+    r = subprocess.run([unit_tests, f"--gtest_filter={CLOSED_FORMS}", "--gtest_brief=1"], cwd=ROOT,
+                       capture_output=True, text=True)
+    tail = [line for line in r.stdout.splitlines() if "PASSED" in line or "FAILED" in line]
+    return r.returncode == 0, (tail[-1] if tail else r.stdout.strip()[-200:])
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--old", required=True, help="the previous engine's exitflow binary")
+    ap.add_argument("--new", required=True, help="the new engine's exitflow binary")
+    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--margin", type=float, default=0.01, help="relative equivalence margin of Q")
+    ap.add_argument("--alpha", type=float, default=0.05)
+    ap.add_argument("--jobs", type=int, default=2)
+    ap.add_argument("--scenes", default=",".join(SCENES), help="comma-separated names of SCENES")
+    ap.add_argument("--set", action="append", default=[], help="key=value for every run (e.g. a shorter window)")
+    ap.add_argument("--unit-tests", default=None, help="the new build's unit_tests (default: beside --new)")
+    ap.add_argument("--out", default=None, help="write the Markdown table here too")
+    ap.add_argument("--label", default="", help="what is compared (commits), for the table's heading")
+    a = ap.parse_args()
+    if a.seeds < 2:
+        raise SystemExit("equivalence: --seeds must be at least 2 (a Welch test needs two values a side)")
+    extra = dict(kv.split("=", 1) for kv in a.set)
+    names = [n for n in a.scenes.split(",") if n]
+    for n in names:
+        if n not in SCENES:
+            raise SystemExit(f"equivalence: --scenes: unknown scene {n!r}; one of {', '.join(SCENES)}")
+    rows = {}
+    with tempfile.TemporaryDirectory() as scratch, cf.ThreadPoolExecutor(a.jobs) as pool:
+        for name in names:
+            scene, sets = SCENES[name]
+            sets = {**sets, **extra}
+            jobs = {(eng, s): pool.submit(run, path, scene, sets, s, scratch)
+                    for s in range(1, a.seeds + 1) for eng, path in (("old", a.old), ("new", a.new))}
+            res = {k: f.result() for k, f in jobs.items()}
+            q = {e: [res[(e, s)][0] for s in range(1, a.seeds + 1)] for e in ("old", "new")}
+            w = {e: float(np.mean([res[(e, s)][1] for s in range(1, a.seeds + 1)])) for e in ("old", "new")}
+            rows[name] = {**compare(q["old"], q["new"], a.margin, a.alpha), "wall_old": w["old"], "wall_new": w["new"]}
+    unit = a.unit_tests or os.path.join(os.path.dirname(os.path.abspath(a.new)), "tests", "unit_tests")
+    ok_cf, cf_text = closed_forms(unit) if os.path.exists(unit) else (False, f"{unit} not found")
+    lines = [f"Equivalence of Q {a.label} (bench/equivalence.py, {a.seeds} seeds a scene, margin +-{100 * a.margin:g} %, "
+             f"TOST at alpha = {a.alpha:g})", "",
+             "| scene | seeds | Q old (1/s) | Q new (1/s) | new/old - 1 [90 % interval] | p (equivalent) | verdict | wall old / new (s) |",
+             "|---|---|---|---|---|---|---|---|"]
+    for name, r in rows.items():
+        lines.append(f"| {name} | {r['n']} | {r['old']:.4g} +- {r['old_se']:.2g} | {r['new']:.4g} +- {r['new_se']:.2g} | "
+                     f"{100 * r['rel']:+.2f} % [{100 * r['lo']:+.2f}, {100 * r['hi']:+.2f}] | {r['p_eq']:.2g} | "
+                     f"{'equivalent' if r['equivalent'] else 'NOT shown equivalent'} | {r['wall_old']:.3g} / {r['wall_new']:.3g} |")
+    lines += ["", f"Closed forms ({CLOSED_FORMS}): {'pass' if ok_cf else 'FAIL'} ({cf_text})"]
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if a.out:
+        os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
+        with open(a.out + ".tmp", "w") as fh:
+            fh.write(text)
+        os.replace(a.out + ".tmp", a.out)
+    sys.exit(0 if ok_cf and all(r["equivalent"] for r in rows.values()) else 1)
+
+
+if __name__ == "__main__":
+    main()
