@@ -254,6 +254,25 @@ bodies:
   EXPECT_GT(decided, 10);
 }
 
+TEST(SocialRepulsion, StadiaBesideAPolygonKeepTheirOwnSkeletons) {
+  // A polygon body makes the skeletons' stride larger than a stadium's 2 vertices, so the scalar loop
+  // runs; the two stadia's segment test must still read their own vertices (stride x index), not those
+  // at 2 x index. Side to side at gap s (as StadiaSideToSideAndCapToSide), the square 20 m away, and a
+  // wall below them for the stadium-wall test.
+  const double s = 0.2;
+  World probe(scene(social_scene("  - {x: 0, y: 0, diameter: 0.36, aspect_ratio: 2.0}\n")));
+  const double r = probe.bodies().r[0];
+  World w(scene(social_scene(fmt::format("  - {{x: 20, y: 20, diameter: 0.36, sides: 4}}\n"
+                                         "  - {{x: 0, y: 0, diameter: 0.36, aspect_ratio: 2.0}}\n"
+                                         "  - {{x: 0, y: {}, diameter: 0.36, aspect_ratio: 2.0}}\n",
+                                         2 * r + s))));
+  const Bodies& b = w.bodies();
+  ASSERT_GT(b.vertex_count(0), 2);
+  EXPECT_NEAR(b.fy[2], repulsion(s), 1e-9 * repulsion(s));
+  EXPECT_NEAR(b.fy[1], -repulsion(s), 1e-9 * repulsion(s));
+  EXPECT_NEAR(b.fx[2], 0.0, 1e-9 * repulsion(s));
+}
+
 TEST(SocialRepulsion, VectorBlocksGiveTheScalarLoopsBits) {
   // Many disks and a few stadia (every disk pair and wall within range is screened in place, and a
   // block of the vector path ends at 1024 such entries long before it holds 256 stadium pairs): the

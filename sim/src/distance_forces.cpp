@@ -125,11 +125,13 @@ double DistanceForces::range_of(const Params& p) {
 }
 
 // The segment test of an entry of kind 2 (two stadia) or 3 (a stadium and a wall), in scalar code.
+// A body's vertices start at stride_ x its index (stride_ = 2 on the vector path, larger where a polygon
+// is in the scene and the scalar loop runs).
 inline Closest DistanceForces::segment_test(const std::vector<Wall>& walls, const PairList& list, int k) const {
   const int i = list.i[k], j = list.j[k];
-  if (j >= 0) return closest_skeletons(&vertices_[2 * i], 2, &vertices_[2 * j], 2);
+  if (j >= 0) return closest_skeletons(&vertices_[stride_ * i], 2, &vertices_[stride_ * j], 2);
   const Vec2 ends[2] = {walls[-1 - j].a, walls[-1 - j].b};
-  return closest_skeletons(&vertices_[2 * i], 2, ends, 2);
+  return closest_skeletons(&vertices_[stride_ * i], 2, ends, 2);
 }
 
 double DistanceForces::wall_distance(const Bodies& b, int i, const Wall& w) const {
