@@ -20,7 +20,6 @@ experiments.<exp>.seeds and .set.measure.window, helbing.seeds, and records the 
 """
 
 import argparse
-import csv
 import json
 import math
 import os
@@ -32,20 +31,9 @@ ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "workflow"))
 from pipeline import config as cfg  # noqa: E402
 from pipeline import design, sweeps  # noqa: E402
+from pipeline.tex import num, read_csv as rows  # noqa: E402
 
 QUANTITY = {"C1", "C2", "C3", "C4", "C5", "C7"}   # claims on flow rates (seeds and window); C6, C8: seeds only
-
-
-def rows(path):
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
-
-
-def num(x):
-    try:
-        return float(x)
-    except (TypeError, ValueError):
-        return math.nan
 
 
 def experiments_of(config, data):

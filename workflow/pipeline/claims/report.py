@@ -37,18 +37,22 @@ def precision_text(claim, pr):
     return f"{head}; {st}"
 
 
+def longtable(widths, head, rows):
+    """A longtable of ragged-right p columns (widths: fractions of the line) with its head row repeated."""
+    last = len(widths) - 1
+    cols = "".join(">{\\raggedright" + ("\\arraybackslash" if i == last else "") + "}" + f"p{{{w}\\linewidth}}"
+                   for i, w in enumerate(widths))
+    return ([r"\begin{longtable}{@{}" + cols + "@{}}", r"\toprule " + " & ".join(head) + r" \\ \midrule \endhead"]
+            + [" & ".join(r) + r" \\" for r in rows] + [r"\bottomrule", r"\end{longtable}"])
+
+
 def write_table(path, results, texts):
-    lines = [HEADER,
-             r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.16\linewidth}>{\raggedright}p{0.13\linewidth}"
-             r">{\raggedright}p{0.15\linewidth}p{0.39\linewidth}@{}}",
-             r"\toprule claim & published & verdict & precision reached (needed) & criterion and evidence \\ \midrule \endhead"]
-    for k in sorted(results):
-        r = results[k]
-        pr = r.get("precision")
-        lines.append(f"{k} & {esc(texts.get(k, ''))} & \\textbf{{{r['verdict']}}} & "
-                     f"{precision_text(k, pr) if pr else '--'} & "
-                     f"\\emph{{Criterion:}} {r['criterion']}. \\emph{{Evidence:}} {r['evidence']}. \\\\")
-    lines += [r"\bottomrule", r"\end{longtable}"]
+    rows = [[k, esc(texts.get(k, "")), f"\\textbf{{{r['verdict']}}}",
+             precision_text(k, r["precision"]) if r.get("precision") else "--",
+             f"\\emph{{Criterion:}} {r['criterion']}. \\emph{{Evidence:}} {r['evidence']}."]
+            for k, r in sorted(results.items())]
+    lines = [HEADER] + longtable((0.05, 0.16, 0.13, 0.15, 0.39),
+                                 ("claim", "published", "verdict", "precision reached (needed)", "criterion and evidence"), rows)
     write(path, "\n".join(lines) + "\n")
 
 
@@ -103,27 +107,11 @@ def write_scorecard(path, results, fits):
         cells = [exponent_cell(forms.get(k)) for k in ("power", "beverloo")]
         cells = [c if c != "--" else "-- & -- & --" for c in cells]
         lines.append(f"{esc(exp)} {esc(group)} & {esc(model)} & {cells[0]} & {cells[1]} \\\\")
-    lines += [r"\bottomrule", r"\end{tabular}", r"\end{center}",
-              r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.13\linewidth}>{\raggedright}p{0.47\linewidth}"
-             r">{\raggedright\arraybackslash}p{0.27\linewidth}@{}}",
-             r"\toprule claim & verdict & why & precision reached (needed) \\ \midrule \endhead"]
-    for k in sorted(results):
-        r = results[k]
-        pr = r.get("precision")
-        lines.append(f"{k} & \\textbf{{{r['verdict']}}} & {r.get('reason', '--')} & "
-                     f"{precision_text(k, pr) if pr else '--'} \\\\")
-    lines += [r"\bottomrule", r"\end{longtable}"]
+    lines += [r"\bottomrule", r"\end{tabular}", r"\end{center}"]
+    rows = [[k, f"\\textbf{{{r['verdict']}}}", r.get("reason", "--"),
+             precision_text(k, r["precision"]) if r.get("precision") else "--"] for k, r in sorted(results.items())]
+    lines += longtable((0.05, 0.13, 0.47, 0.27), ("claim", "verdict", "why", "precision reached (needed)"), rows)
     write(path, "\n".join(lines) + "\n")
-
-
-def full_decision(row):
-    """A claim's line in the full profile's design record (tools/design.py)."""
-    d = row.get("decision", "")
-    if d == "sized":
-        return f"full: sized, {f(row['core_hours'], 2)} core-h"
-    if d.startswith("would need"):
-        return f"full: would need {f(row['core_hours'], 2)} core-h"
-    return "full: not sized (" + esc(str(row.get("status"))) + ")"
 
 
 def write_precision_table(path, results, budget, full_design=None):
@@ -131,11 +119,7 @@ def write_precision_table(path, results, budget, full_design=None):
     full_design: the full profile's design record (config/design/full.yaml's `design:`), whose decision on
     each claim is added (what the full profile spends on it)."""
     full = {r["claim"]: r for r in (full_design or {}).get("claims", [])}
-    lines = [HEADER,
-             r"\begin{longtable}{@{}p{0.05\linewidth}>{\raggedright}p{0.25\linewidth}>{\raggedright}p{0.33\linewidth}"
-             r">{\raggedright}p{0.11\linewidth}>{\raggedright\arraybackslash}p{0.15\linewidth}@{}}",
-             r"\toprule claim & quantity & why this resolution & reached (needed) & seeds, core-h: now $\to$ needed \\ "
-             r"\midrule \endhead"]
+    rows = []
     for k in sorted(results):
         pr = results[k].get("precision")
         if not pr:
@@ -148,7 +132,7 @@ def write_precision_table(path, results, budget, full_design=None):
             size = f"{pr['seeds']}, {f(pr['core_hours'], 2)} ({pr['status']})"
         if k in full:
             size += "; " + full_decision(full[k])
-        lines.append(f"{k} & {esc(pr['what'])} & {esc(pr['why'])} & {amount(k, pr['reached'])} "
-                     f"({amount(k, pr['needed'])}) & {size} \\\\")
-    lines += [r"\bottomrule", r"\end{longtable}"]
+        rows.append([k, esc(pr["what"]), esc(pr["why"]), f"{amount(k, pr['reached'])} ({amount(k, pr['needed'])})", size])
+    lines = [HEADER] + longtable((0.05, 0.25, 0.33, 0.11, 0.15), ("claim", "quantity", "why this resolution", "reached (needed)",
+                                                                   "seeds, core-h: now $\\to$ needed"), rows)
     write(path, "\n".join(lines) + "\n")
