@@ -1,5 +1,5 @@
 """Tests of the clog breaker's side of the workflow scripts: aggregate.py's Q (the flowing-state rate
-where the run's measure.clog_break > 0, the plain one otherwise) and the clogging statistics' reading of clogs.csv (workflow/studies/social/clogging.py)
+where the run's measure.clog_break > 0, the plain one otherwise) and the clogging statistics' reading of clogs.csv (workflow/pipeline/clogging.py)
 (a lapse cut short by a break is censored at the break; the time from the break to the next exit is
 dropped).
 
@@ -18,7 +18,7 @@ import numpy as np
 
 SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow", "scripts")
 sys.path[:0] = [os.path.join(SCRIPTS, ".."), SCRIPTS]
-from studies.social import clogging  # noqa: E402
+from pipeline import clogging  # noqa: E402
 
 
 def write_run(folder, exits, clog_break, summary, clogs=None):

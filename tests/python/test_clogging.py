@@ -1,4 +1,4 @@
-"""Tests of workflow/studies/social/clogging.py: the power-law MLE on synthetic Pareto samples of known
+"""Tests of workflow/pipeline/clogging.py: the power-law MLE on synthetic Pareto samples of known
 alpha, the censoring rule of the last lapse, the Kaplan-Meier CCDF and the burst counting.
 
     python3 -m unittest -v test_clogging        (from tests/python; CTest runs it: tests/python/CMakeLists.txt)
@@ -14,7 +14,7 @@ import numpy as np
 from scipy import stats
 
 sys.path[:0] = [os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "workflow", d) for d in ("", "scripts")]
-from studies.social import clogging  # noqa: E402
+from pipeline import clogging  # noqa: E402
 
 
 def pareto(alpha, tmin, n, rng):

@@ -10,7 +10,7 @@ clogging.D_over_d, the clog breaker on), per point:
                       'less') the one-sided p of rho < 1
     R = 1 / rho       the reduction factor of clogging (Zuriguel et al., PRL 107, 278001 (2011): up to
                       about 100), its interval [1 / rho_hi, 1 / rho_lo]
-and the lapse statistics of studies.social.clogging (its read_run and analyse: the median lapse, the tail
+and the lapse statistics of pipeline.clogging (its read_run and analyse: the median lapse, the tail
 exponent alpha of the lapses' distribution, the bursts) per point.
 """
 
@@ -18,8 +18,8 @@ import math
 
 from scipy import stats
 
+from pipeline import clogging
 from pipeline.stats import holm
-from studies.social import clogging
 
 ZURIGUEL = 100.0  # the reduction of the clogging probability Zuriguel et al. reported, "two orders of magnitude"
 HALVING = 2.0     # not reproduced: a reduction by this factor excluded at every point

@@ -8,7 +8,8 @@ block; the paper's section: paper/sections/social.tex; figures: figures/social.g
     aggregate.py  data/social.csv (per model, D/d, v0: Q and the escape times), data/social_runs.csv
     verdict.py    data/social_verdict.json (faster-is-slower per model), paper/generated/social_{vars,table}.tex
     clogging.py   data/clogging.csv|json, data/clogging_ccdf.csv, paper/generated/clogging_{vars,table}.tex:
-                  lapses, their CCDF, the tail exponent alpha, bursts, clogged runs, for Helbing's room
+                  lapses, their CCDF, the tail exponent alpha, bursts, clogged runs (the statistics:
+                  workflow/pipeline/clogging.py, shared with the other studies), for Helbing's room
                   (its runs: workflow/studies/helbing.py), the paper's model, the silo at narrow exits and
                   fig2a's narrowest widths (their runs: the sweeps')
 
