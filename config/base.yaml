@@ -19,7 +19,14 @@ defaults:
   measure.fields_interval: 0.01    # s, a sample about every 30 steps
   measure.fields_stress: false     # the study needs no contact stress: no contact records, the vector path every step
 
-fit: {seed: 1, fixed_beta: 1.5}   # bootstrap: the profiles'; fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
+fit: {seed: 1, fixed_beta: 1.5}
+
+# Every study's clogging statistics (workflow/pipeline/clogging.py: the social, obstacle and avalanche studies):
+# the tail exponent alpha of the lapses between exits is fitted only with at least min_tail uncensored lapses in
+# the tail. Chosen before any result: the MLE's alpha - 1 has the relative standard error 1/sqrt(n) (Gamma(n, 1)),
+# so 50 lapses give about 14 %, enough to tell Zuriguel's alpha <= 2 from a tail twice as steep; with fewer no
+# exponent is fitted or printed (the tables show "--", the figures the CCDF alone).
+clogging: {min_tail: 50}   # bootstrap: the profiles'; fixed_beta: exponent of the fixed-exponent Beverloo fit (dimensionless; 3/2 = Beverloo in 2D)
 
 experiments:
   fig2a:

@@ -91,6 +91,13 @@ properties:
       dir: {type: string, default: build}
       type: {type: string, default: Release}
       jobs: {type: integer, minimum: 1, default: 2}
+  clogging:
+    type: object
+    additionalProperties: false
+    required: [min_tail]
+    description: "every study's clogging statistics (workflow/pipeline/clogging.py)"
+    properties:
+      min_tail: {type: integer, minimum: 2, description: "uncensored lapses in the tail below which no tail exponent is fitted or printed"}
   resources:
     type: object
     default: {}

@@ -88,7 +88,7 @@ class CloggingReadsClogsCsv(unittest.TestCase):
             r0 = clogging.read_run(os.path.join(folder, "summary.json"))
             np.testing.assert_allclose(r0["lapses"], np.diff(np.array(exits) - 1.0))
             self.assertEqual(len(r0["broken"]), 0)
-            res, _ = clogging.analyse("x", [r], 5, 5, 0.95)
+            res, _ = clogging.analyse("x", [r], 5, 5, 0.95, 1)
             self.assertEqual(res["n_lapses"], 3)
             self.assertEqual(res["n_censored"], 3)
 

@@ -59,6 +59,44 @@ class PowerLawMLE(unittest.TestCase):
         self.assertGreaterEqual(fit["alpha_hi"], 2.5)
 
 
+class MinimumTail(unittest.TestCase):
+    """No exponent below the config's clogging.min_tail: a set with fewer uncensored tail lapses gets none (no
+    alpha, no interval, no fitted CCDF, verdict 'too few lapses'); one with more gets it, near the true alpha."""
+
+    MIN_TAIL = 50  # config/base.yaml's clogging.min_tail
+
+    def _set(self, n, alpha, seed):
+        # pure Pareto lapses from 1 s: above any Delta t_min >= 1 still a power law of the same alpha
+        lapses = pareto(alpha, 1.0, n, np.random.default_rng(seed))
+        times = np.cumsum(lapses)
+        return [{"status": "ok", "times": times, "lapses": np.diff(times), "censored": None, "broken": []}]
+
+    def test_fewer_tail_lapses_than_the_minimum_get_no_exponent(self):
+        runs = self._set(80, 2.5, 1)  # tmin = the median: about 40 lapses in the tail
+        res, km = clogging.analyse("x", runs, 1.0, 5, 0.95, self.MIN_TAIL)
+        self.assertGreater(res["n_tail"], 10)  # the old hard-coded minimum would have fitted it
+        self.assertLess(res["n_tail"], self.MIN_TAIL)
+        self.assertIsNone(res["alpha"])
+        self.assertIsNone(res["alpha_lo"])
+        self.assertEqual(res["verdict"], "too few lapses")
+        self.assertTrue(all(row[3] == "" for row in clogging.ccdf_rows("x", res, km)))  # the CCDF alone
+
+    def test_more_tail_lapses_get_an_exponent_near_the_true_one(self):
+        for alpha, seed in ((1.7, 2), (2.6, 3)):
+            res, km = clogging.analyse("x", self._set(3000, alpha, seed), 1.0, 5, 0.95, self.MIN_TAIL)
+            self.assertGreaterEqual(res["n_tail"], self.MIN_TAIL)
+            self.assertLessEqual(res["alpha_lo"], alpha, res)
+            self.assertGreaterEqual(res["alpha_hi"], alpha, res)
+            self.assertLess(abs(res["alpha"] - alpha), 0.15 * (alpha - 1))
+            self.assertEqual(res["verdict"], "clogged" if alpha < 2 else "flowing")
+            self.assertTrue(any(row[3] != "" for row in clogging.ccdf_rows("x", res, km)))
+
+    def test_the_minimum_is_the_config_s(self):
+        import yaml
+        with open(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "config", "base.yaml")) as fh:
+            self.assertEqual(yaml.safe_load(fh)["clogging"]["min_tail"], self.MIN_TAIL)
+
+
 class Censoring(unittest.TestCase):
     def test_censored_mle_recovers_alpha_and_dropping_them_biases_it(self):
         # lapses beyond c are only known to exceed c (a run stopped c after its last exit)

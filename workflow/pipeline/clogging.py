@@ -30,10 +30,13 @@ alpha    the tail exponent of p(Delta t) ~ Delta t^-alpha above Delta t_min = tm
          Without censoring, (alpha - 1) sum_i ln(x_i/Delta t_min) is Gamma(n, 1) distributed, so the
          interval at `level` is 1 + gamma.ppf((1 -+ level)/2, n) / sum (scipy.stats.gamma); with
          censoring the same formula with n the uncensored count (the asymptotic one, (alpha - 1)/sqrt(n),
-         is its large-n limit).
+         is its large-n limit). Fitted only with at least `min_tail` uncensored lapses in the tail (the
+         config's clogging.min_tail, stated there with its reason: alpha - 1 has the relative standard
+         error 1/sqrt(n)); with fewer, alpha and its interval are None: no exponent is printed, the
+         tables show '--' and the figures the CCDF alone.
 verdict  'clogged: alpha <= 2, the mean lapse diverges' when the interval lies at or below 2,
          'flowing: alpha > 2, finite mean lapse' when it lies above 2, otherwise 'undecided';
-         'too few lapses' with fewer than MIN_TAIL uncensored lapses in the tail.
+         'too few lapses' with fewer than min_tail uncensored lapses in the tail.
 bursts   the exits between two lapses longer than burst_factor x the median lapse. A burst is
          complete when it begins at the opening of the exit or after such a long lapse, and ends
          before one (observed or censored, as a clog's); the last burst of a run that ended
@@ -52,7 +55,6 @@ from scipy import stats
 
 from pipeline.results import fnum, get, read_run_files
 
-MIN_TAIL = 10  # uncensored lapses above Delta t_min for an exponent
 SET_RE = re.compile(r"data/runs/(?P<set>.+)/seed~(?P<seed>\d+)/summary\.json$")
 CCDF_POINTS = 150  # at most this many points per set for the figure (log-spaced in rank from the tail)
 
@@ -92,12 +94,13 @@ def read_run(path):
             "clog_time": float(get(scene, "measure.clog_time", float("nan")))}
 
 
-def power_law_mle(x, c, tmin, level):
-    """alpha and its interval for uncensored lapses x and censored lapses c (both arrays), above tmin."""
+def power_law_mle(x, c, tmin, level, min_tail=1):
+    """alpha and its interval for uncensored lapses x and censored lapses c (both arrays), above tmin; None
+    (not fitted) with fewer than min_tail uncensored lapses there."""
     xt, ct = x[x >= tmin], c[c >= tmin]
     n = len(xt)
     total = float(np.sum(np.log(xt / tmin)) + np.sum(np.log(ct / tmin)))
-    if n == 0 or total <= 0:
+    if n == 0 or n < min_tail or total <= 0:
         return {"n_tail": n, "n_tail_censored": len(ct), "alpha": None, "alpha_lo": None, "alpha_hi": None}
     lo_q, hi_q = (1 - level) / 2, (1 + level) / 2
     return {"n_tail": n, "n_tail_censored": len(ct), "alpha": 1 + n / total,
@@ -105,7 +108,7 @@ def power_law_mle(x, c, tmin, level):
 
 
 def verdict(fit):
-    if fit["alpha"] is None or fit["n_tail"] < MIN_TAIL:
+    if fit["alpha"] is None:  # not fitted: fewer than min_tail lapses in the tail
         return "too few lapses"
     if fit["alpha_hi"] <= 2:
         return "clogged"
@@ -143,7 +146,9 @@ def bursts(run, threshold):
     return (sizes, []) if last_complete else (sizes[:-1], sizes[-1:])
 
 
-def analyse(name, runs, tmin_factor, burst_factor, level):
+def analyse(name, runs, tmin_factor, burst_factor, level, min_tail):
+    """A set's statistics (the module's docstring) and its Kaplan-Meier CCDF (values, P(Delta t >= value)),
+    None without lapses; min_tail: the config's clogging.min_tail."""
     stable = [r for r in runs if r["status"] != "unstable"]
     x = np.concatenate([r["lapses"] for r in stable]) if stable else np.array([])
     c = np.array([r["censored"] for r in stable if r["censored"] is not None] +
@@ -165,7 +170,7 @@ def analyse(name, runs, tmin_factor, burst_factor, level):
                     "n_bursts": 0, "burst_mean": None, "burst_sd": None, "n_bursts_cut": 0, "burst_sizes": []})
         return out, None
     tmin = tmin_factor * out["median"]
-    fit = power_law_mle(x, c, tmin, level)
+    fit = power_law_mle(x, c, tmin, level, min_tail)
     vals, surv = kaplan_meier(x, c)
     s_tmin = float(surv[vals >= tmin][0]) if np.any(vals >= tmin) else None
     threshold = burst_factor * out["median"]

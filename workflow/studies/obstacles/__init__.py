@@ -81,7 +81,7 @@ def analyse(config, inputs, out):
     for p, s in zip(points, inputs.summaries):
         paths.setdefault((p["model"], p["D_over_d"], p["size"], p["h"]), []).append(s)
     crows = clog.rows(pts, c["model"], c["D_over_d"], float(b["level"]), float(c["tmin_factor"]),
-                      float(c["burst_factor"]), paths)
+                      float(c["burst_factor"]), int(config["clogging"]["min_tail"]), paths)
     c10 = clog.judge_c10(crows, float(b["alpha"]))
     write_csv(out.runs, ["model", "D_over_d", "size", "h", "seed", "status", "Q", "Q_stderr", "clogs", "exits",
                          "sim_time", "wall_seconds", "dir"], runs)

@@ -55,9 +55,9 @@ def inv(x):
     return math.inf if x == 0 else (0.0 if math.isinf(x) else 1 / x)
 
 
-def rows(points, model, D, level, tmin_factor, burst_factor, paths):
+def rows(points, model, D, level, tmin_factor, burst_factor, min_tail, paths):
     """The clogging width's points with their reduction factors and lapse statistics; paths: point key ->
-    its runs' summary.json paths."""
+    its runs' summary.json paths; min_tail: the config's clogging.min_tail (no exponent below it)."""
     at = [p for p in points if p["model"] == model and p["D_over_d"] == float(D)]
     base = next(p for p in at if p["size"] is None)
     out = []
@@ -65,7 +65,7 @@ def rows(points, model, D, level, tmin_factor, burst_factor, paths):
         rho, lo, hi, pv = rate_ratio(p["clogs"], p["exits"], base["clogs"], base["exits"], level)
         key = (p["model"], p["D_over_d"], p["size"], p["h"])
         runs = [clogging.read_run(s) for s in paths[key]]
-        lapse, _ = clogging.analyse(runs[0]["set"], runs, tmin_factor, burst_factor, level)
+        lapse, _ = clogging.analyse(runs[0]["set"], runs, tmin_factor, burst_factor, level, min_tail)
         out.append({"size": p["size"], "h": p["h"], "n": p["n"], "stuck": p["stuck"], "clogs": p["clogs"], "exits": p["exits"],
                     "s_mean": p["s_mean"], "rho": rho, "R": inv(rho), "R_lo": inv(hi), "R_hi": inv(lo),
                     "p": pv if p["size"] is not None else math.nan, "ratio": p["ratio"], "ratio_se": p["ratio_se"],

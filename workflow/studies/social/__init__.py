@@ -59,7 +59,7 @@ def analyse(config, inputs, out):
         profile=profile, json=out.json, vars=out.vars, table=out.table))
     clogging.run(SimpleNamespace(
         profile=profile, tmin_factor=float(c["tmin_factor"]), burst_factor=float(c["burst_factor"]),
-        level=float(c["level"]), csv=out.clogging_csv, json=out.clogging_json, ccdf=out.clogging_ccdf,
+        level=float(c["level"]), min_tail=int(config["clogging"]["min_tail"]), csv=out.clogging_csv, json=out.clogging_json, ccdf=out.clogging_ccdf,
         vars=out.clogging_vars, table=out.clogging_table,
         summaries=list(inputs.helbing) + steady + evac + silo + list(inputs.fig2a)))
 
