@@ -179,6 +179,29 @@ obstacles:
     door: 1.5                    # "at the door": a centre within door x D of the exit's centre
     helbing: {v0: [1.5, 5], seeds: 5, times: [10, 20, 30, 40]}   # m/s (the helbing block's room and tau); s after the door opened
 
+# Avalanches and clogs (issue 30, item 4; workflow/studies/avalanches.py, paper/sections/avalanches.tex): with the
+# clog breaker on (the experiments' measure.clog_break), per model and narrow exit width the avalanche sizes s (exits
+# between clogs), their distribution against the exponential of To, Lai & Pak (2001) and Janda et al. (2008), <s>
+# against D/d (Janda's exp(C (D/d)^2)), and the lapses' tail exponent against Zuriguel et al.'s alpha <= 2 (2014).
+# A model is a value of a sweep experiment (its scene and overrides at that width, `defaults:` included), then the
+# block's `set`, then the model's; a model may narrow D_over_d and seeds with keys of its own.
+avalanches:
+  models:
+    granular-mu0: {experiment: fig2a, value: "0", label: "disks μ = 0", tag: MuZero}
+    granular-mu0.5: {experiment: fig2a, value: "0.5", label: "disks μ = 0.5", tag: MuHalf}
+    pedestrian: {experiment: pedexp, value: "2", label: "pedestrians", tag: Ped}
+  D_over_d: [2.5, 3, 3.5, 4, 4.5]
+  seeds: 1
+  set: {measure.fields: none, measure.transient: 5.0, measure.window: 60.0}   # s; no exit-line fields (the flow-rate study reads the sweeps')
+  target_clogs: 100              # per width: <s> of exponential sizes then has a relative standard error of 1/sqrt(100) = 10 %
+  budget_core_min: 1.3           # per model and width: the full profile's 20 core-minutes over its 15 points; beyond it the paper states the cost
+  level: 0.95                    # intervals (<s>, alpha, C) and the Poisson bound of a rate without clogs
+  alpha: 0.05                    # the exponential form fits when the goodness-of-fit p >= alpha
+  replicates: 2000               # parametric bootstrap of that test
+  seed: 30                       # its random numbers
+  tmin_factor: 5                 # the lapse tail is fitted above 5 x the median lapse (as the social study's)
+  burst_factor: 5                # pipeline.clogging's bursts (not reported here)
+
 # Numerics study (issue 5, workflow/rules/numerics.smk): small enough for the quick profile.
 numerics:
   collisions: {steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}

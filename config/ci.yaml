@@ -147,3 +147,7 @@ sensitivity:
     count_1200: ~
     particle_mass_dashpot: ~
     paper_diameter: ~
+avalanches:          # two narrow widths, one seed, 30 s windows: about 10 s of simulation in all
+  D_over_d: [2.5, 3]
+  set: {measure.transient: 1.0, measure.window: 30.0}
+  replicates: 199

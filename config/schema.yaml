@@ -474,6 +474,41 @@ properties:
               seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}]}
               times: {type: array, minItems: 1, items: {type: number, minimum: 0}, description: "s after the door opened"}
               set: {type: object, description: "overrides of these runs, after the helbing block's (both arms)"}
+  avalanches:
+    type: object
+    description: "avalanches and clogs (workflow/studies/avalanches.py): avalanche sizes, <s>(D/d), the lapse tail, the sizing for target_clogs"
+    additionalProperties: false
+    required: [models, D_over_d, seeds, set, target_clogs, budget_core_min, level, alpha, replicates, seed, tmin_factor, burst_factor]
+    properties:
+      models:
+        type: object
+        minProperties: 1
+        description: "model name -> a value of a sweep experiment with the clog breaker on, its label and macro tag"
+        additionalProperties:
+          type: object
+          additionalProperties: false
+          required: [experiment, value, label, tag]
+          properties:
+            experiment: {type: string, description: "a sweep experiment (experiments:)"}
+            value: {type: [string, number], description: "one of its values (as in its run paths)"}
+            label: {type: string, description: "the model in the paper's table and the figure"}
+            tag: {type: string, pattern: "^[A-Za-z]+$", description: "letters of its macros (\\Av<tag>S, ...)"}
+            set: {$ref: "#/definitions/overrides"}
+            D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
+            seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}]}
+      D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}, description: "exit widths in the experiment's d"}
+      seeds: {oneOf: [{type: integer, minimum: 1}, {type: array, minItems: 1, items: {type: integer}}], description: "n (1..n) or a list"}
+      set:
+        allOf: [{$ref: "#/definitions/overrides"}, {required: [measure.window]}]
+        description: "overrides of every run, after the experiment's (measure.window: s of window per run)"
+      target_clogs: {type: integer, minimum: 1, description: "clogs per width the statistics aim at; the sizing says what it costs"}
+      budget_core_min: {type: number, exclusiveMinimum: 0, description: "core-minutes per model and width beyond which the paper states the cost instead of the statistics"}
+      level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+      alpha: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, description: "the exponential form fits when p >= alpha"}
+      replicates: {type: integer, minimum: 99, description: "parametric-bootstrap samples of the goodness-of-fit test"}
+      seed: {type: integer, minimum: 0}
+      tmin_factor: {type: number, exclusiveMinimum: 0}
+      burst_factor: {type: number, exclusiveMinimum: 0}
   social:
     type: object
     description: "the paper's model with social repulsion, clogging statistics, claim C8 (workflow/rules/social.smk; run paths: workflow/scripts/social_design.py)"
