@@ -121,3 +121,8 @@ sensitivity:
     measure.transient: 5.0
     measure.window: 35.0
     measure.blocks: 7
+avalanches:            # within 20 core-minutes (budget_core_min 1.3 per width x 15 points), estimated from quick's runs on
+  seeds: 4               # 2 loaded cores (0.066 core-s per simulated s for the disks, 0.25 for the stadia): the disks
+  set: {measure.window: 250.0}   # 4 x 258 s a width (1.1 core-min), the stadia 2 x 158 s (1.3); the target of 100 clogs
+  models:                # needs more at most widths (quick's rates): the paper says how much
+    pedestrian: {seeds: 2, set: {measure.window: 150.0}}

@@ -317,20 +317,24 @@ def core_h(p):
     return ("$>$" if p["lower_bound"] else "") + f(p["need_core_h"], 2)
 
 
+def need_window(p):
+    return ("$>$" if p["lower_bound"] else "") + f(p["need_window"], 2)
+
+
 def table(pts, b):
     """One block of rows per model (its label a row of its own, so that the table fits the text width)."""
-    t = [HEADER, r"\begin{tabular}{@{}rrrrlrlrrr@{}}",
+    t = [HEADER, r"\begin{tabular}{@{}rrrrlrlrrrr@{}}",
          r"\toprule $D/d$ & runs & clogs & exits & $\langle s\rangle$ [interval] & $p_\mathrm{exp}$ & "
-         r"$\alpha$ [interval] & $n_\mathrm{tail}$ & core-min & core-h \\ \midrule"]
+         r"$\alpha$ [interval] & $n_\mathrm{tail}$ & core-min & window (s) & core-h \\ \midrule"]
     for i, model in enumerate(b["models"]):
         if i:
             t.append(r"\addlinespace")
-        t.append(f"\\multicolumn{{10}}{{@{{}}l}}{{\\emph{{{label(b, model)}}}}} \\\\")
+        t.append(f"\\multicolumn{{11}}{{@{{}}l}}{{\\emph{{{label(b, model)}}}}} \\\\")
         for p in (p for p in pts if p["model"] == model):
             t.append(f"{fmt(p['D_over_d'])} & {p['runs']} & {p['clogs']} & {p['exits']} & "
                      f"{interval(p['s_mean'], p['s_lo'], p['s_hi'])} & {p_value(p['p_exp'])} & "
                      f"{interval(p['alpha'], p['alpha_lo'], p['alpha_hi'], 2)} & {p['n_tail']} & "
-                     f"{f(p['core_min'], 2)} & {core_h(p)} \\\\")
+                     f"{f(p['core_min'], 2)} & {need_window(p)} & {core_h(p)} \\\\")
     t += [r"\bottomrule", r"\end{tabular}"]
     return "\n".join(t) + "\n"
 
@@ -340,6 +344,16 @@ def listing(texts):
     if not texts:
         return "none"
     return texts[0] if len(texts) == 1 else ", ".join(texts[:-1]) + " and " + texts[-1]
+
+
+def over_budget(b, over):
+    """'they would need (core-hours): <model> at D/d = 2.5: 0.041, 3: ...; <model> ...', or 'none beyond it'."""
+    parts = []
+    for model in b["models"]:
+        ps = [p for p in over if p["model"] == model]
+        if ps:
+            parts.append(f"{label(b, model)} at $D/d$ = " + ", ".join(f"{fmt(p['D_over_d'])}: {core_h(p)}" for p in ps))
+    return "the widths would need (core-hours) " + "; ".join(parts) if parts else "no width needs more"
 
 
 def tex_vars(config, rows, pts, fits, min_tail):
@@ -372,8 +386,7 @@ def tex_vars(config, rows, pts, fits, min_tail):
          macro("AvTailFlowing", sum(p["tail"] == "flowing" for p in pts)),
          macro("AvTailUndecided", sum(p["tail"] == "undecided" for p in pts)),
          macro("AvTailFew", sum(p["tail"] == "too few lapses" for p in pts)),
-         macro("AvOverBudget", listing(f"{label(b, p['model'])} at $D/d = {fmt(p['D_over_d'])}$ would need "
-                                       f"{core_h(p)} core-hours" for p in over))]
+         macro("AvOverBudget", over_budget(b, over))]
     for x in b["models"]:
         mp = [p for p in pts if p["model"] == x]
         ft = next(ft for ft in fits if ft["model"] == x)
