@@ -29,7 +29,8 @@ Per point (model x width, its stable seeds pooled):
              estimate is accounted for, as in Lilliefors' test). Fits when p >= alpha. At least MIN_SIZES sizes.
     alpha    the lapse tail exponent of pipeline.clogging (censored power-law MLE above tmin_factor x the median
              lapse; lapses cut by a break censored there), only with at least the config's clogging.min_tail
-             uncensored tail lapses; Zuriguel's criterion: alpha <= 2 (a diverging mean lapse) is clogging.
+             uncensored tail lapses; Zuriguel's criterion: alpha <= 2 (a diverging mean lapse) is clogging. With
+             the breaker on, the tail is seen only from Delta t_min to the break T: tail_span = T / Delta t_min.
     sizing   the clog rate r = clogs / window time (s of window over the seeds); the window time the target of
              `target_clogs` needs, target / r (with no clog: at least target / r_hi, r_hi the Poisson upper bound
              at `level`), and its core-hours at the points' cost per simulated second (sum of wall_seconds / sum of
@@ -211,7 +212,9 @@ def summarise(rows, b, min_tail):
                     "cut": sum(r["cut"] for r in ok), "s_mean": t["mean"], "s_lo": t["lo"], "s_hi": t["hi"],
                     "s_se": t["se"], "s_sd": t["sd"], "s_max": max(s) if s else None, "ks": ks, "p_exp": p_exp,
                     "exp_fits": None if math.isnan(p_exp) else bool(p_exp >= float(b["alpha"])),
-                    "median_lapse": tail["median"], "n_tail": tail["n_tail"], "n_tail_censored": tail["n_tail_censored"],
+                    "median_lapse": tail["median"], "tmin": tail["tmin"],
+                    "tail_span": max(r["clog_break"] for r in rs) / tail["tmin"] if tail["tmin"] else None,
+                    "n_tail": tail["n_tail"], "n_tail_censored": tail["n_tail_censored"],
                     "alpha": tail["alpha"], "alpha_lo": tail["alpha_lo"], "alpha_hi": tail["alpha_hi"],
                     "tail": tail["verdict"], "rate": rate, "lower_bound": clogs == 0,
                     "need_window": need_window, "need_core_h": need_core_h, "core_min": core_min,
@@ -346,6 +349,14 @@ def listing(texts):
     return texts[0] if len(texts) == 1 else ", ".join(texts[:-1]) + " and " + texts[-1]
 
 
+def span_text(spans):
+    """'a--b' (or 'a') of the factors T / Delta t_min, '--' without any."""
+    if not spans:
+        return "--"
+    lo, hi = f(min(spans), 2), f(max(spans), 2)
+    return lo if lo == hi else f"{lo}--{hi}"
+
+
 def over_budget(b, over):
     """'they would need (core-hours): <model> at D/d = 2.5: 0.041, 3: ...; <model> ...', or 'none beyond it'."""
     parts = []
@@ -381,6 +392,7 @@ def tex_vars(config, rows, pts, fits, min_tail):
          macro("AvTested", len(tested)), macro("AvExpFits", sum(p["exp_fits"] for p in tested)),
          macro("AvExpRejected", listing(f"{label(b, p['model'])} at {fmt(p['D_over_d'])}"
                                         for p in tested if not p["exp_fits"])),
+         macro("AvTailSpan", span_text([p["tail_span"] for p in pts if p["tail_span"]])),
          macro("AvTailFitted", len(fitted)),
          macro("AvTailClogged", sum(p["tail"] == "clogged" for p in pts)),
          macro("AvTailFlowing", sum(p["tail"] == "flowing" for p in pts)),
