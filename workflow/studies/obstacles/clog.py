@@ -10,7 +10,7 @@ clogging.D_over_d, the clog breaker on), per point:
                       'less') the one-sided p of rho < 1
     R = 1 / rho       the reduction factor of clogging (Zuriguel et al., PRL 107, 278001 (2011): up to
                       about 100), its interval [1 / rho_hi, 1 / rho_lo]
-and the lapse statistics of studies.social.clogging (its read_run and analyse: the median lapse, the tail
+and the lapse statistics of pipeline.clogging (its read_run and analyse: the median lapse, the tail
 exponent alpha of the lapses' distribution, the bursts) per point.
 """
 
@@ -18,8 +18,8 @@ import math
 
 from scipy import stats
 
+from pipeline import clogging
 from pipeline.stats import holm
-from studies.social import clogging
 
 ZURIGUEL = 100.0  # the reduction of the clogging probability Zuriguel et al. reported, "two orders of magnitude"
 HALVING = 2.0     # not reproduced: a reduction by this factor excluded at every point
@@ -55,9 +55,9 @@ def inv(x):
     return math.inf if x == 0 else (0.0 if math.isinf(x) else 1 / x)
 
 
-def rows(points, model, D, level, tmin_factor, burst_factor, paths):
+def rows(points, model, D, level, tmin_factor, burst_factor, min_tail, paths):
     """The clogging width's points with their reduction factors and lapse statistics; paths: point key ->
-    its runs' summary.json paths."""
+    its runs' summary.json paths; min_tail: the config's clogging.min_tail (no exponent below it)."""
     at = [p for p in points if p["model"] == model and p["D_over_d"] == float(D)]
     base = next(p for p in at if p["size"] is None)
     out = []
@@ -65,7 +65,7 @@ def rows(points, model, D, level, tmin_factor, burst_factor, paths):
         rho, lo, hi, pv = rate_ratio(p["clogs"], p["exits"], base["clogs"], base["exits"], level)
         key = (p["model"], p["D_over_d"], p["size"], p["h"])
         runs = [clogging.read_run(s) for s in paths[key]]
-        lapse, _ = clogging.analyse(runs[0]["set"], runs, tmin_factor, burst_factor, level)
+        lapse, _ = clogging.analyse(runs[0]["set"], runs, tmin_factor, burst_factor, level, min_tail)
         out.append({"size": p["size"], "h": p["h"], "n": p["n"], "stuck": p["stuck"], "clogs": p["clogs"], "exits": p["exits"],
                     "s_mean": p["s_mean"], "rho": rho, "R": inv(rho), "R_lo": inv(hi), "R_hi": inv(lo),
                     "p": pv if p["size"] is not None else math.nan, "ratio": p["ratio"], "ratio_se": p["ratio_se"],
