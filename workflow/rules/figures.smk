@@ -118,3 +118,47 @@ rule fig2d:
         "../envs/exitflow.yaml"
     shell:
         "gnuplot {params.args} {input.script} > {log} 2>&1"
+
+
+# How the exponent runs with the exit width (issue 30, item 1): the local slope d ln Q / d ln (D/d) of every
+# fitted series between neighbouring widths (workflow/scripts/local_slopes.py), and its figure.
+rule local_slopes:
+    input:
+        means=expand("data/{exp}.csv", exp=FITTED),
+        fits=expand("data/{exp}_fit.json", exp=FITTED),
+        script=f"{SCRIPTS}/local_slopes.py",
+        lib=lib_of("local_slopes"),  # what it imports from the workflow (pipeline.deps)
+    output:
+        csv="data/local_slopes.csv",
+        vars="paper/generated/local_slopes_vars.tex",
+    params:
+        python=PYTHON,
+    log:
+        "logs/local_slopes.log",
+    conda:
+        "../envs/exitflow.yaml"
+    shell:
+        "{params.python} {input.script} --out {output.csv} --summary {output.vars} {input.means} > {log} 2>&1"
+
+
+rule local_slopes_figure:
+    input:
+        data="data/local_slopes.csv",
+        script="figures/local_slopes.gp",
+    output:
+        pdf="figures/out/local_slopes.pdf",
+        png="figures/out/local_slopes.png",
+    params:
+        args=lambda w, input, output: gp_args(
+            datafile=input.data,
+            series=" ".join(f"{e}:{v}" for e in FITTED for v in sweeps.param_values(sweeps.experiment(config, e))),
+            profile=config["profile"],
+            pdf=output.pdf,
+            png=output.png,
+        ),
+    log:
+        "logs/figures/local_slopes.log",
+    conda:
+        "../envs/exitflow.yaml"
+    shell:
+        "gnuplot {params.args} {input.script} > {log} 2>&1"

@@ -144,6 +144,7 @@ rule paper:
             "paper/generated/table1_vars.tex",
             "paper/generated/exponents.tex",
             "paper/generated/exponents_vars.tex",
+            "paper/generated/local_slopes_vars.tex",
             "paper/generated/claims.tex",
             "paper/generated/claims_vars.tex",
             "paper/generated/scorecard.tex",
@@ -156,7 +157,7 @@ rule paper:
             "paper/generated/conclusions.tex",
         ],
         figures=expand(
-            "figures/out/{fig}.pdf", fig=["fig1", "fig2d"] + [figure_name(e) for e in FITTED]
+            "figures/out/{fig}.pdf", fig=["fig1", "fig2d", "local_slopes"] + [figure_name(e) for e in FITTED]
         ),
         crosscheck=CROSSCHECK_OUTPUTS,
         numerics=NUMERICS_OUTPUTS,
