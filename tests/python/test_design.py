@@ -75,6 +75,17 @@ class Allocate(unittest.TestCase):
         means = [np.mean([r["Q"] for r in synthetic(rng, 0.02, 0.3, T, seeds=n, points=1)]) for _ in range(300)]
         self.assertLess(np.std(means) / 10.0, 0.004 * 1.25)   # within the pilot's estimation error
 
+    def test_seeds_for_an_observed_effect_have_their_power(self):
+        rng = np.random.default_rng(4)
+        a, b = rng.normal(11.0, 1.0, 400), rng.normal(10.0, 1.0, 400)   # a pilot that knows the effect well
+        n = design.seeds_for_effect(a, b, 0.05, 0.8)
+        self.assertTrue(11 <= n <= 15, n)                                 # 2 (1.645 + 0.842)^2 = 12.4, t a little more
+        from scipy import stats
+        hits = sum(stats.ttest_ind(rng.normal(11.0, 1.0, n), rng.normal(10.0, 1.0, n), equal_var=False,
+                                   alternative="greater").pvalue < 0.05 for _ in range(2000))
+        self.assertAlmostEqual(hits / 2000, 0.8, delta=0.04)
+        self.assertIsNone(design.seeds_for_effect(b, a, 0.05, 0.8))       # no rise: nothing to size
+
     def test_seeds_only(self):
         self.assertEqual(design.seeds_only(5, 4.0), 20)
         self.assertEqual(design.seeds_only(2, 0.1), 3)

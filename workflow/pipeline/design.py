@@ -67,3 +67,22 @@ def seeds_only(n_pilot, factor, min_seeds=3):
     """Seeds for a quantity that only seeds shrink (an evacuation time, a share over force times): the pilot's
     times (reached / needed)^2."""
     return max(min_seeds, math.ceil(n_pilot * factor))
+
+
+def seeds_for_effect(a, b, alpha, power, min_seeds=3, cap=10000):
+    """Seeds a side for a one-sided Welch test at alpha to find the pilot's observed difference mean(a) - mean(b)
+    with `power` (Student t quantiles with 2n - 2 degrees of freedom, iterated): what a profile needs to reach
+    the pilot's verdict on that difference. None when the pilot shows no difference of that sign."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    d = a.mean() - b.mean()
+    if not d > 0 or len(a) < 2 or len(b) < 2:
+        return None
+    from scipy import stats
+    var = 0.5 * (a.var(ddof=1) + b.var(ddof=1))
+    n = min_seeds
+    while n < cap:
+        q = float(stats.t.ppf(1 - alpha, 2 * n - 2)) + float(stats.t.ppf(power, 2 * n - 2))
+        if 2 * q * q * var / d ** 2 <= n:
+            return n
+        n += 1
+    return cap
