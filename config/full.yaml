@@ -3,6 +3,9 @@
 # Measured time: docs/pipeline.md. Same rules and experiments as the quick profile.
 # An overlay of config/base.yaml: only what differs from it (~ removes a key of the base).
 profile: full
+# seeds and windows sized by the design step from a pilot (tools/design.py; the file records the pilot and every
+# claim's decision): merged after this file, so its sizes win (docs/pipeline.md, "Sizing experiments")
+design_overlay: config/design/full.yaml
 fit:
   bootstrap: 2000
 defaults:    # every run: settle 3 s (exit closed, unless bunker.settle_time), then transient + window (s)

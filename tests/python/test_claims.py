@@ -365,6 +365,13 @@ class Report(unittest.TestCase):
         self.assertIn(r"C1 & Q \textasciitilde{} D\textasciicircum{}1.5 & \textbf{reproduced} & -- & "
                       r"\emph{Criterion:} c1. \emph{Evidence:} e1. \\", table)
         self.assertIn(r"20\% (needs $\leq$ 10\%); would need 30 core-h (4.0$\times$)", table)
+        with tempfile.TemporaryDirectory() as d:
+            path = os.path.join(d, "p.tex")
+            results["C2"]["precision"].update({"what": "w", "why": "y", "seeds": 3, "seeds_needed": 12, "core_hours": 0.1})
+            report.write_precision_table(path, results, 2.0, {"claims": [
+                {"claim": "C2", "decision": "would need 30 core-hours", "core_hours": 30.0}]})
+            with open(path) as fh:
+                self.assertIn("full: would need 30 core-h", fh.read())
         for line in (r"\newcommand{\ClaimsReproduced}{1}", r"\newcommand{\ClaimsNotTested}{1}",
                      r"\newcommand{\ClaimsPartly}{0}", r"\newcommand{\ClaimMajority}{80\%}",
                      r"\newcommand{\VerdictCOne}{reproduced}", r"\newcommand{\VerdictCTwo}{not tested}"):

@@ -114,6 +114,16 @@ def write_scorecard(path, results, fits):
     write(path, "\n".join(lines) + "\n")
 
 
+def full_decision(row):
+    """A claim's line in the full profile's design record (tools/design.py)."""
+    d = row.get("decision", "")
+    if d == "sized":
+        return f"full: sized, {f(row['core_hours'], 2)} core-h"
+    if d.startswith("would need"):
+        return f"full: would need {f(row['core_hours'], 2)} core-h"
+    return "full: not sized (" + esc(str(row.get("status"))) + ")"
+
+
 def write_precision_table(path, results, budget, full_design=None):
     """Each claim's precision target and what this profile reached (paper/generated/claims_precision.tex);
     full_design: the full profile's design record (config/design/full.yaml's `design:`), whose decision on
