@@ -26,10 +26,10 @@ import sys
 import tempfile
 
 import numpy as np
-from scipy import stats
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
 sys.path.insert(0, os.path.join(ROOT, "workflow"))
+from pipeline.claims.precision import tost_halfwidth  # noqa: E402
 from pipeline.stats import tost  # noqa: E402
 
 SCENES = {  # name -> (scene file, overrides)
@@ -61,13 +61,11 @@ def compare(old, new, margin, alpha):
     m = 0.5 * (a.mean() + b.mean())
     p_eq, p_diff = tost(a, b, margin * m)
     va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
-    se = math.sqrt(va + vb)
-    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if se > 0 else len(a) + len(b) - 2
-    hw = float(stats.t.ppf(1 - alpha, dof)) * se
+    hw = tost_halfwidth(a, b, alpha)   # TOST's (1 - 2 alpha) interval, over the mean m
     d = a.mean() - b.mean()
     return {"n": len(a), "old": b.mean(), "old_se": math.sqrt(vb), "new": a.mean(), "new_se": math.sqrt(va),
-            "rel": d / m, "lo": (d - hw) / m, "hi": (d + hw) / m, "p_eq": p_eq, "p_diff": p_diff,
-            "equivalent": bool(p_eq < alpha) or (se == 0 and d == 0)}
+            "rel": d / m, "lo": d / m - hw, "hi": d / m + hw, "p_eq": p_eq, "p_diff": p_diff,
+            "equivalent": bool(p_eq < alpha) or (va + vb == 0 and d == 0)}
 
 
 def closed_forms(unit_tests):

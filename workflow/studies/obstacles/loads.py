@@ -24,7 +24,6 @@ two-sided Welch p of each against the column-free point: door_max, the share at 
 lower edge of the second band, "in danger") and T_k.
 """
 
-import csv
 import math
 import os
 
@@ -33,6 +32,7 @@ import numpy as np
 from pipeline.results import read_run_files
 from pipeline.runs import Run, fmt
 from pipeline.stats import welch_p
+from pipeline.tex import read_csv
 from pipeline import sweeps
 from studies.helbing import sets as helbing_sets
 
@@ -94,11 +94,6 @@ def points(config):
     return out
 
 
-def _rows(path):
-    with open(path, newline="") as fh:
-        return list(csv.DictReader(fh))
-
-
 def snapshot_loads(folder, k, door_radius):
     """(f_sum of every particle, the door's f_sum values) at snapshot k of a run: particle_forces_k.csv
     joined to snapshot_k.csv by id; the door: centres within door_radius of the exit's centre (0, 0).
@@ -109,8 +104,8 @@ def snapshot_loads(folder, k, door_radius):
     for p in (forces, shapes):
         if not os.path.exists(p):
             raise SystemExit(f"obstacles (loads): {p} is missing, its partner is not")
-    where = {r["id"]: (float(r["x"]), float(r["y"])) for r in _rows(shapes)}
-    f = {r["id"]: float(r["f_sum"]) for r in _rows(forces)}
+    where = {r["id"]: (float(r["x"]), float(r["y"])) for r in read_csv(shapes)}
+    f = {r["id"]: float(r["f_sum"]) for r in read_csv(forces)}
     door = [v for i, v in f.items() if i in where and math.hypot(*where[i]) <= door_radius]
     return list(f.values()), door
 
