@@ -277,8 +277,8 @@ precision:
   close_rms: 0.01                # a form chi2 rejects is "close" below this relative rms misfit (C1, C7)
   C1: {needed: 0.2, what: "largest half-width of a granular exponent's interval",
        why: "Beverloo's 1.5 and the paper's pedestrian 1.9 are 0.4 apart: a half-width below 0.2 excludes one of them"}
-  C2: {needed: 0.1, what: "half-width of TOST's 90 % interval of the mu != 0 difference, over Q",
-       why: "TOST can show equivalence within the claims' 10 % margin (claims.similar) only when this interval fits inside it"}
+  C2: {needed: 0.1, what: "far end of TOST's 90 % interval of the mu != 0 difference, |d| + half-width, over Q",
+       why: "TOST shows equivalence within the claims' 10 % margin exactly when this interval lies inside it (must equal claims.similar)"}
   C3: {needed: 0.05, what: "smallest poly - mono gap detected with power 0.8, over Q",
        why: "a polydispersity gain under 5 % of Q is smaller than the seed-to-seed scatter the paper's Fig. 2b shows"}
   C4: {needed: 0.05, what: "smallest decrease between neighbouring v0 detected with power 0.8 (Holm), over Q",

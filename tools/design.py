@@ -89,17 +89,21 @@ def plan(pilot, config, min_seeds, max_window):
         pr = claims[c].get("precision") or {}
         status, reached, needed = pr.get("status"), pr.get("reached", math.nan), pr.get("needed", math.nan)
         row = {"claim": c, "experiments": exps.get(c, []), "status": status, "reached": reached, "needed": needed}
-        if status in ("misfit-bound", "no estimate") or not (reached and math.isfinite(reached)):
+        if status in ("misfit-bound", "difference-bound", "no estimate") or not (reached and math.isfinite(reached)):
             row["decision"] = f"not sized ({status}): more runs would not decide it"
             table.append(row)
             continue
-        ratio = needed / reached
+        # the factor on the seeds that reaches the target: (reached / needed)^2, or the claim's own (C2's
+        # difference does not shrink with the seeds; precision.cost)
+        k = float(pr.get("factor") or math.nan)
+        k = k if math.isfinite(k) and k > 0 else (reached / needed) ** 2
+        ratio = 1 / math.sqrt(k)
         if c in QUANTITY:
             alloc = {e: design.allocate(est[e], est[e]["se_rel"] * ratio, min_seeds, max_window) for e in exps[c]}
             hours = sum(h for _, _, h in alloc.values())
         else:
             n0 = int(pr.get("seeds") or 1)
-            n = design.seeds_only(n0, (reached / needed) ** 2, min_seeds)
+            n = design.seeds_only(n0, k, min_seeds)
             alloc = {e: (n, None, float(pr.get("core_hours") or 0) * n / n0) for e in exps[c]}
             hours = sum(h for _, _, h in alloc.values())
         row.update({"core_hours": hours, "alloc": {e: {"seeds": n, "window": T} for e, (n, T, _) in alloc.items()}})

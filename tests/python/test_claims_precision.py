@@ -61,6 +61,26 @@ class Cost(unittest.TestCase):
         self.assertEqual(precision.cost(0.3, 0.1, 5, 1.5, misfit=True)[3], "misfit-bound")
         self.assertEqual(precision.cost(math.nan, 0.1, 5, 1.5)[3], "no estimate")
 
+    def test_c2_sizes_the_cheaper_of_equivalence_and_difference_at_the_observed_difference(self):
+        # widths 4 % apart with SD 1 % of Q: at n seeds TOST's interval ends at 0.04 + hw, and the factor brings
+        # hw to margin - 0.04; a width 12 % apart can only be shown different beyond the 10 % margin
+        rng = np.random.default_rng(5)
+        a = {x: 100 + rng.normal(0, 1, 6) for x in (3, 4, 5)}
+        b = {3: a[3] - 4, 4: a[4] - 4, 5: a[5] - 12}
+        rel = lambda x: abs(a[x].mean() - b[x].mean()) / (0.5 * (a[x].mean() + b[x].mean()))
+        hw = {x: precision.tost_halfwidth(a[x], b[x], 0.05) for x in a}
+        reached, k = precision.c2({"0.25": a, "0.5": b}, ["0.25", "0.5"], 0.05, 0.6, 0.1)
+        self.assertAlmostEqual(reached, sorted(rel(x) + hw[x] for x in a)[1])
+        k_eq = max((hw[x] / (0.1 - rel(x))) ** 2 for x in (3, 4))        # 2 of 3 widths equivalent
+        se, dof = precision.welch_se(a[5], b[5])
+        hw5 = stats.t.ppf(0.975, dof) * se / (0.5 * (a[5].mean() + b[5].mean()))
+        k_diff = (hw5 / (rel(5) - 0.1)) ** 2
+        self.assertAlmostEqual(k, k_eq)          # failing 60 % needs 2 widths different: only one can be
+        # all three must be equivalent: impossible at 12 %; the failure needs only the one width
+        self.assertAlmostEqual(precision.c2({"0.25": a, "0.5": b}, ["0.25", "0.5"], 0.05, 1.0, 0.1)[1], k_diff)
+        self.assertEqual(precision.cost(0.2, 0.1, 5, 1.0, factor=math.inf)[3], "difference-bound")
+        self.assertEqual(precision.cost(0.2, 0.1, 5, 1.0, factor=9.0)[:2], (9.0, 45))
+
     def test_the_design_reaches_its_target_on_synthetic_runs(self):
         # runs whose Q has a known seed-to-seed SD: the pilot's reached precision, scaled by the cost's factor,
         # lands on the target when the experiment is rerun at the seeds it asks for

@@ -79,7 +79,10 @@ def judge(a, pub):
         sources[c] = sorted({means_of[e] for e, _, _, _ in group})
     friction_means = series(read_csv(a.friction))
     nonzero = sorted((v for v in friction_means if num(v) != 0 and math.isfinite(num(v))), key=num)
-    reached["C2"] = precision.c2(seed_values(read_csv(a.friction_runs)), nonzero, alpha, M)
+    if not math.isclose(float(P["C2"]["needed"]), a.similar):
+        raise ValueError(f"config precision.C2.needed = {P['C2']['needed']} must equal claims.similar = {a.similar} "
+                         "(C2's target is TOST's margin)")
+    reached["C2"], factor = precision.c2(seed_values(read_csv(a.friction_runs)), nonzero, alpha, M, a.similar)
     reached["C3"] = precision.c3(series(read_csv(a.poly)), alpha, power, M)
     reached["C4"] = precision.c4(series(read_csv(a.speed)), alpha, power)
     reached["C5"] = precision.c5(t1, pub["table1"], alpha, power)
@@ -92,7 +95,8 @@ def judge(a, pub):
     for c, r in results.items():
         seeds, hours = size_of(sources[c])
         needed = float(P[c]["needed"])
-        k, n, h, status = precision.cost(reached[c], needed, seeds, hours, misfit.get(c, False))
+        k, n, h, status = precision.cost(reached[c], needed, seeds, hours, misfit.get(c, False),
+                                         factor if c == "C2" else None)
         r["precision"] = {"what": P[c]["what"], "why": P[c]["why"], "reached": float(reached[c]), "needed": needed,
                           "seeds": seeds, "core_hours": float(hours), "factor": float(k), "seeds_needed": n,
                           "core_hours_needed": float(h), "status": status,

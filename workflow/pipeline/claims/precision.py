@@ -5,8 +5,9 @@ the target would cost at this profile's size.
 Reached (every quantity relative to the flow rate or time it is about, except the exponents and C6's shares):
     C1, C7  the largest half-width of a series' 95 % exponent interval (covariance, chi2-scaled) of the form
             whose verdict counts (exponents.judge_c1/c7's best form)
-    C2      TOST's 90 % interval of the difference of the two mu != 0 series, its half-width over the mean Q,
-            at the MAJORITY-th best width (the claim needs that share of the widths)
+    C2      the far end of TOST's 90 % interval of the difference of the two mu != 0 series, |d| + half-width,
+            over the mean Q, at the MAJORITY-th best width (the claim needs that share of the widths): TOST
+            shows equivalence exactly where it lies inside the margin (claims.similar, the target)
     C3      the smallest poly - mono gap a one-sided test at ALPHA detects with power POWER,
             (z(1 - alpha) + z(power)) se / Q, at the MAJORITY-th best width
     C4      the smallest decrease between neighbouring v0 detected so at Holm's strictest level alpha / m, the
@@ -21,7 +22,10 @@ Reached (every quantity relative to the flow rate or time it is about, except th
 Where the seeds per point are known (C5, C6, C8) the quantiles are Student t's with their degrees of freedom,
 else normal ones (C3, C4: optimistic by a few points of power at few seeds).
 Cost: at a fixed window, a standard error falls as 1/sqrt(seeds), so reaching the target needs
-(reached / needed)^2 times this profile's seeds and core-hours of the claim's experiment. Two exceptions:
+(reached / needed)^2 times this profile's seeds and core-hours of the claim's experiment. C2's difference
+does not shrink with the seeds, only its interval does: at the observed |d| a width is shown equivalent at
+(hw / (margin - |d|))^2 times the seeds, or different beyond the margin at (hw' / (|d| - margin))^2, and the
+claim is decided by whichever of the two needs fewer (c2; difference-bound when neither can). Two more exceptions:
 an exponent interval of a form chi2 rejects is widened by chi2/dof, which grows as the errors shrink, so it is
 bound by the form's misfit and more runs do not narrow it (reported as misfit-bound, with no cost); and a quantity with no estimate (one seed) has no cost.
 """
@@ -72,20 +76,47 @@ def exponents(series_forms, form, alpha):
     return worst, rejected
 
 
+def welch_se(a, b):
+    """(standard error of mean(a) - mean(b), Welch's degrees of freedom)."""
+    a, b = np.asarray(a, float), np.asarray(b, float)
+    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
+    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if va + vb > 0 else len(a) + len(b) - 2
+    return math.sqrt(va + vb), dof
+
+
 def tost_halfwidth(a, b, alpha):
     """Half-width of TOST's (1 - 2 alpha) interval of mean(a) - mean(b) (Welch), over their mean."""
-    a, b = np.asarray(a, float), np.asarray(b, float)
     if len(a) < 2 or len(b) < 2:
         return math.nan
-    va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
-    se = math.sqrt(va + vb)
-    dof = (va + vb) ** 2 / (va ** 2 / (len(a) - 1) + vb ** 2 / (len(b) - 1)) if va + vb > 0 else len(a) + len(b) - 2
-    return float(stats.t.ppf(1 - alpha, dof)) * se / (0.5 * (a.mean() + b.mean()))
+    se, dof = welch_se(a, b)
+    return float(stats.t.ppf(1 - alpha, dof)) * se / (0.5 * (np.mean(a) + np.mean(b)))
 
 
-def c2(runs, values, alpha, majority):
+def c2(runs, values, alpha, majority, margin):
+    """(reached: the MAJORITY-th best |d| + half-width over Q; factor: the smallest factor on the seeds that
+    decides the claim either way at the observed differences d: equivalence at MAJORITY of the widths, each
+    needing (hw / (margin - |d|))^2, or a difference beyond the margin (pipeline.stats.tost's Bonferroni-
+    corrected side, alpha / 2) at so many widths that the majority cannot be reached, each needing
+    (hw' / (|d| - margin))^2)."""
     a, b = (runs.get(v, {}) for v in values[:2]) if len(values) >= 2 else ({}, {})
-    return at_share([tost_halfwidth(a[x], b[x], alpha) for x in sorted(set(a) & set(b))], majority)
+    ends, eq, diff = [], [], []
+    for x in sorted(set(a) & set(b)):
+        if len(a[x]) < 2 or len(b[x]) < 2:
+            continue
+        q = 0.5 * (a[x].mean() + b[x].mean())
+        se, dof = welch_se(a[x], b[x])
+        d = abs(a[x].mean() - b[x].mean()) / q
+        hw, hw_diff = (float(stats.t.ppf(1 - p, dof)) * se / q for p in (alpha, alpha / 2))
+        ends.append(d + hw)
+        eq.append((hw / (margin - d)) ** 2 if d < margin else math.inf)
+        diff.append((hw_diff / (d - margin)) ** 2 if d > margin else math.inf)
+    if not ends:
+        return math.nan, math.nan
+    n = len(ends)
+    need_eq, need_diff = math.ceil(majority * n), n - math.ceil(majority * n) + 1
+    k_eq = sorted(eq)[need_eq - 1]
+    k_diff = sorted(diff)[need_diff - 1] if need_diff <= n else math.inf
+    return at_share(ends, majority), min(k_eq, k_diff)
 
 
 def c3(means, alpha, power, majority):
@@ -156,14 +187,18 @@ def c8(helbing_rows, tk, alpha, power):
     return detectable(se, alpha, power, dof=max(1, int(n1 + n2 - 2))) / num(lo["Tk_mean"])
 
 
-def cost(reached, needed, seeds, core_hours, misfit=False):
-    """(factor (reached / needed)^2 on seeds and core-hours, seeds needed, core-hours needed, status):
-    status 'reached', 'needs more runs', 'misfit-bound' or 'no estimate'."""
+def cost(reached, needed, seeds, core_hours, misfit=False, factor=None):
+    """(factor on seeds and core-hours, (reached / needed)^2 unless the claim gives its own, seeds needed,
+    core-hours needed, status): status 'reached', 'needs more runs', 'misfit-bound', 'difference-bound' (C2:
+    a difference beyond the margin at too many widths, which no number of seeds brings inside) or
+    'no estimate'."""
     if not math.isfinite(reached):
         return math.nan, None, math.nan, "no estimate"
+    k = (reached / needed) ** 2 if factor is None else factor
     if reached <= needed:
-        return (reached / needed) ** 2, seeds, core_hours, "reached"
+        return k, seeds, core_hours, "reached"
     if misfit:
         return math.nan, None, math.nan, "misfit-bound"
-    k = (reached / needed) ** 2
+    if not math.isfinite(k):
+        return math.nan, None, math.nan, "difference-bound"
     return k, math.ceil(seeds * k), core_hours * k, "needs more runs"
