@@ -166,7 +166,6 @@ obstacles:
   delta: 0.05                    # the relative change of Q the power calculation sizes for (and C9's margin)
   power: 0.8
   level: 0.95                    # intervals (the ratio's upper bound is one-sided at this level)
-  budget_core_min: 30            # the full profile's cap on the study's own simulations (core-minutes)
   clogging: {model: granular, D_over_d: 3, tmin_factor: 5, burst_factor: 5}   # the width of the clogging statistics
   # Forces on people with and without a column (issue 32, item 4; workflow/studies/obstacles/loads.py): the force
   # bands of Fig. 2d and the largest load at the door, in the pedestrian models above and in Helbing's room.

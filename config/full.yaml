@@ -61,8 +61,8 @@ social:
   clogging:
     fig2a:
       D_over_d: [4, 5]
-obstacles:             # within budget_core_min = 30: about 11 + 8 + 11 core-min (granular, pedestrian, social), estimated
-  seeds: 5               # from quick's runs on 2 loaded cores (4, 16 and 55 s a run) x 53/33 for full's longer windows
+obstacles:             # the seeds a model: the design overlay's (config/design/full.yaml, C9 and C10); these are the pilot's
+  seeds: 5
   models:
     pedestrian: {sizes: [1], heights: [1, 1.5, 2], seeds: 3}
     pedestrian-social: {sizes: [1], heights: [1.5], seeds: 2}

@@ -458,7 +458,6 @@ properties:
       delta: {type: number, exclusiveMinimum: 0, default: 0.05, description: "relative change of Q sized for (power) and C9's margin"}
       power: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.8}
       level: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1, default: 0.95, description: "level of the intervals"}
-      budget_core_min: {type: number, exclusiveMinimum: 0, default: 30, description: "the full profile's cap on the study's simulations (core-minutes), stated in the paper"}
       clogging:
         type: object
         additionalProperties: false

@@ -14,8 +14,10 @@ precision.budget_core_hours). A claim over the budget is listed as "would need N
 misfit-bound claim (an exponent whose form chi2 rejects) or one without an estimate sizes nothing either: more
 runs would not decide it. C6 (force bands over time) and C8 (Helbing's escape time) scale by seeds only.
 
+The obstacles study's claims (C9, C10: `obstacles`) are sized by their own power calculations (see obstacles()).
+
 The overlay (YAML, merged after the profile's own file when the profile names it under `design_overlay:`) sets
-experiments.<exp>.seeds and .set.measure.window, helbing.seeds, and records the pilot and the table under
+experiments.<exp>.seeds and .set.measure.window, helbing.seeds, obstacles.models.<model>.seeds, and records the pilot and the table under
 `design:` (what the paper prints). Prints the table.
 """
 
@@ -74,6 +76,54 @@ def pilot_runs(data, exp):
 def provenance(data, exp):
     r = rows(os.path.join(data, f"{exp}.csv"))[0]
     return r.get("profile", ""), r.get("git_commit", "")
+
+
+def obstacles(data, config, budget, min_seeds):
+    """C9 and C10 (the obstacles study, issue 32): their design rows and the seeds a model they size. C9: each
+    model and width needs the seeds the study's power calculation asks for (data/obstacles_power.csv: a change
+    of `delta` in Q at Holm's strictest level); a model's seeds serve all its widths, so the needs are funded
+    cheapest first within the budget (design.fund) and the rest listed with their cost. C10: at the clogging
+    width, the seeds a point that find a halving of the clog rate (the criterion's threshold) at Holm's
+    strictest level over the obstacle points, from the obstacle-free point's clogs per seed
+    (data/obstacles_clogging.csv). Costs: the pilot's mean run time of the model, times its points."""
+    b = config["obstacles"]
+    runs = [r for r in rows(os.path.join(data, "obstacles_runs.csv")) if r.get("status") in ("ok", "clogged")]
+    per_seed = {}   # model -> core-hours a seed over all its points
+    for m in {r["model"] for r in runs}:
+        rs = [r for r in runs if r["model"] == m]
+        points = len({(r["D_over_d"], r["size"], r["h"]) for r in rs})
+        per_seed[m] = points * float(np.mean([num(r["wall_seconds"]) for r in rs])) / 3600
+    power = [r for r in rows(os.path.join(data, "obstacles_power.csv")) if r["model"] in per_seed]
+    seeds = {m: int(num(r["seeds"])) for r in power for m in [r["model"]]}
+    cost = lambda m, n: per_seed[m] * n
+    needs = [(r["model"], num(r["D_over_d"]), int(num(r["n_needed"]))) for r in power if r["n_needed"] not in ("", None)]
+    n9, funded, left = design.fund(seeds, needs, cost, budget)
+    out = [{"claim": "C9", "experiments": ["obstacles"], "status": "power", "reached": math.nan, "needed": math.nan,
+            "core_hours": sum(cost(m, k) for m, k in n9.items()),
+            "decision": "sized" if not left else "sized in part: " + "; ".join(
+                f"{m} at D/d = {w:g} would need {k} seeds ({h:.3g} core-hours)" for m, w, k, h in left),
+            "alloc": {f"obstacles/{m}": {"seeds": k, "window": None} for m, k in n9.items()}}]
+    c = b["clogging"]
+    crows = rows(os.path.join(data, "obstacles_clogging.csv"))
+    base = next((r for r in crows if r["size"] in ("", None)), None)
+    m_pts = sum(1 for r in crows if r["size"] not in ("", None))
+    n10 = (design.seeds_for_rate_ratio(num(base["clogs"]) / num(base["n"]), 0.5, float(b["alpha"]) / max(1, m_pts),
+                                       float(b["power"]), min_seeds) if base and num(base["n"]) > 0 else None)
+    model = c["model"]
+    if n10 is None or model not in n9:
+        out.append({"claim": "C10", "experiments": ["obstacles"], "status": "no estimate", "reached": math.nan,
+                    "needed": math.nan, "decision": "not sized: the pilot's obstacle-free point has no clogs"})
+        return out, n9
+    h = cost(model, max(n9[model], n10))
+    row = {"claim": "C10", "experiments": ["obstacles"], "status": "power", "reached": math.nan, "needed": math.nan,
+           "core_hours": h, "alloc": {f"obstacles/{model}": {"seeds": max(n9[model], n10), "window": None}}}
+    if h > budget:
+        row["decision"] = f"would need {h:.3g} core-hours (budget {budget:g}): not run half-way"
+    else:
+        row["decision"] = "sized"
+        n9[model] = max(n9[model], n10)
+    out.append(row)
+    return out, n9
 
 
 def plan(pilot, config, min_seeds, max_window):
@@ -147,7 +197,13 @@ def plan(pilot, config, min_seeds, max_window):
                 s = sized.setdefault("helbing", {"seeds": 0, "window": None})
                 s["seeds"] = max(s["seeds"], n)
             table.append(row)
+    obstacle_seeds = {}
+    if os.path.exists(os.path.join(data, "obstacles_power.csv")) and config.get("obstacles"):
+        rows_, obstacle_seeds = obstacles(data, config, budget, min_seeds)
+        table += rows_
     overlay = {}
+    if obstacle_seeds:
+        overlay["obstacles"] = {"models": {m: {"seeds": n} for m, n in obstacle_seeds.items()}}
     for e, s in sized.items():
         if e == "helbing":
             overlay.setdefault("helbing", {})["seeds"] = s["seeds"]

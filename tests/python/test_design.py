@@ -138,3 +138,29 @@ class Tool(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Obstacles(unittest.TestCase):
+    def test_rate_ratio_seeds_find_a_halving_with_the_stated_power(self):
+        # Poisson clogs at c per seed and c / 2 with an obstacle: the exact conditional binomial test at the
+        # seeds the formula gives rejects in about `power` of the experiments
+        from scipy import stats
+        rng = np.random.default_rng(3)
+        c, alpha, power = 2.8, 0.005, 0.8
+        n = design.seeds_for_rate_ratio(c, 0.5, alpha, power)
+        hits = 0
+        for _ in range(2000):
+            k0, k = rng.poisson(n * c), rng.poisson(n * c / 2)
+            hits += stats.binomtest(k, k + k0, 0.5, alternative="less").pvalue < alpha
+        self.assertGreater(hits / 2000, power - 0.06)
+        self.assertLess(hits / 2000, power + 0.06)
+        self.assertIsNone(design.seeds_for_rate_ratio(0.0, 0.5, alpha, power))
+
+    def test_fund_raises_the_cheapest_needs_within_the_budget(self):
+        cost = lambda m, n: n * {"a": 0.01, "b": 0.1}[m]
+        n, funded, left = design.fund({"a": 5, "b": 5}, [("a", 3, 100), ("a", 5, 20), ("b", 3, 10)], cost, 1.6)
+        # a to 20 costs 0.15 more, b to 10 0.5 more, a to 100 0.8 more than at 20: 0.2 + 1.0 = 1.2, then 2.0 > 1.6
+        self.assertEqual(n, {"a": 20, "b": 10})
+        self.assertEqual([x[:3] for x in funded], [("a", 5, 20), ("b", 3, 10)])
+        self.assertEqual(left[0][:3], ("a", 3, 100))
+        self.assertAlmostEqual(left[0][3], 2.0)

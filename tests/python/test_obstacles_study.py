@@ -189,3 +189,16 @@ class Design(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Design(unittest.TestCase):
+    def test_the_paper_says_where_the_seeds_come_from(self):
+        from studies.obstacles import report
+        self.assertIn("by hand", report.design_text(None))
+        d = {"pilot": {"profile": "full", "commit": "abc"}, "budget_core_hours": 2.0,
+             "claims": [{"claim": "C9", "decision": "sized in part: granular at D/d = 3 would need 186 seeds"},
+                        {"claim": "C10", "decision": "sized"}, {"claim": "C1", "decision": "sized"}]}
+        t = report.design_text(d)
+        self.assertIn("C9: sized in part: granular at D/d = 3 would need 186 seeds; C10: sized", t)
+        self.assertNotIn("C1:", t)
+        self.assertIn("full profile at abc", t)

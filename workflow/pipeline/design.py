@@ -86,3 +86,34 @@ def seeds_for_effect(a, b, alpha, power, min_seeds=3, cap=10000):
             return n
         n += 1
     return cap
+
+
+def seeds_for_rate_ratio(clogs_per_seed, ratio, alpha, power, min_seeds=3):
+    """Seeds a point for a one-sided test of a lower clog rate per exit to find a true ratio `ratio` (< 1) of
+    the obstacle-free rate with `power`, at level alpha (Holm's strictest: the family's alpha / m): in the
+    normal approximation of ln(rate ratio), var = 1 / k + 1 / k0 with k0 = n c and k = n c ratio clogs
+    (c = the obstacle-free point's clogs per seed), so n = (z(1 - alpha) + z(power))^2 (1 + 1 / ratio) /
+    (c ln(ratio)^2). None without clogs to estimate c."""
+    from scipy import stats
+    if not clogs_per_seed > 0 or not 0 < ratio < 1:
+        return None
+    q = float(stats.norm.ppf(1 - alpha)) + float(stats.norm.ppf(power))
+    return max(min_seeds, math.ceil(q * q * (1 + 1 / ratio) / (clogs_per_seed * math.log(ratio) ** 2)))
+
+
+def fund(seeds, needs, cost, budget):
+    """Seeds per model (several widths sharing a model's seeds) within a budget: `seeds` the present seeds a
+    model, `needs` [(model, width, seeds needed)], cost(model, n) in core-hours. Each need raises its model's
+    seeds to what it asks for, cheapest increment first, while the total cost stays within the budget.
+    Returns (seeds a model, the needs funded, the needs left out with the core-hours each alone would cost)."""
+    n = dict(seeds)
+    total = lambda s: sum(cost(m, k) for m, k in s.items())
+    funded, left = [], []
+    for m, w, k in sorted(needs, key=lambda x: cost(x[0], max(n[x[0]], x[2])) - cost(x[0], n[x[0]])):
+        trial = {**n, m: max(n[m], k)}
+        if total(trial) <= budget:
+            n = trial
+            funded.append((m, w, k))
+        else:
+            left.append((m, w, k, total(trial)))
+    return n, funded, left

@@ -77,6 +77,18 @@ def clog_table(crows):
     return "\n".join(t) + "\n"
 
 
+def design_text(design):
+    """Where the seeds come from: the design step's decisions on C9 and C10 (tools/design.py), if any."""
+    rows = {r["claim"]: r for r in (design or {}).get("claims", [])}
+    said = [f"{k}: {esc(str(rows[k]['decision']))}" for k in ("C9", "C10") if k in rows]
+    if not said:
+        return "chosen by hand (the profile names no design overlay)"
+    p = design.get("pilot", {})
+    return (f"sized by the design step (tools/design.py, pilot: the {esc(str(p.get('profile', '?')))} profile at "
+            f"{esc(str(p.get('commit', '?')))}, within {float(design.get('budget_core_hours', math.nan)):g} core-hours a claim): "
+            + "; ".join(said))
+
+
 def write_all(config, pts, peaks, power, crows, c9, c10, runs, out, extra=()):
     """Everything but the loads' table; `extra`: more macros for obstacles_vars.tex (write_loads's)."""
     b, c = config["obstacles"], config["obstacles"]["clogging"]
@@ -131,7 +143,7 @@ def write_all(config, pts, peaks, power, crows, c9, c10, runs, out, extra=()):
          macro("ObReduced", ("reduced: fewer seeds than the power calculation asks for at "
                              f"{len(short)} of {len(power)} model-width pairs (up to {max(need)} per point would be needed)")
                if short else "as the power calculation asks for"),
-         macro("ObBudget", f"{b['budget_core_min']:g}"),
+         macro("ObDesign", design_text(config.get("design"))),
          macro("ObCNineVerdict", c9["verdict"]), macro("ObCNineCriterion", crit9),
          macro("ObCNineText", esc(pub.get("C9", {}).get("text", "--"))),
          macro("ObCNineModels", "; ".join(f"{esc(k)}: {v}" for k, v in c9["models"].items())),
