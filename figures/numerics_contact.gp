@@ -5,6 +5,7 @@
 set datafile separator comma
 set logscale xy
 set format y "10^{%L}"
+set format x "10^{%L}"
 set grid xtics ytics lc rgb "#dddddd"
 set key top right font ",7"
 schemes = "verlet euler gear5"

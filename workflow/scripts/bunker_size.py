@@ -98,7 +98,8 @@ def fit_saturation(x, q, err, tol, seed=1):
     out = {"n_points": int(len(x)), "dof": max(0, int(len(x) - 3))}
     good = np.isfinite(q) & np.isfinite(err) & (err > 0)
     if good.sum() < 4:
-        out.update(determined=False, reason=f"{int(good.sum())} points with errors: a 3-parameter fit needs 4")
+        why = f"{int(good.sum())} points with errors: a 3-parameter fit needs 4"
+        out.update(determined=False, reason=why, reason_tex=why)
         return out
     x, q, err = x[good], q[good], err[good]
     lo = [0.0, -1.0, 0.05 * x.min()]
@@ -136,10 +137,24 @@ def fit_saturation(x, q, err, tol, seed=1):
         "x0 (or a = -1) at a bound of the fit: no saturation inside the range" if at_bound else
         f"sigma(Q_inf) = {f(sd[0])} is not below 3 x tolerance x Q_inf" if not sd[0] < 3 * tol * q_inf else
         "x_tol's interval is not finite")
+    reason_tex = "" if determined else (   # the same for the paper
+        "no saturation inside the range ($x_0$ or $a = -1$ at a bound of the fit)" if at_bound else
+        f"$\\sigma(Q_\\infty) = {f(sd[0])}$~1/s is not below $3\\times$ the tolerance $\\times\\,Q_\\infty$"
+        if not sd[0] < 3 * tol * q_inf else "the interval of $x_{\\rm tol}$ is not finite")
     out.update(Q_inf=float(q_inf), Q_inf_err=float(sd[0]), a=float(a), a_err=float(sd[1]), x0=float(x0),
                x0_err=float(sd[2]), chi2=chi2, dof=dof, x_tol=float(xt), x_tol_lo=lo68, x_tol_hi=hi68,
-               determined=bool(determined), reason=reason)
+               determined=bool(determined), reason=reason, reason_tex=reason_tex)
     return out
+
+
+def saturation_tex(r, tol, unit):
+    """A series' limit for the paper: Q_inf and where it is reached, or why no limit is determined."""
+    var = "$N$" if r["series"] == "count" else "$W$"
+    chi = f"; $\\chi^2$/dof {fd(r['chi2'], 1)}/{r['dof']}" if math.isfinite(r.get("chi2", math.nan)) else ""
+    if not r["determined"]:
+        return f"not determined ({r['reason_tex']}{chi})"
+    return (f"$Q_\\infty$ = {f(r['Q_inf'])} $\\pm$ {f(r['Q_inf_err'], 2)}~1/s, within {f(100 * tol, 2)}\\,\\% from "
+            f"{var} = {f(r['x_tol'], 3)}{unit} (68\\,\\%: {f(r['x_tol_lo'], 3)}--{f(r['x_tol_hi'], 3)}{chi})")
 
 
 def last_step(pts):
@@ -225,7 +240,8 @@ def main():
                          **{k: fr.get(k, float("nan")) for k in
                             ("Q_inf", "Q_inf_err", "a", "a_err", "x0", "x0_err", "chi2", "dof", "x_tol",
                              "x_tol_lo", "x_tol_hi")},
-                         "determined": bool(fr["determined"]), "reason": fr["reason"]})
+                         "determined": bool(fr["determined"]), "reason": fr["reason"],
+                         "reason_tex": fr["reason_tex"]})
     write_csv(a.csv, fits)
     curves = []
     for r in fits:
@@ -241,20 +257,23 @@ def main():
 
     # The proposal: the largest determined x_tol of the Table 1 models' series.
     t1 = a.table1_models.split() or [m for m in models if not m.startswith("disk")]
-    proposal, notes = {}, {}
+    proposal, notes, notes_tex = {}, {}, {}
     for series, step in (("count", 100), ("width", 1.0)):
         rs = [r for r in fits if r["model"] in t1 and r["series"] == series]
         bad = [r for r in rs if not r["determined"]]
         if not rs:
             proposal[series], notes[series] = None, "no series"
+            notes_tex[series] = notes[series]
         elif bad:
             proposal[series] = None
             notes[series] = "; ".join(f"{r['model']}: {r['reason']}" for r in bad)
+            notes_tex[series] = "; ".join(f"{esc(r['model'])}: {r['reason_tex']}" for r in bad)
         else:
             x = max(max(r["x_tol"], r["x_min"]) for r in rs)
             v = math.ceil(x / step) * step
             proposal[series] = int(v) if series == "count" else float(v)
             notes[series] = "largest x_tol of " + ", ".join(r["model"] for r in rs)
+            notes_tex[series] = "the largest $x_{\\rm tol}$ of " + ", ".join(esc(r["model"]) for r in rs)
     heights = {}
     for spec in a.height_scene:
         name, scene = spec.split("=", 1)
@@ -286,22 +305,17 @@ def main():
          f"\\newcommand{{\\BsTolPct}}{{{f(100 * a.tolerance, 2)}}}",
          f"\\newcommand{{\\BsProfile}}{{{esc(a.profile)}}}",
          f"\\newcommand{{\\BsPropCount}}{{{proposal['count'] if proposal['count'] else 'not determined'}}}",
-         f"\\newcommand{{\\BsPropWidth}}{{{fd(proposal['width'], 0) if proposal['width'] else 'not determined'}}}",
-         f"\\newcommand{{\\BsPropCountNote}}{{{esc(notes['count'])}}}",
-         f"\\newcommand{{\\BsPropWidthNote}}{{{esc(notes['width'])}}}",
+         f"\\newcommand{{\\BsPropWidth}}{{{fd(proposal['width'], 0) + '~m' if proposal['width'] else 'not determined'}}}",
+         f"\\newcommand{{\\BsPropCountNote}}{{{notes_tex['count']}}}",
+         f"\\newcommand{{\\BsPropWidthNote}}{{{notes_tex['width']}}}",
          f"\\newcommand{{\\BsNRuns}}{{{sum(p['n_runs'] for p in points)}}}",
          f"\\newcommand{{\\BsWallMin}}{{{fd(sum(p['wall_s'] * p['n_runs'] for p in points) / 60, 1)}}}"]
     for r in fits:
         pre = (r["model"], r["series"])
         unit = "" if r["series"] == "count" else "~m"
-        m += [f"\\newcommand{{\\{macro_name('Bs', *pre, 'Qinf')}}}{{{f(r['Q_inf'])} $\\pm$ {f(r['Q_inf_err'], 2)}}}",
-              f"\\newcommand{{\\{macro_name('Bs', *pre, 'Xtol')}}}{{"
-              + (f"{f(r['x_tol'], 3)}{unit} (68\\,\\%: {f(r['x_tol_lo'], 3)}--{f(r['x_tol_hi'], 3)})"
-                 if math.isfinite(r['x_tol']) else "--") + "}",
-              f"\\newcommand{{\\{macro_name('Bs', *pre, 'Determined')}}}{{{'yes' if r['determined'] else 'no: ' + esc(r['reason'])}}}",
+        m += [f"\\newcommand{{\\{macro_name('Bs', *pre, 'Sat')}}}{{{saturation_tex(r, a.tolerance, unit)}}}",
               f"\\newcommand{{\\{macro_name('Bs', *pre, 'Step')}}}{{{fd(100 * r['last_step'], 1)} $\\pm$ {fd(100 * r['last_step_err'], 1)}\\,\\%}}",
-              f"\\newcommand{{\\{macro_name('Bs', *pre, 'Range')}}}{{{gnum(r['x_min'])}--{gnum(r['x_max'])}{unit}}}",
-              f"\\newcommand{{\\{macro_name('Bs', *pre, 'Chi')}}}{{{fd(r['chi2'], 1) + '/' + str(r['dof']) if math.isfinite(r['chi2']) else 'no fit'}}}"]
+              f"\\newcommand{{\\{macro_name('Bs', *pre, 'Range')}}}{{{gnum(r['x_min'])}--{gnum(r['x_max'])}{unit}}}"]
     ref = next((p for p in points if p["model"] in t1 and p["series"] == "width"
                 and any(q["model"] == p["model"] and q["series"] == "count" and q["width"] == p["width"]
                         for q in points)), None)
