@@ -53,7 +53,9 @@ do for [term = 1:2] {
   set xlabel "h/D"
   set xrange [0.5:3.5]
   if (panel eq "q") {
-    set multiplot layout 1, 3 title plottitle noenhanced
+    # three panels of one width, the series' key to their right (outside the last panel it narrowed that panel)
+    set multiplot layout 1, 3 title plottitle noenhanced margins 0.07, 0.84, 0.16, 0.86 spacing 0.07
+    set key at screen 0.995, 0.86 right top font ",7" noenhanced
     set ylabel "Q / Q_0"
     plot for [i = 1:n] pointsfile using (sel(i) ? column("h") : NaN):"ratio":"ratio_se" \
            with yerrorlines pt 7 ps 0.5 lc rgb colour(i) notitle, 1 with lines dt 2 lc rgb "#555555" notitle
