@@ -87,7 +87,7 @@ def fill_point(bunker, sensitivity):
             s += (f"; its limit ${fnum(f['Q_inf'], 1)} \\pm {fnum(f['Q_inf_err'], 1)}$/s is reached within "
                   f"{100 * bunker['tolerance']:.0f}\\,\\% from about {f['x_tol']:.0f} particles")
         else:
-            s += f"; the deep limit is not determined ({tex(f['reason'])})"
+            s += f"; the deep limit is not determined ({f.get('reason_tex') or tex(f['reason'])})"
         out.append(s)
     widths = [f for f in bunker.get("fits", []) if f["series"] == "width"]
     wtext = "; ".join(f"{tex(f['model'])} {100 * f['last_step']:+.1f} $\\pm$ {100 * f['last_step_err']:.1f}\\,\\%"
