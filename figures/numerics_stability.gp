@@ -5,7 +5,7 @@
 set datafile separator comma
 set logscale y
 set grid xtics ytics lc rgb "#dddddd"
-set key bottom left font ",8"
+set key outside right top font ",8"   # inside, it covered the box runs at small damping
 set xlabel "damping ratio {/Symbol z} = {/Symbol g}_n / (2 {/Symbol w}_0)"
 set ylabel "largest stable {/Symbol w}_0 dt"
 schemes = "verlet euler gear5"
@@ -13,10 +13,10 @@ kns = "1e+05 1e+06 1e+07 1e+08 1e+09"
 colour(s) = (s == 1 ? "#1f77b4" : (s == 2 ? "#ff7f0e" : "#2ca02c"))
 do for [term = 1:2] {
   if (term == 1) {
-    set terminal pdfcairo enhanced color size 5in,3.4in font "Helvetica,9"
+    set terminal pdfcairo enhanced color size 6.2in,3.4in font "Helvetica,9"
     set output pdf
   } else {
-    set terminal pngcairo enhanced color size 1000,680 font "Helvetica,11"
+    set terminal pngcairo enhanced color size 1240,680 font "Helvetica,11"
     set output png
   }
   set title sprintf("stability map: one contact (lines) and a settling box of disks (points) [%s profile]", profile) noenhanced
