@@ -61,6 +61,13 @@ class Log(unittest.TestCase):
             self.assertEqual(run(["--log", good])[0], 0)
 
 
+    def test_a_float_taller_than_the_page_fails(self):
+        log = LOG.replace("Output written", "LaTeX Warning: Float too large for page by 171.57765pt on input line 71.\n\nOutput written")
+        boxes = check.overfull_boxes(log.splitlines(keepends=True))
+        self.assertEqual(len(boxes), 4)
+        self.assertIn("Float too large for page by 171.57765pt", boxes[3][1][0])
+
+
 class Sources(unittest.TestCase):
     def test_a_scaled_table_is_found_and_a_scaled_figure_or_a_comment_is_not(self):
         text = "\n".join([

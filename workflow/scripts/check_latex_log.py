@@ -2,8 +2,8 @@
 
     check_latex_log.py --log paper/paper.log --sources paper/paper.tex paper/sections/*.tex paper/generated/*.tex
 
-Fails (exit 1) on every "Overfull \\hbox" or "Overfull \\vbox" in the LaTeX log (underfull boxes are
-fine), printing the log's line number, the message (with the source lines it names) and TeX's excerpt of
+Fails (exit 1) on every "Overfull \\hbox", "Overfull \\vbox" or "Float too large for page" (a table or
+figure that runs off the page's foot) in the LaTeX log (underfull boxes are fine), printing the log's line number, the message (with the source lines it names) and TeX's excerpt of
 the box; and on every \\resizebox or \\scalebox in a source whose argument holds a tabular or an \\input
 (our tables are \\input from paper/generated/): a table must fit at the text size, not be shrunk to fit.
 Stdlib only."""
@@ -12,7 +12,7 @@ import argparse
 import re
 import sys
 
-OVERFULL = re.compile(r"^Overfull \\[hv]box ")
+OVERFULL = re.compile(r"^(Overfull \\[hv]box |LaTeX Warning: Float too large for page)")
 OPENED = re.compile(r"\((\.?/[^\s()]+\.tex)")  # TeX writes "(./generated/x.tex" when it opens a file
 SCALE = re.compile(r"\\(resizebox|scalebox)\b")
 
