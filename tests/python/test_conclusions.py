@@ -8,6 +8,8 @@ import unittest
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 SCRIPT = os.path.join(HERE, "..", "..", "workflow", "scripts", "conclusions.py")
+sys.path[:0] = [os.path.join(HERE, "..", "..", "workflow", "scripts"), os.path.join(HERE, "..", "..", "workflow")]
+import conclusions  # noqa: E402
 
 
 def fit(group, beta_ci, k_ci, converged=True, message=""):
@@ -87,3 +89,12 @@ class Conclusions(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Undecided(unittest.TestCase):
+    def test_an_undecided_claim_says_what_deciding_it_takes(self):
+        pr = {"status": "needs more runs", "factor": 2352.5, "core_hours_needed": 594.0, "affordable": False}
+        self.assertEqual(conclusions.undecided("C2", {"precision": pr}),
+                         "C2 needs 2352$\\times$ this profile's runs (594 core-hours, beyond the budget a claim).")
+        self.assertIn("more runs would not decide it", conclusions.undecided("C1", {"precision": {"status": "misfit-bound"}}))
+        self.assertIn("near the criterion", conclusions.undecided("C7", {"precision": {"status": "reached"}}))

@@ -19,7 +19,7 @@ import sys
 import yaml
 
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import write  # noqa: E402
+from pipeline.tex import f as fig, write  # noqa: E402  (fig: a number to 3 significant figures)
 
 
 def fnum(x, digits=2):
@@ -208,9 +208,24 @@ def open_point(claims):
     if not bad:
         return r"\textbf{What stays open:} nothing among the claims; every claim is reproduced."
     return (r"\textbf{What stays open:} " + "; ".join(f"{tex(v)}: {', '.join(ids)}" for v, ids in sorted(bad.items())) +
-            r" (Table~\ref{tab:claims}). The inconclusive and untestable verdicts need more seeds, longer windows or "
-            "widths further apart (the full profile, \\texttt{config/full.yaml}); the fill dependence needs deeper "
-            "bunkers, at a cost that grows with the fill.")
+            r" (Table~\ref{tab:claims}). " + "".join(f"{undecided(cid, claims[cid])} " for v, ids in sorted(bad.items())
+                                                     if v in ("inconclusive", "untestable") for cid in ids) +
+            "The fill dependence needs deeper bunkers, at a cost that grows with the fill.")
+
+
+def undecided(cid, c):
+    """What deciding an inconclusive or untestable claim would take, from its precision (claims.json)."""
+    pr = c.get("precision") or {}
+    st = pr.get("status")
+    if st == "needs more runs":
+        over = "" if pr.get("affordable") else ", beyond the budget a claim"
+        return (f"{cid} needs {fig(pr['factor'], 3)}$\\times$ this profile's runs "
+                f"({fig(pr['core_hours_needed'], 3)} core-hours{over}).")
+    if st == "reached":
+        return f"{cid} has the precision its target asks for; its evidence lies near the criterion's line."
+    if st in ("misfit-bound", "difference-bound"):
+        return f"{cid} is {st}: more runs would not decide it."
+    return f"{cid}: {tex(str(st or 'no precision estimate'))}."
 
 
 def main():
