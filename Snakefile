@@ -41,7 +41,6 @@ include: "workflow/rules/figures.smk"
 include: "workflow/rules/crosscheck.smk"
 include: "workflow/rules/numerics.smk"
 include: "workflow/rules/movies.smk"
-include: "workflow/rules/fidelity.smk"
 include: "workflow/rules/simulate.smk"  # after the studies: they fill its run table
 include: "workflow/rules/paper.smk"
 
@@ -54,6 +53,5 @@ rule all:
         NUMERICS_OUTPUTS,
         STUDY_OUTPUTS,
         MOVIE_OUTPUTS,
-        FIDELITY_OUTPUTS,
         "paper/paper.pdf",
     default_target: True

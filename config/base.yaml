@@ -291,10 +291,10 @@ precision:
   C8: {needed: 0.05, what: "smallest rise of Helbing's T_k from its minimum to the largest v0 detected with power 0.8, over T_k",
        why: "faster-is-slower is a clear minimum in Helbing et al.'s figure; a rise under 5 % of T_k would not be one"}
 
-# Bunker size (issue 15, item 1; workflow/rules/fidelity.smk, paper/sections/fidelity.tex): Q against the fill
+# Bunker size (issue 15, item 1; workflow/studies/fidelity/, paper/sections/fidelity.tex): Q against the fill
 # (particles.count at the scene's bunker.width) and against the bunker width (bunker.width, the count scaled
 # with it so that the fill height stays the scene's), for each model: a variant of an experiment at one exit
-# width. Runs: data/runs/fidelity/<model>.N<count>.W<width>/seed~<s>/ (workflow/scripts/fidelity_design.py).
+# width. Runs: data/runs/fidelity/<model>.N<count>.W<width>/seed~<s>/ (workflow/studies/fidelity/design.py).
 bunker_size:
   models:
     granular-1.1: {experiment: table1, value: granular-1.1, exit_width: 2.73}      # m, the Table 1 exit
@@ -304,7 +304,7 @@ bunker_size:
   tolerance: 0.01                # -, "deep/wide enough": Q within this fraction of its fitted limit
   set: {measure.force_times: [], measure.snapshot_times: [], measure.fields: none}   # no force files or fields; the windows are the profiles'
 
-# Sensitivity of Table 1 to the reproduction's open choices (issue 15, item 2; workflow/rules/fidelity.smk):
+# Sensitivity of Table 1 to the reproduction's open choices (issue 15, item 2; workflow/studies/fidelity/):
 # each choice changes the scene keys of `set` from the default for the Table 1 models it names (default: all
 # of `models`, variants of the table1 experiment); the study's own `set` applies to every run, the baseline
 # included. Runs: data/runs/fidelity/<model>.<choice>/seed~<s>/ (shared with bunker_size where identical).

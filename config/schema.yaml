@@ -601,7 +601,7 @@ properties:
               D_over_d: {type: array, items: {type: number, exclusiveMinimum: 0}}
   bunker_size:
     type: object
-    description: "the bunker-size study (workflow/rules/fidelity.smk): Q against particles.count and bunker.width per model"
+    description: "the bunker-size study (workflow/studies/fidelity/): Q against particles.count and bunker.width per model"
     additionalProperties: false
     required: [models, counts, widths, seeds, headroom, tolerance]
     properties:
@@ -634,7 +634,7 @@ properties:
       set: {$ref: "#/definitions/overrides"}
   sensitivity:
     type: object
-    description: "the sensitivity of Table 1 to the open choices (workflow/rules/fidelity.smk): one row per choice"
+    description: "the sensitivity of Table 1 to the open choices (workflow/studies/fidelity/): one row per choice"
     additionalProperties: false
     required: [models, seeds, headroom, choices]
     properties:

@@ -5,7 +5,7 @@
 # lack them.
 #   test_deps              nothing a rule's script imports from the workflow is hidden from Snakemake
 #                          (a dry run of the ci profile)
-#   test_bunker_size       checks fidelity_design.fill_height() against the simulator's own refusal of a
+#   test_bunker_size       checks fidelity.design.fill_height() against the simulator's own refusal of a
 #                          bunker too low for its fill (needs the simulator: EXITFLOW)
 #   test_profile_times     tools/profile_times.py on a synthetic Snakemake log
 #   test_estimate_profile  tools/estimate_profile.py on a synthetic dry run

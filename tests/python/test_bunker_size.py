@@ -9,11 +9,11 @@ import unittest
 import numpy as np
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-sys.path[:0] = [os.path.join(ROOT, "workflow", "scripts"), os.path.join(ROOT, "workflow")]
-import bunker_size  # noqa: E402
-import fidelity_design  # noqa: E402
+sys.path[:0] = [os.path.join(ROOT, "workflow")]
+from studies.fidelity import bunker_size  # noqa: E402
+from studies.fidelity import design as fidelity_design  # noqa: E402
 
-SCRIPT = os.path.join(ROOT, "workflow", "scripts", "bunker_size.py")
+SCRIPT = os.path.join(ROOT, "workflow", "studies", "fidelity", "bunker_size.py")
 
 
 def exitflow():

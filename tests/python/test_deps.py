@@ -80,10 +80,10 @@ class HiddenImports(unittest.TestCase):
 
     def test_the_finder_sees_the_library(self):
         # the check above rests on this: modulefinder follows scripts -> scripts and -> the package
-        got = imported_files(os.path.join(WORKFLOW, "scripts", "bunker_size.py"))
+        got = imported_files(os.path.join(WORKFLOW, "studies", "fidelity", "bunker_size.py"))
         self.assertIn("workflow/pipeline/runs.py", got)
         self.assertIn("workflow/pipeline/sweeps.py", got)
-        self.assertIn("workflow/scripts/fidelity_design.py", got)
+        self.assertIn("workflow/studies/fidelity/design.py", got)
         self.assertIn("workflow/pipeline/tex.py", got)
 
 

@@ -7,7 +7,7 @@ import tempfile
 import unittest
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-SCRIPT = os.path.join(ROOT, "workflow", "scripts", "sensitivity.py")
+SCRIPT = os.path.join(ROOT, "workflow", "studies", "fidelity", "sensitivity.py")
 MODELS = ["granular-1.1", "granular-2.0", "pedestrian-1.1", "pedestrian-2.0"]
 
 

@@ -1,6 +1,6 @@
 """The runs of the fidelity studies (issue 15, items 1 and 2): the bunker-size study and the sensitivity of
-Table 1 to the reproduction's own choices. Used by workflow/rules/fidelity.smk and by the two analysis
-scripts (stdlib + PyYAML + sweeps.py only).
+Table 1 to the reproduction's own choices. Used by the study (workflow/studies/fidelity/) and by its two
+analyses (stdlib + PyYAML + sweeps.py only).
 
 A run is a model (a variant of an experiment of the config at one of its exit widths, e.g. table1's
 granular-1.1 at 2.73 m, or fig2a's mu = 0.5 at D/d = 12) with that experiment's overrides
