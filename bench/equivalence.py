@@ -34,7 +34,7 @@ from pipeline.stats import tost  # noqa: E402
 
 SCENES = {  # name -> (scene file, overrides)
     "disk silo (600)": ("scenes/granular_silo.yaml", {}),
-    "pedestrian room, aspect 2": ("scenes/pedestrian_room_aspect2.yaml", {"measure.transient": 5.0, "measure.window": 20.0}),
+    "pedestrian room (aspect 2)": ("scenes/pedestrian_room_aspect2.yaml", {"measure.transient": 5.0, "measure.window": 20.0}),
     "polygon silo (squares)": ("scenes/granular_silo_squares.yaml", {"measure.transient": 3.0, "measure.window": 8.0,
                                                                       "measure.blocks": 4}),
 }

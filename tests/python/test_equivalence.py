@@ -39,3 +39,9 @@ class Compare(unittest.TestCase):
 
 if __name__ == "__main__":
     unittest.main()
+
+
+class Scenes(unittest.TestCase):
+    def test_the_default_scene_list_names_every_scene(self):
+        # --scenes defaults to the names joined by commas: a name with a comma in it broke the default
+        self.assertEqual(",".join(eq.SCENES).split(","), list(eq.SCENES))
