@@ -262,29 +262,6 @@ TEST(DampingMass, ParticleMassGivesItsClosedForm) {
               0.005 * hertz.restitution);
 }
 
-// The time step's contact is the one the dashpot makes: with the mean mass (twice m_ij for two equal disks)
-// t_c is the closed form's with that mass, 3.3 % longer than with m_ij for the paper's k_n and gamma_n (it
-// took gamma_n alone, and so the step was 3 % short in the sensitivity study's row).
-TEST(DampingMass, TheTimeStepsContactHasTheParticleMass) {
-  const double m = disk_mass(1000, 0.36);
-  const SpringDashpot law = spring_dashpot(1e6, 40);
-  const auto tc = [](const std::string& damping) {
-    World w(test::scene(fmt::format(R"(
-kind: explicit
-driving: {{g: 0, v0: .inf}}
-contact: {{damping_mass: {}}}
-walls: [{{x1: 5, y1: -1, x2: 5, y2: 1}}]
-bodies:
-  - {{x: 0, y: 0, diameter: 0.36}}
-  - {{x: 1, y: 0, diameter: 0.36}}
-)", damping)));
-    return w.timestep().t_c;
-  };
-  EXPECT_NEAR(tc("particle"), law.collision(0.5 * m, m, false).t_c, 1e-12);
-  EXPECT_NEAR(tc("reduced"), law.collision(0.5 * m).t_c, 1e-12);
-  EXPECT_NEAR(tc("particle") / tc("reduced"), 1.033, 0.002);
-}
-
 TEST(Driving, TerminalSpeedAndRelaxationTime) {
   World w(test::scene(R"(
 kind: explicit

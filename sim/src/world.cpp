@@ -42,8 +42,7 @@ TimeStepInfo timestep_info(const Params& p, const ContactLaw& law, const Bodies&
   TimeStepInfo ts{};
   const double omega_n = law.omega_normal(pair * inv_n), omega_t = law.omega_tangential(pair * inv_t);
   ts.omega_max = std::max(omega_n, omega_t);
-  // the dashpot's mass over m_ij for that pair: 2 with the mean mass of two equal bodies (as the restitution below)
-  ts.t_c = law.contact_time(ts.omega_max, mean && pair == 2 ? 2.0 : 1.0);
+  ts.t_c = law.contact_time(ts.omega_max);
   ts.dt_auto = ts.t_c / p.integration.steps_per_tc;
   // The scheme's limit for each spring with its own dashpot, from the spectral radius of one step
   // (integrate.hpp). The dashpot acts on the relative velocity with its mass m_d (contact.damping_mass),

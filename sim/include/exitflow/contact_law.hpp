@@ -61,10 +61,8 @@ class ContactLaw {
   // limit (Integrator::stable_dt).
   virtual double damping_normal(double inv_m, double delta_max) const = 0;
   virtual double damping_tangential(double inv_m, double delta_max) const = 0;
-  // s, damped duration of a contact whose spring has natural frequency omega (1/s); damping_scale: the
-  // dashpot's mass over m_ij (contact.damping_mass: particle gives 2 for two equal bodies), which scales
-  // its rate.
-  virtual double contact_time(double omega, double damping_scale = 1.0) const = 0;
+  // s, damped duration of a contact whose spring has natural frequency omega (1/s).
+  virtual double contact_time(double omega) const = 0;
   // Head-on collision of reduced mass m_ij (kg) whose dashpots use the mass m_d (kg: m_ij, or with
   // contact.damping_mass: particle the pair's mean mass, dashpot_mass in neighbours.hpp); clamped: with
   // F_n = max(0, F_n) in the force.

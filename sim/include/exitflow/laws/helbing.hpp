@@ -57,7 +57,7 @@ class HelbingContact final : public ContactLaw {
   double omega_tangential(double) const override { return 0.0; }
   double damping_normal(double, double) const override { return 0.0; }
   double damping_tangential(double inv_m, double delta_max) const override { return kappa * delta_max * inv_m; }
-  double contact_time(double omega, double = 1.0) const override { return M_PI / omega; }
+  double contact_time(double omega) const override { return M_PI / omega; }
   bool clamped() const override { return false; }
   using ContactLaw::collision;
   Collision collision(double m_ij, double, bool) const override {

@@ -97,9 +97,7 @@ class HertzMindlin final : public ContactLaw {
   double damping_tangential(double, double delta_max) const override { return gamma_t * std::sqrt(delta_max); }
   // Undamped: omega_normal = sqrt(15/8) v / delta*, so t_c = 2 I sqrt(15/8) / omega whatever the mass
   // and speed (the dashpot lengthens it a little: collision()).
-  double contact_time(double omega, double = 1.0) const override {
-    return 2 * duration_integral() * std::sqrt(15.0 / 8.0) / omega;
-  }
+  double contact_time(double omega) const override { return 2 * duration_integral() * std::sqrt(15.0 / 8.0) / omega; }
   bool clamped() const override { return clamp_normal; }
   using ContactLaw::collision;
   // The head-on contact at v_ref: m_ij delta'' = -F_n(delta, delta') from delta = 0, the dashpot's

@@ -102,8 +102,8 @@ class SpringDashpot final : public ContactLaw, public SpringDashpotCoefficients 
     return by_restitution ? g * std::sqrt(k_n * inv_m) : gamma_n;
   }
   double damping_tangential(double, double) const override { return gamma_t; }
-  double contact_time(double omega, double damping_scale = 1.0) const override {
-    const double gamma = damping_scale * (by_restitution ? g * omega : gamma_n);
+  double contact_time(double omega) const override {
+    const double gamma = by_restitution ? g * omega : gamma_n;
     const double wd2 = omega * omega - 0.25 * gamma * gamma;
     return M_PI / std::sqrt(wd2 > 0 ? wd2 : omega * omega);
   }
