@@ -94,10 +94,10 @@ def obstacles(data, config, budget, min_seeds):
         points = len({(r["D_over_d"], r["size"], r["h"]) for r in rs})
         per_seed[m] = points * float(np.mean([num(r["wall_seconds"]) for r in rs])) / 3600
     power = [r for r in rows(os.path.join(data, "obstacles_power.csv")) if r["model"] in per_seed]
-    seeds = {m: int(num(r["seeds"])) for r in power for m in [r["model"]]}
+    seeds = {r["model"]: int(num(r["seeds"])) for r in power}
     cost = lambda m, n: per_seed[m] * n
     needs = [(r["model"], num(r["D_over_d"]), int(num(r["n_needed"]))) for r in power if r["n_needed"] not in ("", None)]
-    n9, funded, left = design.fund(seeds, needs, cost, budget)
+    n9, _, left = design.fund(seeds, needs, cost, budget)
     out = [{"claim": "C9", "experiments": ["obstacles"], "status": "power", "reached": math.nan, "needed": math.nan,
             "core_hours": sum(cost(m, k) for m, k in n9.items()),
             "decision": "sized" if not left else "sized in part: " + "; ".join(

@@ -117,3 +117,14 @@ def fund(seeds, needs, cost, budget):
         else:
             left.append((m, w, k, total(trial)))
     return n, funded, left
+
+
+def source_text(design):
+    """Where a profile's seeds and windows come from, for the paper (config `design:`, tools/design.py's record)."""
+    from pipeline.tex import esc, f
+    if not design:
+        return "chosen by hand (the profile names no design overlay)"
+    p = design.get("pilot", {})
+    return (f"sized by the design step (tools/design.py) from the pilot {esc(str(p.get('profile', '?')))} profile at "
+            f"{esc(str(p.get('commit', '?')))}, within {f(float(design.get('budget_core_hours', math.nan)), 2)} "
+            f"core-hours per claim")

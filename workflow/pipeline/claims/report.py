@@ -5,6 +5,7 @@ macros paper/generated/claims_vars.tex (the verdicts counted, each verdict, the 
 import json
 import math
 
+from pipeline import design as design_step
 from pipeline.claims.common import VERDICTS
 from pipeline.tex import esc, f, macro_name, write
 
@@ -56,16 +57,6 @@ def write_table(path, results, texts):
     write(path, "\n".join(lines) + "\n")
 
 
-def design_text(design):
-    """Where this profile's seeds and windows come from (config `design:`, tools/design.py's record)."""
-    if not design:
-        return "chosen by hand (the profile names no design overlay)"
-    p = design.get("pilot", {})
-    return (f"sized by the design step (tools/design.py) from the pilot {esc(str(p.get('profile', '?')))} profile at "
-            f"{esc(str(p.get('commit', '?')))}, within {f(float(design.get('budget_core_hours', math.nan)), 2)} "
-            f"core-hours per claim")
-
-
 def write_vars(path, results, criteria, design=None):
     counts = {v: sum(r["verdict"] == v for r in results.values()) for v in VERDICTS}
     lines = [HEADER]
@@ -80,7 +71,7 @@ def write_vars(path, results, criteria, design=None):
         f"\\newcommand{{\\ClaimMajority}}{{{f(criteria['majority'] * 100, 2)}\\%}}",
         f"\\newcommand{{\\ClaimAlpha}}{{{f(criteria['alpha'], 2)}}}",
         f"\\newcommand{{\\ClaimSimilar}}{{{f(criteria['similar'] * 100, 2)}\\%}}",
-        f"\\newcommand{{\\DesignSource}}{{{design_text(design)}}}",
+        f"\\newcommand{{\\DesignSource}}{{{design_step.source_text(design)}}}",
     ]
     for k, r in results.items():
         lines.append(f"\\newcommand{{\\{macro_name('Verdict', k)}}}{{{r['verdict']}}}")

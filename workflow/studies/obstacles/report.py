@@ -6,6 +6,7 @@ import os
 
 import yaml
 
+from pipeline.design import source_text
 from pipeline.runs import fmt
 from pipeline.tex import esc, f, fd, finite, macro, macro_name, p_value, p_is, write
 from studies.obstacles import clog, design, flow
@@ -81,12 +82,7 @@ def design_text(design):
     """Where the seeds come from: the design step's decisions on C9 and C10 (tools/design.py), if any."""
     rows = {r["claim"]: r for r in (design or {}).get("claims", [])}
     said = [f"{k}: {esc(str(rows[k]['decision']))}" for k in ("C9", "C10") if k in rows]
-    if not said:
-        return "chosen by hand (the profile names no design overlay)"
-    p = design.get("pilot", {})
-    return (f"sized by the design step (tools/design.py, pilot: the {esc(str(p.get('profile', '?')))} profile at "
-            f"{esc(str(p.get('commit', '?')))}, within {float(design.get('budget_core_hours', math.nan)):g} core-hours a claim): "
-            + "; ".join(said))
+    return source_text(design) + ": " + "; ".join(said) if said else source_text(None)
 
 
 def write_all(config, pts, peaks, power, crows, c9, c10, runs, out, extra=()):
