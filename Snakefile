@@ -38,7 +38,6 @@ include: "workflow/rules/build.smk"
 include: "workflow/rules/studies.smk"  # every study of workflow/studies/
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
-include: "workflow/rules/crosscheck.smk"
 include: "workflow/rules/numerics.smk"
 include: "workflow/rules/movies.smk"
 include: "workflow/rules/simulate.smk"  # after the studies: they fill its run table
@@ -49,7 +48,6 @@ rule all:
     input:
         ALL_DATA,
         ALL_FIGURES,
-        CROSSCHECK_OUTPUTS,
         NUMERICS_OUTPUTS,
         STUDY_OUTPUTS,
         MOVIE_OUTPUTS,

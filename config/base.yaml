@@ -231,7 +231,7 @@ numerics:
       pedexp: pedestrian-2.0
       table1: {granular-1.1: granular-1.1, granular-2.0: granular-2.0, pedestrian-1.1: pedestrian-1.1, pedestrian-2.0: pedestrian-2.0}
 
-# Box2D cross-check (issue 4, workflow/rules/crosscheck.smk): simple cases and the disk silo in both engines.
+# Box2D cross-check (issue 4, workflow/studies/crosscheck.py): simple cases and the disk silo in both engines.
 crosscheck:
   cases: scenes/crosscheck              # the simple cases (a)-(e), one scene file each
   scene: scenes/crosscheck/silo.yaml    # the disk silo, run by exitflow and exitflow-box2d

@@ -274,7 +274,7 @@ properties:
                 - {type: object, additionalProperties: {type: string}}
   crosscheck:
     type: object
-    description: "the Box2D cross-check (workflow/rules/crosscheck.smk, issue 4)"
+    description: "the Box2D cross-check (workflow/studies/crosscheck.py, issue 4)"
     additionalProperties: false
     default:
       cases: scenes/crosscheck

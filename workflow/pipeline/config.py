@@ -54,3 +54,11 @@ def apply_base(config, base=BASE):
         merged = with_design(merge(yaml.safe_load(fb) or {}, config))
     config.clear()
     config.update(merged)
+
+
+def binaries(config):
+    """{name: path} of the programs the workflow runs, in the one CMake tree (config build.dir) where their
+    CMakeLists.txt files put them (workflow/rules/build.smk builds them)."""
+    b = config["build"]["dir"]
+    return {"exitflow": f"{b}/exitflow", "fit": f"{b}/analysis/exitflow-fit", "box2d": f"{b}/exitflow-box2d",
+            "collisions": f"{b}/study/numerics_collisions", "stability": f"{b}/study/numerics_stability_map"}

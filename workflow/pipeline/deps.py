@@ -4,6 +4,7 @@ inputs; a module imported but not listed would be invisible to it)."""
 
 import ast
 import os
+import re
 
 WORKFLOW = os.path.normpath(os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 PLACES = [os.path.join(WORKFLOW, "scripts"), WORKFLOW]  # `import x` -> scripts/x.py; `import pipeline.x`
@@ -46,3 +47,9 @@ def imports(script):
                     seen.add(f)
                     todo.append(f)
     return sorted(os.path.relpath(f) for f in seen)
+
+
+def gnuplot_loads(script):
+    """The files a gnuplot script loads (`load "figures/lib/x.gp"`), for its figure rule's inputs."""
+    with open(script) as f:
+        return sorted(set(re.findall(r'^\s*load\s+"([^"]+)"', f.read(), re.M)))

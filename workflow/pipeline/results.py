@@ -1,5 +1,9 @@
 """Reading a run's results and writing the tables made of them: one run reader for every study.
 
+    run_fields(summary.json)     -> the run's coordinates from its path: {key: value text} of every
+                                    key~value folder, the seed as an int (the run-path codec's reading side;
+                                    the studies make the paths, workflow/pipeline/runs.py)
+    read_run(summary.json)       -> (its fields, summary, resolved scene or {} where the engine wrote none)
     read_run_files(summary.json) -> (summary, resolved scene, exit times from the exit's opening, opening)
     get(scene, "a.b.c")           a key of a nested scene (None or a default when absent)
     write_csv(path, cols, rows)   rows (dicts) as CSV, numbers by fnum, written to a temporary file first
@@ -10,6 +14,7 @@ import csv
 import json
 import math
 import os
+import re
 import subprocess
 
 import yaml
@@ -42,6 +47,30 @@ def fnum(x):
     if x is None or (isinstance(x, float) and not math.isfinite(x)):
         return ""
     return "%.10g" % x
+
+
+RUN_PATH = re.compile(r"/seed~(\d+)/summary\.json$")
+
+
+def run_fields(summary_path):
+    path = summary_path.replace(os.sep, "/")
+    m = RUN_PATH.search(path)
+    if not m:
+        raise SystemExit(f"{summary_path}: not a run's summary, .../seed~S/summary.json")
+    fields = dict(part.split("~", 1) for part in path.split("/")[:-2] if "~" in part)
+    fields["seed"] = int(m[1])
+    return fields
+
+
+def read_run(summary_path):
+    with open(summary_path) as fh:
+        s = json.load(fh)
+    scene_path = os.path.join(os.path.dirname(summary_path), "scene.yaml")
+    scene = {}
+    if os.path.exists(scene_path):
+        with open(scene_path) as fh:
+            scene = yaml.safe_load(fh) or {}
+    return run_fields(summary_path), s, scene
 
 
 def read_run_files(summary_path):

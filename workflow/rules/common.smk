@@ -63,11 +63,9 @@ ALL_FIGURES = expand(
 
 # Build (workflow/rules/build.smk): one CMake tree; where its CMakeLists.txt files put each binary.
 BUILD = config["build"]["dir"]
-EXITFLOW = f"{BUILD}/exitflow"  # sim/CMakeLists.txt
-EXITFLOW_FIT = f"{BUILD}/analysis/exitflow-fit"  # analysis/CMakeLists.txt
-EXITFLOW_BOX2D = f"{BUILD}/exitflow-box2d"  # crosscheck/CMakeLists.txt
-NUMERICS_COLLISIONS = f"{BUILD}/study/numerics_collisions"  # study/CMakeLists.txt
-NUMERICS_STABILITY = f"{BUILD}/study/numerics_stability_map"
+_BIN = pipeline.config.binaries(config)
+EXITFLOW, EXITFLOW_FIT, EXITFLOW_BOX2D = _BIN["exitflow"], _BIN["fit"], _BIN["box2d"]
+NUMERICS_COLLISIONS, NUMERICS_STABILITY = _BIN["collisions"], _BIN["stability"]
 PROGRAMS = {"exitflow": EXITFLOW, "box2d": EXITFLOW_BOX2D}  # a Run's `program` (workflow/pipeline/runs.py)
 
 

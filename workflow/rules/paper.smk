@@ -1,5 +1,5 @@
 # The paper: every number in its text comes from paper/generated/*.tex, written by the rules below
-# (and by workflow/rules/crosscheck.smk, workflow/rules/numerics.smk and the studies of workflow/studies/,
+# (and by workflow/rules/numerics.smk and the studies of workflow/studies/,
 # workflow/rules/studies.smk);
 # latexmk builds paper/paper.pdf; workflow/scripts/check_latex_log.py fails it on an overfull box or a scaled table.
 
@@ -159,7 +159,6 @@ rule paper:
         figures=expand(
             "figures/out/{fig}.pdf", fig=["fig1", "fig2d", "local_slopes"] + [figure_name(e) for e in FITTED]
         ),
-        crosscheck=CROSSCHECK_OUTPUTS,
         numerics=NUMERICS_OUTPUTS,
         studies=STUDY_OUTPUTS,
         movies=MOVIE_OUTPUTS,

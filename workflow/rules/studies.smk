@@ -47,6 +47,7 @@ for _name, _study in STUDIES.items():
             input:
                 data=[_study.OUTPUTS[k] for k in _data.values()],
                 script=_gp,
+                lib=deps.gnuplot_loads(_gp),  # what it loads, figures/lib/*.gp
             output:
                 pdf=f"figures/out/{_fig}.pdf",
                 png=f"figures/out/{_fig}.png",

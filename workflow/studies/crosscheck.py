@@ -1,25 +1,152 @@
-#!/usr/bin/env python3
-"""The cross-check's generated LaTeX: the simple-case table, the silo table and the numbers of the text.
+"""The Box2D cross-check (issue 4; crosscheck/, paper/sections/crosscheck.tex), as one study
+(workflow/studies/__init__.py): the contact model against a second engine.
 
-    crosscheck_tex.py --cases data/crosscheck/cases.csv --means data/crosscheck/silo.csv
-        --fit data/crosscheck/silo_fit.json --box2d-summary .../engine~box2d/.../summary.json
-        --tolerance 0.1 --profile quick
-        --cases-tex paper/generated/crosscheck_cases.tex --silo-tex paper/generated/crosscheck_silo.tex
-        --vars paper/generated/crosscheck_vars.tex
+    simple cases   `exitflow-box2d cases` on the config's case scenes (scenes/crosscheck): closed form |
+                   exitflow | Box2D per case, both engines in one program -> data/crosscheck/cases.csv
+    disk silo      the same scene, exit widths and seeds in both engines (Run.program exitflow | box2d):
+                   data/crosscheck/silo/engine~<engine>/D~<D/d>/seed~<s>/summary.json
+                   -> data/crosscheck/silo_runs.csv (per run) and silo.csv (per engine and width),
+                   exitflow-fit per engine on the widths where both have an open run (silo_fit.*)
+    probe          our engine with crosscheck.probe.set (a stiffer k_t) at its widths, the same seeds
+                   (data/crosscheck/probe*.csv)
+    paper          figures/out/crosscheck.{pdf,png}; paper/generated/crosscheck_{cases,silo,vars}.tex
 
-Two silo flow rates agree when |Q_box2d - Q_exitflow| <= tolerance * Q_exitflow + 2 sigma, with sigma
-the two error bars in quadrature: the tolerance is the systematic difference allowed between rigid
-and soft contacts, the 2 sigma the statistics of a finite window and few seeds.
+runs:  `value` is the engine (exitflow-fit's group); `fit_status` is the run's status, but "not_common" for
+       an ok run at an exit width where the other engine has no ok run: both engines' exponents are then
+       fitted on the same widths.
+means: per (engine, D/d): Q_mean over the ok runs, Q_err = max(standard error across seeds, within-run error
+       of the mean) as in workflow/scripts/aggregate.py, the runs, clogged runs and their cost.
+Two silo flow rates agree when |Q_box2d - Q_exitflow| <= tolerance * Q_exitflow + 2 sigma, with sigma the two
+error bars in quadrature: the tolerance is the systematic difference allowed between rigid and soft contacts,
+the 2 sigma the statistics of a finite window and few seeds. Config: the `crosscheck:` block (config/schema.yaml);
+the engines' settings: the scene file for both, crosscheck.box2d for Box2D's step and iterations.
 """
 
-import argparse
+import glob
 import json
 import math
-import os
-import sys
+import subprocess
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, macro, num, p_is, read_csv, write  # noqa: E402
+from scipy import stats
+
+from pipeline.config import binaries
+from pipeline.fits import run_fit, write_curves
+from pipeline.results import read_run, write_csv
+from pipeline.runs import Run, fmt
+from pipeline.tex import esc, f, fd, macro, num, p_is, read_csv, write
+
+BLOCK = "crosscheck"
+LISTED = False  # paper/paper.tex inputs sections/crosscheck.tex after the methods
+ENGINES = ["exitflow", "box2d"]
+OUTPUTS = {
+    "cases": "data/crosscheck/cases.csv",
+    "means": "data/crosscheck/silo.csv",
+    "runs": "data/crosscheck/silo_runs.csv",
+    "fit_json": "data/crosscheck/silo_fit.json",
+    "fit_csv": "data/crosscheck/silo_fit.csv",
+    "curves": "data/crosscheck/silo_fitcurves.csv",
+    "probe": "data/crosscheck/probe.csv",
+    "probe_runs": "data/crosscheck/probe_runs.csv",
+    "cases_tex": "paper/generated/crosscheck_cases.tex",
+    "silo_tex": "paper/generated/crosscheck_silo.tex",
+    "vars": "paper/generated/crosscheck_vars.tex",
+}
+
+
+def seeds(b):
+    return list(range(1, b["seeds"] + 1)) if isinstance(b["seeds"], int) else list(b["seeds"])
+
+
+def box2d_args(b):
+    return "--dt {dt} --velocity-iterations {velocity_iterations} --position-iterations {position_iterations}".format(
+        **b["box2d"])
+
+
+def sweeps(b):
+    """(sweep, engines, widths, overrides): the silo in both engines, the probe in ours."""
+    probe = b.get("probe") or {"set": {}, "D_over_d": []}
+    return [("silo", ENGINES, b["D_over_d"], {}), ("probe", ["exitflow"], probe["D_over_d"], probe["set"])]
+
+
+def runs(config):
+    """The disk silo at every width and seed: the config's overrides, then the sweep's, then D = (D/d) d."""
+    b = config[BLOCK]
+    return [(f"data/crosscheck/{sweep}/engine~{engine}/D~{fmt(x)}/seed~{s}",
+             Run(b["scene"], {**(b.get("set") or {}), **extra, "bunker.exit_width": float(x) * float(b["d"])}, s,
+                 program=engine, args=box2d_args(b) if engine == "box2d" else ""))
+            for sweep, engines, widths, extra in sweeps(config[BLOCK]) for engine in engines
+            for x in widths for s in seeds(b)]
+
+
+def inputs(config):
+    tools = binaries(config)
+    return {"box2d": tools["box2d"], "fit": tools["fit"], "case_scenes": sorted(glob.glob(f"{config[BLOCK]['cases']}/*.yaml"))}
+
+
+def figures(config):
+    n = len(seeds(config[BLOCK]))
+    return {"crosscheck": ("figures/crosscheck.gp", {"datafile": "means", "curvefile": "curves"},
+                           {"series": " ".join(ENGINES), "label": "engine",
+                            "plottitle": f"Disk silo in both engines [{config['profile']} profile, {n} seed"
+                                         f"{'s' if n > 1 else ''} per point]"})}
+
+
+# --- aggregate --------------------------------------------------------------------------------------
+
+def aggregate(paths, d, runs_csv, means_csv):
+    """The runs (one row each) and the means per (engine, D/d) of one sweep's summaries; the means."""
+    runs = []
+    for path in paths:
+        fields, s, _ = read_run(path)
+        x = float(fields["D"])
+        runs.append({
+            "engine": fields["engine"], "value": fields["engine"], "D_over_d": x, "exit_width": x * d,
+            "seed": fields["seed"], "status": s.get("status", "missing"),
+            "flow_rate": s.get("flow_rate"), "flow_rate_stderr": s.get("flow_rate_stderr"),
+            "exits_in_window": s.get("exits_in_window"), "wall_seconds": s.get("wall_seconds"),
+            "sim_time": s.get("sim_time"), "dt": s.get("dt"), "steps": s.get("steps"),
+            "particles": s.get("particles"), "restitution": s.get("restitution"),
+            "scene_sha256": s.get("scene_sha256", ""), "version": s.get("version", ""),
+        })
+    ok_widths = {}
+    for r in runs:
+        if r["status"] == "ok":
+            ok_widths.setdefault(r["engine"], set()).add(r["D_over_d"])
+    engines = list(dict.fromkeys(r["engine"] for r in runs))
+    common = set.intersection(*(ok_widths.get(e, set()) for e in engines)) if engines else set()
+    for r in runs:
+        r["fit_status"] = ("ok" if r["D_over_d"] in common else "not_common") if r["status"] == "ok" else r["status"]
+    write_csv(runs_csv, ["engine", "value", "D_over_d", "exit_width", "seed", "status", "fit_status", "flow_rate",
+                         "flow_rate_stderr", "exits_in_window", "wall_seconds", "sim_time", "dt", "steps", "particles",
+                         "restitution", "scene_sha256", "version"], runs)
+    groups = {}
+    for r in runs:
+        groups.setdefault((r["engine"], r["D_over_d"]), []).append(r)
+    rows = []
+    for (engine, x), rs in groups.items():
+        ok = [r for r in rs if r["status"] == "ok" and r["flow_rate"] is not None]
+        n = len(ok)
+        q = [float(r["flow_rate"]) for r in ok]
+        mean = sum(q) / n if n else None
+        se_seeds = math.sqrt(sum((v - mean) ** 2 for v in q) / (n - 1) / n) if n >= 2 else None
+        se_within = math.sqrt(sum(float(r["flow_rate_stderr"] or 0) ** 2 for r in ok) / n / n) if n else None
+        err = max(v for v in (se_seeds, se_within, 0.0) if v is not None) if n else None
+        rows.append({
+            "engine": engine, "value": engine, "D_over_d": x, "exit_width": x * d, "n_runs": len(rs),
+            "n_ok": n, "n_clogged": sum(r["status"] == "clogged" for r in rs),
+            "n_unstable": sum(r["status"] not in ("ok", "clogged") for r in rs),
+            "common": int(x in common), "Q_mean": mean, "Q_err": err, "Q_stderr_seeds": se_seeds,
+            "Q_stderr_within": se_within,
+            "wall_seconds": sum(float(r["wall_seconds"] or 0) for r in rs),
+            "steps": sum(int(r["steps"] or 0) for r in rs), "dt": rs[0]["dt"],
+        })
+    rows.sort(key=lambda r: (engines.index(r["engine"]), r["D_over_d"]))
+    cols = list(rows[0].keys()) if rows else ["engine", "value", "D_over_d", "Q_mean", "Q_err"]
+    write_csv(means_csv, cols, rows)
+    print(f"crosscheck: {len(runs)} runs, {len(rows)} points, common widths {sorted(common)} -> {means_csv}")
+
+
+# --- TeX --------------------------------------------------------------------------------------------
 
 QUANTITY = {
     "a (m/s^2)": r"$a$ (m\,s$^{-2}$)",
@@ -77,7 +204,7 @@ def tol_text(r):
 
 
 def cases_table(rows):
-    out = [r"% generated by workflow/scripts/crosscheck_tex.py -- do not edit",
+    out = [r"% generated by workflow/studies/crosscheck.py -- do not edit",
            r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.14\linewidth}llllll>{\raggedright\arraybackslash}p{0.09\linewidth}@{}}",
            r"\toprule & & & \multicolumn{2}{c}{measured} & \multicolumn{2}{c}{error} & \\"
            r" \cmidrule(lr){4-5} \cmidrule(lr){6-7}",
@@ -110,18 +237,8 @@ def beta_text(fit):
     return fd(fit["beta"]), (fd(ci[0]) if ci else "--"), (fd(ci[1]) if ci else "--")
 
 
-def fisher_two_sided(a, b, c, d):
-    """Two-sided Fisher exact test of the 2x2 table [[a, b], [c, d]] (sum of tables no likelier)."""
-    n1, n2, k = a + b, c + d, a + c
-    def p(x):
-        return math.comb(n1, x) * math.comb(n2, k - x) / math.comb(n1 + n2, k)
-    p0 = p(a)
-    return min(1.0, sum(p(x) for x in range(max(0, k - n2), min(k, n1) + 1) if p(x) <= p0 * (1 + 1e-9)))
-
-
-def probe_macros(a, pts):
+def probe_macros(rows, probe_set, pts):
     """The probe (exitflow with other settings, e.g. a stiffer k_t) against both engines at its widths."""
-    rows = read_csv(a.probe) if a.probe else []
     diffs, first = [], None
     for r in rows:
         x = float(r["D_over_d"])
@@ -136,7 +253,7 @@ def probe_macros(a, pts):
                 "rel_e": (qb - qe) / qe, "sig_e": math.hypot(sb, se) / qe}
         first = first or item
         diffs.append(f"$D/d = {x:g}$: ${item['rel_p']:+.3f} \\pm {item['sig_p']:.3f}$")
-    sets = [esc(kv.replace("=", " = ")) for kv in a.probe_set.split()]
+    sets = [esc(f"{k} = {fmt(v)}") for k, v in probe_set.items()]
     out = [macro("CcProbeSet", ", ".join(sets) or "--"),
            macro("CcProbeList", "; ".join(diffs) or "--")]
     if first:
@@ -152,27 +269,21 @@ def probe_macros(a, pts):
     return out
 
 
-def main():
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for k in ("cases", "means", "fit", "box2d-summary", "profile", "cases-tex", "silo-tex", "vars"):
-        ap.add_argument("--" + k, required=True)
-    ap.add_argument("--tolerance", type=float, required=True)
-    ap.add_argument("--probe", default="", help="data/crosscheck/probe.csv (empty: no probe)")
-    ap.add_argument("--probe-set", default="", help="the probe's overrides, key=value ...")
-    a = ap.parse_args()
-
-    cases = read_csv(a.cases)
-    write(a.cases_tex, cases_table(cases))
+def write_tex(block, profile, box2d_summary, out):
+    """The case table, the silo table and the numbers of the text."""
+    tolerance = float(block["tolerance"])
+    cases = read_csv(out.cases)
+    write(out.cases_tex, cases_table(cases))
     by_id = {r["id"]: r for r in cases}
 
-    means = read_csv(a.means)
-    fits = fits_of(a.fit)
-    with open(a.box2d_summary) as fh:
+    means = read_csv(out.means)
+    fits = fits_of(out.fit_json)
+    with open(box2d_summary) as fh:
         b2 = json.load(fh)
     pts = {}
     for r in means:
         pts.setdefault(float(r["D_over_d"]), {})[r["engine"]] = r
-    lines = [r"% generated by workflow/scripts/crosscheck_tex.py -- do not edit",
+    lines = [r"% generated by workflow/studies/crosscheck.py -- do not edit",
              r"\begin{tabular}{@{}rllllll@{}}",
              r"\toprule $D/d$ & $Q$ exitflow (1/s) & clogged & $Q$ Box2D (1/s) & clogged & "
              r"$(Q_{\rm B} - Q_{\rm e})/Q_{\rm e}$ & agree \\ \midrule"]
@@ -186,7 +297,7 @@ def main():
         if math.isfinite(qe) and math.isfinite(qb):
             d = qb - qe
             sig = math.hypot(se, sb)
-            ok = abs(d) <= a.tolerance * qe + 2 * sig
+            ok = abs(d) <= tolerance * qe + 2 * sig
             n_cmp += 1
             n_agree += ok
             n_below += d < 0
@@ -206,7 +317,7 @@ def main():
         lines.append(f"\\multicolumn{{2}}{{l}}{{{label}}} & \\multicolumn{{2}}{{l}}{{exitflow {cells[0]}}} & "
                      f"\\multicolumn{{3}}{{l}}{{Box2D {cells[1]}}} \\\\")
     lines += [r"\bottomrule", r"\end{tabular}"]
-    write(a.silo_tex, "\n".join(lines) + "\n")
+    write(out.silo_tex, "\n".join(lines) + "\n")
 
     # Numbers of the text.
     wall = {eng: sum(num(r["wall_seconds"]) for r in means if r["engine"] == eng) for eng in ("exitflow", "box2d")}
@@ -221,17 +332,17 @@ def main():
     cw = {x for x in pts for e in pts[x].values() if int(e["n_clogged"]) > 0}
     cl = {eng: [sum(int(pts[x][eng]["n_clogged"]) for x in cw if eng in pts[x]),
                 sum(int(pts[x][eng]["n_runs"]) for x in cw if eng in pts[x])] for eng in ("exitflow", "box2d")}
-    p_clog = (fisher_two_sided(cl["exitflow"][0], cl["exitflow"][1] - cl["exitflow"][0],
-                               cl["box2d"][0], cl["box2d"][1] - cl["box2d"][0]) if cw else math.nan)
+    p_clog = (float(stats.fisher_exact([[cl["exitflow"][0], cl["exitflow"][1] - cl["exitflow"][0]],
+                                        [cl["box2d"][0], cl["box2d"][1] - cl["box2d"][0]]])[1]) if cw else math.nan)
 
     dt = {eng: next((num(r["dt"]) for r in means if r["engine"] == eng), math.nan) for eng in ("exitflow", "box2d")}
     common = sorted(float(r["D_over_d"]) for r in means if r["engine"] == "exitflow" and r["common"] == "1")
     bp = {eng: beta_text(fits.get((eng, "power"))) for eng in ("exitflow", "box2d")}
     d_row, c1, c2, e_row, ef_row = by_id["d"], by_id["c1"], by_id["c2"], by_id["e"], by_id["ef"]
     pade = num(d_row["box2d_discrete"])
-    m = [r"% generated by workflow/scripts/crosscheck_tex.py -- do not edit",
-         macro("CcProfile", esc(a.profile)),
-         macro("CcTolerance", f"{100 * a.tolerance:g}\\,\\%"),
+    m = [r"% generated by workflow/studies/crosscheck.py -- do not edit",
+         macro("CcProfile", esc(profile)),
+         macro("CcTolerance", f"{100 * tolerance:g}\\,\\%"),
          macro("CcBoxDt", f"{dt['box2d']:g}"),
          macro("CcExitflowDt", f(dt["exitflow"], 2)),
          macro("CcVelIters", b2["box2d"]["velocity_iterations"]),
@@ -278,10 +389,28 @@ def main():
          macro("CcFloorExitflow", f(num(ef_row["exitflow"]), 3)),
          macro("CcFloorBox", f(num(ef_row["box2d"]), 3)),
          ]
-    m += probe_macros(a, pts)
-    write(a.vars, "\n".join(m) + "\n")
+    probe = sweeps(block)[1]
+    m += probe_macros(read_csv(out.probe) if probe[2] else [], probe[3], pts)
+    write(out.vars, "\n".join(m) + "\n")
     print(f"crosscheck_tex: {len(cases)} case rows, {n_agree}/{n_cmp} widths agree")
 
 
-if __name__ == "__main__":
-    main()
+
+
+def analyse(config, inputs, out):
+    b = config[BLOCK]
+    r = subprocess.run([inputs.box2d, "cases", b["cases"], "--out", out.cases, *box2d_args(b).split()],
+                       capture_output=True, text=True)
+    print(r.stdout + r.stderr)
+    if r.returncode != 0:
+        raise SystemExit(f"crosscheck: {inputs.box2d} cases failed ({r.returncode})")
+    n_silo = sum(1 for d, _ in runs(config) if d.startswith("data/crosscheck/silo/"))
+    silo, probe = inputs.summaries[:n_silo], inputs.summaries[n_silo:]
+    aggregate(silo, float(b["d"]), out.runs, out.means)
+    aggregate(probe, float(b["d"]), out.probe_runs, out.probe)
+    run_fit(inputs.fit, out.runs, out.fit_json, out.fit_csv,
+            ["--group", "value", "--status-col", "fit_status", "--keep", "ok", "--bootstrap",
+             str(config["fit"]["bootstrap"]), "--seed", str(config["fit"]["seed"])])
+    write_curves(out.fit_csv, out.curves)
+    box2d = f"data/crosscheck/silo/engine~box2d/D~{fmt(b['D_over_d'][-1])}/seed~{seeds(b)[0]}/summary.json"
+    write_tex(b, config["profile"], box2d, out)
