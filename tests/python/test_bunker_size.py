@@ -5,6 +5,7 @@ import subprocess
 import sys
 import tempfile
 import unittest
+from types import SimpleNamespace
 
 import numpy as np
 
@@ -13,7 +14,13 @@ sys.path[:0] = [os.path.join(ROOT, "workflow")]
 from studies.fidelity import bunker_size  # noqa: E402
 from studies.fidelity import design as fidelity_design  # noqa: E402
 
-SCRIPT = os.path.join(ROOT, "workflow", "studies", "fidelity", "bunker_size.py")
+def call(analyse, a, runs):
+    """The analysis in this process, as a finished command: (returncode, stderr) of its SystemExit, if any."""
+    try:
+        analyse(a, runs)
+        return SimpleNamespace(returncode=0, stderr="")
+    except SystemExit as e:
+        return SimpleNamespace(returncode=1, stderr=str(e.code))
 
 
 def exitflow():
@@ -147,12 +154,11 @@ class Script(unittest.TestCase):
                                    "steps": 1000}, fh)
                     with open(os.path.join(d, "scene.yaml"), "w") as fh:
                         fh.write(f"bunker: {{height: 18.0, width: {w}}}\nparticles: {{count: {n}}}\n")
-                    runs.append(f"{model},{series},{n},{w}={d}/summary.json")
+                    runs.append((model, series, n, float(w), f"{d}/summary.json"))
             out = {k: os.path.join(tmp, k) for k in ("csv", "points", "curves", "json", "vars", "table")}
-            p = subprocess.run([sys.executable, SCRIPT, "--tolerance", tol, "--profile", "test",
-                                *sum((["--" + k, v] for k, v in out.items()), []),
-                                "--height-scene", "granular-1.1=scenes/granular_silo_aspect1.1.yaml", *runs],
-                               capture_output=True, text=True, cwd=ROOT)
+            p = call(bunker_size.analyse, SimpleNamespace(
+                tolerance=float(tol), profile="test", table1_models=[],
+                height_scene={"granular-1.1": os.path.join(ROOT, "scenes/granular_silo_aspect1.1.yaml")}, **out), runs)
             if p.returncode:
                 return p, None, None
             with open(out["json"]) as fh:
@@ -187,7 +193,7 @@ class Script(unittest.TestCase):
     def test_bad_tolerance_is_refused(self):
         p, _, _ = self.run_script({("m", "count", 600, 12): [1.0]}, tol="1.5")
         self.assertNotEqual(p.returncode, 0)
-        self.assertIn("--tolerance", p.stderr)
+        self.assertIn("tolerance 1.5", p.stderr)
 
 
 if __name__ == "__main__":

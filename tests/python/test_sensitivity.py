@@ -1,13 +1,22 @@
 """The sensitivity table: changes from the default, what each choice changed, and C5 per choice."""
 import json
 import os
-import subprocess
 import sys
 import tempfile
 import unittest
+from types import SimpleNamespace
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
-SCRIPT = os.path.join(ROOT, "workflow", "studies", "fidelity", "sensitivity.py")
+sys.path[:0] = [os.path.join(ROOT, "workflow")]
+from studies.fidelity import sensitivity  # noqa: E402
+def call(analyse, a, runs):
+    """The analysis in this process, as a finished command: (returncode, stderr) of its SystemExit, if any."""
+    try:
+        analyse(a, runs)
+        return SimpleNamespace(returncode=0, stderr="")
+    except SystemExit as e:
+        return SimpleNamespace(returncode=1, stderr=str(e.code))
+
 MODELS = ["granular-1.1", "granular-2.0", "pedestrian-1.1", "pedestrian-2.0"]
 
 
@@ -24,11 +33,10 @@ class Sensitivity(unittest.TestCase):
                         json.dump({"status": "ok", "flow_rate": q, "flow_rate_stderr": 0.1, "wall_seconds": 6.0}, fh)
                     with open(os.path.join(d, "scene.yaml"), "w") as fh:
                         json.dump({"seed": k + 1, **scene}, fh)  # JSON is YAML
-                    runs.append(f"{model},{choice}={d}/summary.json")
+                    runs.append((model, choice, f"{d}/summary.json"))
             out = {k: os.path.join(tmp, k) for k in ("csv", "json", "vars", "table")}
-            p = subprocess.run([sys.executable, SCRIPT, "--published", "config/published.yaml", "--sigmas", sigmas,
-                                "--profile", "test", *sum((["--" + k, v] for k, v in out.items()), []), *runs],
-                               capture_output=True, text=True, cwd=ROOT)
+            p = call(sensitivity.analyse, SimpleNamespace(published=os.path.join(ROOT, "config/published.yaml"),
+                                                          sigmas=float(sigmas), profile="test", **out), runs)
             if p.returncode:
                 return p, None, None
             with open(out["json"]) as fh:

@@ -8,11 +8,10 @@ paper/sections/fidelity.tex (paper/paper.tex inputs it among the paper's own sec
                      figures/bunker_size.gp)
     sensitivity.py   the change of each Table 1 value when one choice changes, claim C5 per choice:
                      data/sensitivity.csv|json, paper/generated/sensitivity_{vars,table}.tex
-Config: the `bunker_size:` and `sensitivity:` blocks (config/base.yaml, config/schema.yaml). Each part keeps its
-command line (main(argv)), which analyse() gives the arguments the config makes.
+Config: the `bunker_size:` and `sensitivity:` blocks (config/base.yaml, config/schema.yaml).
 """
 
-import shlex
+from types import SimpleNamespace
 
 from pipeline import sweeps
 from studies.fidelity import bunker_size, design, sensitivity
@@ -38,19 +37,18 @@ def runs(config):
 
 
 def analyse(config, inputs, out):
-    table1 = config["table1"]["experiment"]
+    b, table1 = config["bunker_size"], config["table1"]["experiment"]
     # the models whose series set the proposed defaults (those of the table1 experiment), and the height every
     # Table 1 scene needs at the proposed count and width
-    t1models = " ".join(m for m, s in config["bunker_size"]["models"].items() if s["experiment"] == table1)
-    heights = [f"--height-scene={v}={sweeps.scene_of(config, table1, v)}"
-               for v in sweeps.param_values(sweeps.experiment(config, table1))]
-    bunker_size.main([f"--tolerance={config['bunker_size']['tolerance']}", f"--profile={config['profile']}",
-                      f"--csv={out.csv}", f"--points={out.points}", f"--curves={out.curves}", f"--json={out.json}",
-                      f"--vars={out.vars}", f"--table={out.table}", f"--table1-models={t1models}", *heights,
-                      *shlex.split(design.bunker_args(config))])
-    sensitivity.main([f"--published={inputs.published}", f"--sigmas={config['claims']['sigmas']}",
-                      f"--profile={config['profile']}", f"--csv={out.s_csv}", f"--json={out.s_json}",
-                      f"--vars={out.s_vars}", f"--table={out.s_table}", *shlex.split(design.sensitivity_args(config))])
+    bunker_size.analyse(SimpleNamespace(
+        tolerance=float(b["tolerance"]), profile=config["profile"], csv=out.csv, points=out.points, curves=out.curves,
+        json=out.json, vars=out.vars, table=out.table,
+        table1_models=[m for m, s in b["models"].items() if s["experiment"] == table1],
+        height_scene={v: sweeps.scene_of(config, table1, v) for v in sweeps.param_values(sweeps.experiment(config, table1))}),
+        design.bunker_runs(config))
+    sensitivity.analyse(SimpleNamespace(
+        published=inputs.published, sigmas=float(config["claims"]["sigmas"]), profile=config["profile"], csv=out.s_csv,
+        json=out.s_json, vars=out.s_vars, table=out.s_table), design.sensitivity_runs(config))
 
 
 def figures(config):

@@ -1,9 +1,7 @@
-#!/usr/bin/env python3
 """The bunker-size study (issue 15, item 1): Q against the fill (particles.count) and the bunker width.
 
-    bunker_size.py --tolerance 0.01 --profile P --csv data/bunker_size.csv --points data/bunker_size_points.csv
-                   --curves data/bunker_size_curves.csv                   --json data/bunker_size.json --vars V.tex --table T.tex [--height-scene NAME=SCENE ...]
-                   MODEL,SERIES,COUNT,WIDTH=RUN/summary.json ...
+    analyse(a, runs)   a: tolerance, profile, table1_models, height_scene ({name: scene}) and the outputs csv,
+                       points, curves, json, vars, table; runs: (model, series, count, width, summary.json)
 
 points (data/bunker_size_points.csv): one row per model, series (count | width), count and width with
     Q_mean           mean flow rate of the runs with status ok (1/s)
@@ -29,7 +27,6 @@ json (data/bunker_size.json): the fits and the proposed defaults {"count", "widt
     count) and the bunker.height each --height-scene needs for the proposal (fidelity_design.fill_height).
 """
 
-import argparse
 import csv
 import json
 import math
@@ -37,32 +34,12 @@ import os
 import sys
 
 import numpy as np
-import yaml
 from scipy.optimize import least_squares
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # workflow/
-from studies.fidelity import design as fidelity_design  # noqa: E402
-from pipeline.runs import scene_keys  # noqa: E402  (workflow/pipeline, on the path from sweeps)
-from pipeline.tex import esc, f, fd, finite, macro_name, write  # noqa: E402
-
-
-def parse_run(arg):
-    try:
-        spec, path = arg.split("=", 1)
-        model, series, count, width = spec.split(",")
-        if series not in ("count", "width"):
-            raise ValueError(series)
-        return model, series, int(count), float(width), path
-    except ValueError:
-        sys.exit(f"bunker_size.py: run argument {arg!r} is not MODEL,count|width,COUNT,WIDTH=SUMMARY")
-
-
-def read_run(path):
-    with open(path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(os.path.dirname(path), "scene.yaml")) as fh:
-        scene = yaml.safe_load(fh) or {}
-    return s, scene
+from pipeline.results import read_run
+from pipeline.runs import scene_keys
+from pipeline.tex import esc, f, fd, finite, macro_name, write
+from studies.fidelity import design as fidelity_design
 
 
 def summarise(runs):
@@ -188,25 +165,12 @@ def write_csv(path, rows):
     os.replace(path + ".tmp", path)
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    ap.add_argument("--tolerance", type=float, required=True)
-    ap.add_argument("--profile", required=True)
-    for k in ("csv", "points", "curves", "json", "vars", "table"):
-        ap.add_argument("--" + k, required=True)
-    ap.add_argument("--height-scene", action="append", default=[],
-                    help="NAME=SCENE: report the bunker.height SCENE needs at the proposed count and width")
-    ap.add_argument("--table1-models", default="",
-                    help="space-separated models whose series set the proposed defaults (default: all but disk-*)")
-    ap.add_argument("runs", nargs="+")
-    a = ap.parse_args(argv)
+def analyse(a, runs):
     if not 0 < a.tolerance < 1:
-        sys.exit(f"bunker_size.py: --tolerance {a.tolerance} must be in (0, 1)")
-
+        sys.exit(f"bunker_size: tolerance {a.tolerance} must be in (0, 1)")
     groups = {}
-    for arg in a.runs:
-        model, series, count, width, path = parse_run(arg)
-        groups.setdefault((model, series, count, width), []).append(read_run(path))
+    for model, series, count, width, path in runs:
+        groups.setdefault((model, series, count, width), []).append(read_run(path)[1:])
 
     points = []
     for (model, series, count, width), runs in groups.items():
@@ -256,7 +220,7 @@ def main(argv=None):
     write_csv(a.curves, curves or [{"model": "", "series": "", "x": "", "Q_rel": "", "limit_lo": "", "limit_hi": ""}])
 
     # The proposal: the largest determined x_tol of the Table 1 models' series.
-    t1 = a.table1_models.split() or [m for m in models if not m.startswith("disk")]
+    t1 = a.table1_models or [m for m in models if not m.startswith("disk")]
     proposal, notes, notes_tex = {}, {}, {}
     for series, step in (("count", 100), ("width", 1.0)):
         rs = [r for r in fits if r["model"] in t1 and r["series"] == series]
@@ -275,8 +239,7 @@ def main(argv=None):
             notes[series] = "largest x_tol of " + ", ".join(r["model"] for r in rs)
             notes_tex[series] = "the largest $x_{\\rm tol}$ of " + ", ".join(esc(r["model"]) for r in rs)
     heights = {}
-    for spec in a.height_scene:
-        name, scene = spec.split("=", 1)
+    for name, scene in a.height_scene.items():
         keys = scene_keys(scene)
         if proposal.get("count"):
             keys["particles.count"] = proposal["count"]

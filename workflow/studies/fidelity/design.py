@@ -21,7 +21,6 @@ study's `headroom`, rounded up to a whole metre; a fill that fits keeps the scen
 
 import json
 import math
-import shlex
 
 
 from pipeline import sweeps
@@ -224,15 +223,13 @@ def runs(config):
     return list(out.items())
 
 
-def bunker_args(config):
-    """The bunker-size script's run arguments: MODEL,SERIES,COUNT,WIDTH=SUMMARY, one per point and seed."""
-    b = config["bunker_size"]
-    return " ".join(shlex.quote(f"{m},{s},{n},{sweeps.fmt(w)}={RUNS}/{run}/seed~{k}/summary.json")
-                    for m, s, n, w, run, _ in design(config)["bunker"] for k in seeds(b))
+def bunker_runs(config):
+    """The bunker-size analysis's runs: (model, series, count, width, summary.json), one per point and seed."""
+    return [(m, s, int(n), float(w), f"{RUNS}/{run}/seed~{k}/summary.json")
+            for m, s, n, w, run, _ in design(config)["bunker"] for k in seeds(config["bunker_size"])]
 
 
-def sensitivity_args(config):
-    """The sensitivity script's run arguments: MODEL,CHOICE=SUMMARY, one per cell and seed."""
-    s = config["sensitivity"]
-    return " ".join(shlex.quote(f"{m},{ch}={RUNS}/{run}/seed~{k}/summary.json")
-                    for m, ch, run in design(config)["sensitivity"] for k in seeds(s))
+def sensitivity_runs(config):
+    """The sensitivity analysis's runs: (model, choice, summary.json), one per cell and seed."""
+    return [(m, ch, f"{RUNS}/{run}/seed~{k}/summary.json")
+            for m, ch, run in design(config)["sensitivity"] for k in seeds(config["sensitivity"])]

@@ -1,8 +1,7 @@
-#!/usr/bin/env python3
 """Sensitivity of Table 1 to the reproduction's open choices (issue 15, item 2), and claim C5 per choice.
 
-    sensitivity.py --published config/published.yaml --sigmas 2 --profile P --csv data/sensitivity.csv
-                   --json data/sensitivity.json --vars V.tex --table T.tex MODEL,CHOICE=RUN/summary.json ...
+    analyse(a, runs)   a: published (config/published.yaml), sigmas, profile and the outputs csv, json, vars,
+                       table; runs: (model, choice, summary.json)
 
 Choice `default` is the baseline of every model. For each model and choice: Q (mean of the runs with
 status ok) and its error, the larger of the seed scatter s/sqrt(n) and the block error (as
@@ -22,7 +21,6 @@ Table 1 per choice: each model's Q of the choice (the default's where the choice
 when all four are.
 """
 
-import argparse
 import csv
 import json
 import math
@@ -32,30 +30,20 @@ import sys
 import numpy as np
 import yaml
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__)))))  # workflow/
-from pipeline.runs import flat  # noqa: E402
-from pipeline.tex import esc, fd, finite, g, macro_name, write  # noqa: E402
+from pipeline.results import read_run
+from pipeline.runs import flat
+from pipeline.tex import esc, fd, finite, g, macro_name, write
 
 ORDERINGS = [("granular-1.1", "granular-2.0"), ("pedestrian-1.1", "pedestrian-2.0"),
              ("granular-1.1", "pedestrian-1.1"), ("granular-2.0", "pedestrian-2.0")]
 
 
-def parse_run(arg):
-    try:
-        spec, path = arg.split("=", 1)
-        model, choice = spec.split(",")
-        return model, choice, path
-    except ValueError:
-        sys.exit(f"sensitivity.py: run argument {arg!r} is not MODEL,CHOICE=SUMMARY")
-
-
-def read_run(path):
-    with open(path) as fh:
-        s = json.load(fh)
-    with open(os.path.join(os.path.dirname(path), "scene.yaml")) as fh:
-        scene = flat(yaml.safe_load(fh) or {})
+def read_scene(path):
+    """(summary, resolved scene as flat keys without the seed) of one run."""
+    _, summary, scene = read_run(path)
+    scene = flat(scene)
     scene.pop("seed", None)
-    return s, scene
+    return summary, scene
 
 
 def q_of(runs):
@@ -93,28 +81,21 @@ def published_table1(path):
     return out
 
 
-def main(argv=None):
-    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for k in ("published", "profile", "csv", "json", "vars", "table"):
-        ap.add_argument("--" + k, required=True)
-    ap.add_argument("--sigmas", type=float, required=True)
-    ap.add_argument("runs", nargs="+")
-    a = ap.parse_args(argv)
+def analyse(a, runs):
     if not a.sigmas > 0:
-        sys.exit(f"sensitivity.py: --sigmas {a.sigmas} must be > 0")
+        sys.exit(f"sensitivity: sigmas {a.sigmas} must be > 0")
     pub = published_table1(a.published)
 
     groups = {}
-    for arg in a.runs:
-        model, choice, path = parse_run(arg)
-        groups.setdefault((model, choice), []).append(read_run(path))
+    for model, choice, path in runs:
+        groups.setdefault((model, choice), []).append(read_scene(path))
     models = list(dict.fromkeys(m for m, _ in groups))
     choices = list(dict.fromkeys(c for _, c in groups))
     if "default" not in choices:
-        sys.exit("sensitivity.py: no run of choice 'default' (the baseline)")
+        sys.exit("sensitivity: no run of choice 'default' (the baseline)")
     missing = [m for m in models if (m, "default") not in groups]
     if missing:
-        sys.exit(f"sensitivity.py: models {missing} have no 'default' runs")
+        sys.exit(f"sensitivity: models {missing} have no 'default' runs")
     cell = {k: q_of(v) for k, v in groups.items()}
 
     rows, verdicts = [], {}
