@@ -39,7 +39,6 @@ include: "workflow/rules/studies.smk"  # every study of workflow/studies/
 include: "workflow/rules/analyse.smk"
 include: "workflow/rules/figures.smk"
 include: "workflow/rules/numerics.smk"
-include: "workflow/rules/movies.smk"
 include: "workflow/rules/simulate.smk"  # after the studies: they fill its run table
 include: "workflow/rules/paper.smk"
 
@@ -50,6 +49,5 @@ rule all:
         ALL_FIGURES,
         NUMERICS_OUTPUTS,
         STUDY_OUTPUTS,
-        MOVIE_OUTPUTS,
         "paper/paper.pdf",
     default_target: True

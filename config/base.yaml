@@ -242,7 +242,7 @@ crosscheck:
   # Box2D's exact Coulomb impulses), at these widths and the same seeds
   probe: {set: {contact.k_t: 1.0e+6}, D_over_d: [6]}
 
-# Movies (workflow/rules/movies.smk, paper/sections/movies.tex): one short run per movie, with frames every
+# Movies (workflow/studies/movies.py, paper/sections/movies.tex): one short run per movie, with frames every
 # 1/fps s of simulated time (so the MP4 plays in real time), drawn by exitflow-render (render/) into
 # figures/out/movies/<name>.{mp4,gif,png}. Each Table 1 model (its exit width, the config's defaults) and
 # Helbing's room at a desired speed where the door jams. Measured: together < 1 min on 2 cores (docs/pipeline.md).

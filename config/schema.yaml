@@ -314,7 +314,7 @@ properties:
           D_over_d: {type: array, minItems: 1, items: {type: number, exclusiveMinimum: 0}}
   movies:
     type: object
-    description: "movies of the flow (workflow/rules/movies.smk): one short run with frames per movie, drawn by exitflow-render"
+    description: "movies of the flow (workflow/studies/movies.py): one short run with frames per movie, drawn by exitflow-render"
     additionalProperties: false
     default:
       table1: [granular-2.0, pedestrian-2.0]

@@ -61,4 +61,5 @@ def binaries(config):
     CMakeLists.txt files put them (workflow/rules/build.smk builds them)."""
     b = config["build"]["dir"]
     return {"exitflow": f"{b}/exitflow", "fit": f"{b}/analysis/exitflow-fit", "box2d": f"{b}/exitflow-box2d",
-            "collisions": f"{b}/study/numerics_collisions", "stability": f"{b}/study/numerics_stability_map"}
+            "collisions": f"{b}/study/numerics_collisions", "stability": f"{b}/study/numerics_stability_map",
+            "render": f"{b}-render/render/exitflow-render"}  # its own tree: an edit of render/ reruns the movies only

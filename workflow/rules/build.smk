@@ -42,3 +42,27 @@ rule build:
         # CMake leaves a binary that the edit did not change as it was; older than the edited
         # input, it would make Snakemake rerun this rule every time.
         " && touch {output}"
+
+
+# The movies' renderer (workflow/studies/movies.py) in its own tree, {build.dir}-render: an edit of render/
+# then reruns the movies only (one tree with the simulator would rerun every simulation).
+rule build_render:
+    input:
+        sources("render", "cmake"),
+    output:
+        pipeline.config.binaries(config)["render"],
+    params:
+        build=lambda w: f"{BUILD}-render",
+        generator=lambda w: cmake_generator(f"{BUILD}-render"),
+        type=config["build"]["type"],
+    threads: config["build"]["jobs"]
+    resources:
+        mem_mb=2000,
+        runtime=30,
+    log:
+        "logs/build/render.log",
+    conda:
+        "../envs/exitflow.yaml"
+    shell:
+        "(cmake -S . -B {params.build} {params.generator} -DCMAKE_BUILD_TYPE={params.type} -DEXITFLOW_PARTS=render"
+        " && cmake --build {params.build} -j{threads} --target exitflow-render) > {log} 2>&1 && touch {output}"

@@ -12,7 +12,6 @@ sys.path.insert(0, os.path.normpath(os.path.join(workflow.current_basedir, "..",
 from pipeline import sweeps  # noqa: E402  (workflow/pipeline/sweeps.py)
 from pipeline.runs import RUNS, Run  # noqa: E402  (the run table that simulate.smk reads: workflow/pipeline/runs.py)
 from pipeline import deps  # noqa: E402
-import studies.helbing  # noqa: E402  (its runs' overrides: the movie of Helbing's room)
 
 # The scripts run with the interpreter that runs Snakemake: it has PyYAML (a Snakemake dependency).
 PYTHON = sys.executable
@@ -159,40 +158,3 @@ def num_list(xs):
     return ",".join(str(x) for x in xs)
 
 
-# Helbing's escape-panic room (workflow/studies/helbing.py): its config block, read by the movies too.
-HB = config["helbing"]
-
-
-# Movies (workflow/rules/movies.smk): the config's `movies:` block.
-MV = config["movies"]
-MOVIE_BUILD = f"{BUILD}-render"
-EXITFLOW_RENDER = f"{MOVIE_BUILD}/render/exitflow-render"  # render/CMakeLists.txt
-
-
-def movie_runs():
-    """name -> (scene file, ordered dict of --set overrides) of every movie run."""
-    runs = {}
-    kind, width = sweeps.widths(T1)[0]
-    for v in MV["table1"]:
-        sets = sweeps.overrides(config, TABLE1, v, kind, width)
-        sets.update({"measure.force_times": [], "measure.snapshot_times": [], "measure.fields": "none"})
-        runs[v] = (sweeps.scene_of(config, TABLE1, v), sets)
-    if MV.get("helbing"):
-        v0 = MV["helbing"]["v0"]
-        runs[f"helbing-v0-{sweeps.fmt(v0)}"] = (HB["scene"], studies.helbing.sets(HB, v0))
-    for name, (scene, sets) in runs.items():
-        # the run ends 1 s more than `duration` after the exit opens (settle + transient + window):
-        # the movie starts 0.5 s before the first exit, which can take a while (Helbing's crowd
-        # walks about 1.7 s to the door)
-        sets.update(
-            {
-                "measure.transient": 0.0,
-                "measure.window": float(MV["duration"]) + 1.0,
-                "measure.frame_interval": 1.0 / float(MV["fps"]),
-                "measure.frame_formats": ["csv", "vtk"] if name in MV["paraview"] else ["csv"],
-            }
-        )
-    unknown = set(MV["paraview"]) - set(runs)
-    if unknown:
-        raise ValueError(f"movies.paraview: {sorted(unknown)} are not movies of this config ({sorted(runs)})")
-    return runs

@@ -161,7 +161,6 @@ rule paper:
         ),
         numerics=NUMERICS_OUTPUTS,
         studies=STUDY_OUTPUTS,
-        movies=MOVIE_OUTPUTS,
         check=f"{SCRIPTS}/check_latex_log.py",
         lib=lib_of("check_latex_log"),  # what it imports from the workflow (pipeline.deps)
     output:

@@ -10,12 +10,13 @@ STUDY_OUTPUTS = []
 STUDY_RUNS = {}
 
 for _name, _study in STUDIES.items():
+    _outputs = _study.outputs(config) if hasattr(_study, "outputs") else _study.OUTPUTS
     STUDY_RUNS[_name] = []
     for _d, _r in _study.runs(config):
         RUNS.add(_d, _r)
         STUDY_RUNS[_name].append(f"{_d}/summary.json")
     _module = studies.path(_name)
-    STUDY_OUTPUTS += list(_study.OUTPUTS.values())
+    STUDY_OUTPUTS += list(_outputs.values())
 
     rule:
         name:
@@ -27,7 +28,7 @@ for _name, _study in STUDIES.items():
             module=_module,
             lib=deps.imports(_module),  # what it imports from the workflow (pipeline.deps)
         output:
-            **_study.OUTPUTS,
+            **_outputs,
         params:
             study=_name,
             path=[os.path.join(workflow.basedir, "workflow"), os.path.join(workflow.basedir, "workflow", "scripts")],
@@ -45,14 +46,14 @@ for _name, _study in STUDIES.items():
             name:
                 f"{_name}_figure_{_fig}"
             input:
-                data=[_study.OUTPUTS[k] for k in _data.values()],
+                data=[_outputs[k] for k in _data.values()],
                 script=_gp,
                 lib=deps.gnuplot_loads(_gp),  # what it loads, figures/lib/*.gp
             output:
                 pdf=f"figures/out/{_fig}.pdf",
                 png=f"figures/out/{_fig}.png",
             params:
-                args=gp_args(**{k: _study.OUTPUTS[v] for k, v in _data.items()}, **_vars,
+                args=gp_args(**{k: _outputs[v] for k, v in _data.items()}, **_vars,
                              pdf=f"figures/out/{_fig}.pdf", png=f"figures/out/{_fig}.png"),
             log:
                 f"logs/figures/{_fig}.log",

@@ -4,7 +4,8 @@ study whose config block is present; adding a study edits no rule file and not t
 
 A study module defines:
     BLOCK                 the key of its config block (the study is left out when the config lacks it)
-    OUTPUTS               {name: path} of every file analyse writes (data/..., paper/generated/...)
+    OUTPUTS               {name: path} of every file analyse writes (data/..., paper/generated/...), or
+    outputs(config)       the same where the files depend on the config (the movies: one set per movie)
     runs(config)          [(run directory, Run)]: its simulations, made by the one simulate rule
     inputs(config)        {name: path or list of paths}: what else its analysis reads (optional; another
                           study's runs, say)
