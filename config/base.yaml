@@ -201,7 +201,7 @@ avalanches:
   tmin_factor: 5                 # the lapse tail is fitted above 5 x the median lapse (as the social study's)
   burst_factor: 5                # pipeline.clogging's bursts (not reported here)
 
-# Numerics study (issue 5, workflow/rules/numerics.smk): small enough for the quick profile.
+# Numerics study (issue 5, workflow/studies/numerics.py; timestep: workflow/rules/numerics.smk): small enough for the quick profile.
 numerics:
   collisions: {steps: [5, 7, 10, 14, 20, 30, 50, 70, 100, 140, 200, 300, 500]}
   stability: {count: 100}

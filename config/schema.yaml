@@ -178,7 +178,7 @@ properties:
           why: {type: string}
   numerics:
     type: object
-    description: "the numerics study (workflow/rules/numerics.smk, issue 5)"
+    description: "the numerics study (workflow/studies/numerics.py, issue 5; its timestep part: workflow/rules/numerics.smk)"
     additionalProperties: false
     required: [timestep]
     default:

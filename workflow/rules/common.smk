@@ -152,9 +152,3 @@ def qvsd_args(w, input, output):
 
 
 
-
-def num_list(xs):
-    """A list of numbers as the study programs take it on their command line: 1,2,3."""
-    return ",".join(str(x) for x in xs)
-
-

@@ -1,7 +1,8 @@
 # The studies of workflow/studies/, one module each (workflow/studies/__init__.py says what a module
 # defines): for every study whose config block is present, its runs go into the run table (made by rule
-# simulate), rule <study>_analyse runs its analyse() on their summaries (workflow/scripts/study.py), and
-# rule <study>_figure_<name> draws each of its figures with gnuplot. STUDY_OUTPUTS: all their files, for
+# simulate), rule <study>_program_<name> runs each of its other programs (a study program, the Box2D
+# cases: programs()), rule <study>_analyse runs its analyse() on their summaries and the programs' files
+# (workflow/scripts/study.py), and rule <study>_figure_<name> draws each of its figures with gnuplot. STUDY_OUTPUTS: all their files, for
 # `rule all` and the paper. Nothing here names a study.
 import studies  # noqa: E402  (workflow/studies/, on the path from the Snakefile)
 
@@ -11,6 +12,8 @@ STUDY_RUNS = {}
 
 for _name, _study in STUDIES.items():
     _outputs = _study.outputs(config) if hasattr(_study, "outputs") else _study.OUTPUTS
+    _programs = _study.programs(config) if hasattr(_study, "programs") else {}
+    _files = {**_outputs, **{k: p["output"] for k, p in _programs.items()}}  # what a figure may draw
     STUDY_RUNS[_name] = []
     for _d, _r in _study.runs(config):
         RUNS.add(_d, _r)
@@ -25,6 +28,7 @@ for _name, _study in STUDIES.items():
             summaries=STUDY_RUNS[_name],
             published=PUBLISHED,
             **(_study.inputs(config) if hasattr(_study, "inputs") else {}),
+            **{k: p["output"] for k, p in _programs.items()},
             module=_module,
             lib=deps.imports(_module),  # what it imports from the workflow (pipeline.deps)
         output:
@@ -39,6 +43,26 @@ for _name, _study in STUDIES.items():
         script:
             "../scripts/study.py"
 
+    for _prog, _p in _programs.items():
+        STUDY_OUTPUTS.append(_p["output"])
+
+        rule:
+            name:
+                f"{_name}_program_{_prog}"
+            input:
+                tool=pipeline.config.binaries(config)[_p["program"]],
+                files=_p.get("inputs", []),
+            output:
+                _p["output"],
+            params:
+                args=" ".join(shlex.quote(str(a)) for a in _p["args"]),
+            log:
+                f"logs/studies/{_name}_{_prog}.log",
+            conda:
+                "../envs/exitflow.yaml"
+            shell:
+                "{input.tool} {params.args} > {log} 2>&1"
+
     for _fig, (_gp, _data, _vars) in _study.figures(config).items():
         STUDY_OUTPUTS += [f"figures/out/{_fig}.pdf", f"figures/out/{_fig}.png"]
 
@@ -46,14 +70,14 @@ for _name, _study in STUDIES.items():
             name:
                 f"{_name}_figure_{_fig}"
             input:
-                data=[_outputs[k] for k in _data.values()],
+                data=[_files[k] for k in _data.values()],
                 script=_gp,
                 lib=deps.gnuplot_loads(_gp),  # what it loads, figures/lib/*.gp
             output:
                 pdf=f"figures/out/{_fig}.pdf",
                 png=f"figures/out/{_fig}.png",
             params:
-                args=gp_args(**{k: _outputs[v] for k, v in _data.items()}, **_vars,
+                args=gp_args(**{k: _files[v] for k, v in _data.items()}, **_vars,
                              pdf=f"figures/out/{_fig}.pdf", png=f"figures/out/{_fig}.png"),
             log:
                 f"logs/figures/{_fig}.log",

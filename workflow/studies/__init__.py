@@ -9,6 +9,10 @@ A study module defines:
     runs(config)          [(run directory, Run)]: its simulations, made by the one simulate rule
     inputs(config)        {name: path or list of paths}: what else its analysis reads (optional; another
                           study's runs, say)
+    programs(config)      {name: {"program": a key of pipeline.config.binaries, "args": [...], "output": path,
+                          "inputs": [paths]}}: the other programs it runs (optional; a study program of study/,
+                          the Box2D cases), each a job of its own; analyse finds their files as inputs.<name>,
+                          and a figure may draw them
     analyse(config, inputs, out)
                           aggregate, judge and write its TeX: inputs.summaries are its runs' summary.json
                           in the order runs() gives them, inputs.published the path of

@@ -1,8 +1,9 @@
 """The Box2D cross-check (issue 4; crosscheck/, paper/sections/crosscheck.tex), as one study
 (workflow/studies/__init__.py): the contact model against a second engine.
 
-    simple cases   `exitflow-box2d cases` on the config's case scenes (scenes/crosscheck): closed form |
-                   exitflow | Box2D per case, both engines in one program -> data/crosscheck/cases.csv
+    simple cases   `exitflow-box2d cases` on the config's case scenes (scenes/crosscheck), a program of the
+                   study (programs()): closed form | exitflow | Box2D per case, both engines in one program
+                   -> data/crosscheck/cases.csv
     disk silo      the same scene, exit widths and seeds in both engines (Run.program exitflow | box2d):
                    data/crosscheck/silo/engine~<engine>/D~<D/d>/seed~<s>/summary.json
                    -> data/crosscheck/silo_runs.csv (per run) and silo.csv (per engine and width),
@@ -25,7 +26,6 @@ the engines' settings: the scene file for both, crosscheck.box2d for Box2D's ste
 import glob
 import json
 import math
-import subprocess
 
 from scipy import stats
 
@@ -39,7 +39,6 @@ BLOCK = "crosscheck"
 LISTED = False  # paper/paper.tex inputs sections/crosscheck.tex after the methods
 ENGINES = ["exitflow", "box2d"]
 OUTPUTS = {
-    "cases": "data/crosscheck/cases.csv",
     "means": "data/crosscheck/silo.csv",
     "runs": "data/crosscheck/silo_runs.csv",
     "fit_json": "data/crosscheck/silo_fit.json",
@@ -79,8 +78,15 @@ def runs(config):
 
 
 def inputs(config):
-    tools = binaries(config)
-    return {"box2d": tools["box2d"], "fit": tools["fit"], "case_scenes": sorted(glob.glob(f"{config[BLOCK]['cases']}/*.yaml"))}
+    return {"fit": binaries(config)["fit"]}
+
+
+def programs(config):
+    """The simple cases, in both engines in one program."""
+    b = config[BLOCK]
+    return {"cases": {"program": "box2d", "args": ["cases", b["cases"], "--out", "data/crosscheck/cases.csv",
+                                                    *box2d_args(b).split()],
+                      "output": "data/crosscheck/cases.csv", "inputs": sorted(glob.glob(f"{b['cases']}/*.yaml"))}}
 
 
 def figures(config):
@@ -269,10 +275,10 @@ def probe_macros(rows, probe_set, pts):
     return out
 
 
-def write_tex(block, profile, box2d_summary, out):
+def write_tex(block, profile, cases_csv, box2d_summary, out):
     """The case table, the silo table and the numbers of the text."""
     tolerance = float(block["tolerance"])
-    cases = read_csv(out.cases)
+    cases = read_csv(cases_csv)
     write(out.cases_tex, cases_table(cases))
     by_id = {r["id"]: r for r in cases}
 
@@ -399,11 +405,6 @@ def write_tex(block, profile, box2d_summary, out):
 
 def analyse(config, inputs, out):
     b = config[BLOCK]
-    r = subprocess.run([inputs.box2d, "cases", b["cases"], "--out", out.cases, *box2d_args(b).split()],
-                       capture_output=True, text=True)
-    print(r.stdout + r.stderr)
-    if r.returncode != 0:
-        raise SystemExit(f"crosscheck: {inputs.box2d} cases failed ({r.returncode})")
     n_silo = sum(1 for d, _ in runs(config) if d.startswith("data/crosscheck/silo/"))
     silo, probe = inputs.summaries[:n_silo], inputs.summaries[n_silo:]
     aggregate(silo, float(b["d"]), out.runs, out.means)
@@ -413,4 +414,4 @@ def analyse(config, inputs, out):
              str(config["fit"]["bootstrap"]), "--seed", str(config["fit"]["seed"])])
     write_curves(out.fit_csv, out.curves)
     box2d = f"data/crosscheck/silo/engine~box2d/D~{fmt(b['D_over_d'][-1])}/seed~{seeds(b)[0]}/summary.json"
-    write_tex(b, config["profile"], box2d, out)
+    write_tex(b, config["profile"], inputs.cases, box2d, out)

@@ -1,9 +1,15 @@
-#!/usr/bin/env python3
-"""Tables and numbers of the numerics study (issue 5) for the paper; stdlib only.
+"""The numerics study (issue 5), as one study (workflow/studies/__init__.py): integrator work-precision at the
+contact level, the stability map, result-level work-precision of the flow rate (dt and window), and the extreme
+scenes; paper/sections/numerics.tex, figures figures/numerics_{contact,stability,result}.gp. Config: the
+`numerics:` block (config/schema.yaml); its `timestep:` part, the time-step study that chooses the steps of the
+other simulations, is workflow/rules/numerics.smk's (workflow/scripts/timestep_plan.py).
 
-numerics_tables.py --collisions C.csv --stability S.csv --table1 T1.csv --published P.yaml
-    --reference N --default N --profile NAME --result-out R.csv --vars V.tex --orders O.tex
-    --extreme-out E.tex --comparisons X.tex --result SUMMARY... --extreme SUMMARY...
+    programs   study/'s numerics_collisions (data/numerics_collisions.csv) and numerics_stability_map
+               (data/numerics_stability.csv, which the time-step study reads too)
+    runs       result level: the Table 1 aspect-1.1 scenes at several steps per t_c (Verlet) and a fine
+               reference, data/runs/numerics/result/<model>/spt~<n>/seed~<s>; the extreme scenes,
+               data/runs/numerics/extreme/<case> (a run that stops unstable, exit code 3, is a result here)
+    analyse    data/numerics_result.csv, paper/generated/numerics_{vars,orders,extreme,comparisons}.tex
 
 Observed order: minus the least-squares slope of log(error) against log(steps per t_c) over
 steps per t_c >= 20 (errors above 1e-12, below the rounding floor). Result level: the flow rate at
@@ -12,15 +18,69 @@ against the reference steps per t_c, with the stderr of that difference; the std
 windows is scaled from the block rates (sigma_block * sqrt(block / window)).
 """
 
-import argparse
 import json
 import math
 import os
-import re
-import sys
+from types import SimpleNamespace
 
-sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.tex import esc, f, fd, macro_name, num, read_csv, write  # noqa: E402
+from pipeline.results import run_fields
+from pipeline.runs import Run
+from pipeline.tex import esc, f, fd, macro_name, num, read_csv, write
+
+BLOCK = "numerics"
+LISTED = False  # paper/paper.tex inputs sections/numerics.tex among the paper's own sections
+OUTPUTS = {
+    "result": "data/numerics_result.csv",
+    "vars": "paper/generated/numerics_vars.tex",
+    "orders": "paper/generated/numerics_orders.tex",
+    "extreme": "paper/generated/numerics_extreme.tex",
+    "comparisons": "paper/generated/numerics_comparisons.tex",
+}
+
+
+def spt_values(res):
+    return sorted(set(res["steps_per_tc"] + [res["reference"]]))
+
+
+def runs(config):
+    b, res = config[BLOCK], config[BLOCK]["result"]
+    out = [(f"data/runs/numerics/result/{m}/spt~{spt}/seed~{s}",
+            Run(scene, {"integration.steps_per_tc": spt, "measure.transient": res["transient"],
+                        "measure.window": res["window"], "measure.blocks": res["blocks"]}, s))
+           for m, scene in res["scenes"].items() for spt in spt_values(res) for s in range(1, res["seeds"] + 1)]
+    ex = b["extreme"]
+    return out + [(f"data/runs/numerics/extreme/{c}", Run(f"scenes/numerics/{c}.yaml", {
+        "measure.transient": ex["transient"], "measure.window": ex["window"]}, unstable_is_result=True))
+        for c in ex["cases"]]
+
+
+def programs(config):
+    c, st = config[BLOCK]["collisions"], config[BLOCK]["stability"]
+    nums = lambda xs: ",".join(str(x) for x in xs)  # noqa: E731  (the programs' list syntax: 1,2,3)
+    return {
+        "collisions": {"program": "collisions", "output": "data/numerics_collisions.csv",
+                       "args": ["out=data/numerics_collisions.csv", f"steps={nums(c['steps'])}",
+                                f"phases={c['phases']}", f"ref_steps={c['ref_steps']}"]},
+        "stability": {"program": "stability", "output": "data/numerics_stability.csv",
+                      "args": ["out=data/numerics_stability.csv", f"kn={nums(st['kn'])}", f"zeta={nums(st['zeta'])}",
+                               f"count={st['count']}", f"tc={st['tc']}", f"min_time={st['min_time']}",
+                               f"iters={st['iters']}"]},
+    }
+
+
+def inputs(config):
+    return {"table1": f"data/{config['table1']['experiment']}.csv"}
+
+
+def figures(config):
+    p = config["profile"]
+    return {"numerics_contact_steps": ("figures/numerics_contact.gp", {"datafile": "collisions"},
+                                       {"xaxis": "steps", "profile": p}),
+            "numerics_contact_wall": ("figures/numerics_contact.gp", {"datafile": "collisions"},
+                                      {"xaxis": "wall", "profile": p}),
+            "numerics_stability": ("figures/numerics_stability.gp", {"datafile": "stability"},
+                                   {"xaxis": "steps", "profile": p}),
+            "numerics_result": ("figures/numerics_result.gp", {"datafile": "result"}, {"xaxis": "steps", "profile": p})}
 
 SCHEMES = ["verlet", "euler", "gear5"]
 METRICS = {"err_e": "e", "err_tc": "t_c", "err_angle": "angle"}
@@ -59,9 +119,8 @@ def load(path):
 def result_level(paths, reference, default):
     runs = {}
     for p in paths:
-        m = re.search(r"result/([^/]+)/spt~([^/]+)/seed~(\d+)/summary.json$", p)
-        s = load(p)
-        runs.setdefault(m.group(1), {}).setdefault(float(m.group(2)), []).append(s)
+        model = p.replace(os.sep, "/").split("/result/")[1].split("/")[0]
+        runs.setdefault(model, {}).setdefault(float(run_fields(p)["spt"]), []).append(load(p))
     out, summary = [], {}
     for model, by in runs.items():
         def stats(spt):
@@ -102,7 +161,7 @@ def result_level(paths, reference, default):
 
 
 def extreme_table(paths):
-    lines = [r"% generated by workflow/scripts/numerics_tables.py -- do not edit",
+    lines = [r"% generated by workflow/studies/numerics.py -- do not edit",
              r"\begin{tabular}{@{}lp{0.5\linewidth}rrr@{}}",
              r"\toprule case & what happened & steps & run time (s) & $\Delta E/N$ (J) \\", r"\midrule"]
     for p in paths:
@@ -124,22 +183,19 @@ def extreme_table(paths):
     return "\n".join(lines) + "\n"
 
 
-def main():
-    ap = argparse.ArgumentParser()
-    for k in ("collisions", "stability", "table1", "published", "result-out", "vars", "orders",
-              "extreme-out", "comparisons", "profile"):
-        ap.add_argument("--" + k, required=True)
-    ap.add_argument("--reference", type=float, required=True)
-    ap.add_argument("--default", type=float, required=True)
-    ap.add_argument("--result", nargs="+", required=True)
-    ap.add_argument("--extreme", nargs="+", required=True)
-    a = ap.parse_args()
-
+def analyse(config, inputs, out):
+    res = config[BLOCK]["result"]
+    n_result = sum(1 for d, _ in runs(config) if "/result/" in d)
+    a = SimpleNamespace(collisions=inputs.collisions, stability=inputs.stability, table1=inputs.table1,
+                        published=inputs.published, reference=float(res["reference"]), default=float(res["default"]),
+                        profile=config["profile"], result=inputs.summaries[:n_result],
+                        extreme=inputs.summaries[n_result:], result_out=out.result, vars=out.vars,
+                        orders=out.orders, extreme_out=out.extreme, comparisons=out.comparisons)
     col = read_csv(a.collisions)
-    macros = [r"% generated by workflow/scripts/numerics_tables.py -- do not edit",
+    macros = [r"% generated by workflow/studies/numerics.py -- do not edit",
               f"\\newcommand{{\\NumProfile}}{{{esc(a.profile)}}}"]
     # Observed orders.
-    lines = [r"% generated by workflow/scripts/numerics_tables.py -- do not edit",
+    lines = [r"% generated by workflow/studies/numerics.py -- do not edit",
              r"\begin{tabular}{@{}lrrrrrrrrr@{}}", r"\toprule",
              r" & \multicolumn{3}{c}{verlet} & \multicolumn{3}{c}{euler} & \multicolumn{3}{c}{gear5} \\",
              r"case & $e$ & $t_c$ & angle & $e$ & $t_c$ & angle & $e$ & $t_c$ & angle \\", r"\midrule"]
@@ -215,7 +271,7 @@ def main():
     import yaml  # PyYAML ships with Snakemake
     with open(a.published) as fh:
         pub = yaml.safe_load(fh)["table1"]
-    sent = [r"% generated by workflow/scripts/numerics_tables.py -- do not edit", r"\begin{itemize}"]
+    sent = [r"% generated by workflow/studies/numerics.py -- do not edit", r"\begin{itemize}"]
     for r in sorted(read_csv(a.table1), key=lambda r: (r["model"], num(r["aspect_ratio"]))):
         model, asp = r["model"], num(r["aspect_ratio"])
         ref = num((pub.get(model) or {}).get(f"aspect_{asp:.1f}"))
@@ -232,6 +288,3 @@ def main():
     sent.append(r"\end{itemize}")
     write(a.comparisons, "\n".join(sent) + "\n")
 
-
-if __name__ == "__main__":
-    main()
