@@ -7,20 +7,14 @@ import tempfile
 import unittest
 from types import SimpleNamespace
 
+from inprocess import call
+
 import numpy as np
 
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path[:0] = [os.path.join(ROOT, "workflow")]
 from studies.fidelity import bunker_size  # noqa: E402
 from studies.fidelity import design as fidelity_design  # noqa: E402
-
-def call(analyse, a, runs):
-    """The analysis in this process, as a finished command: (returncode, stderr) of its SystemExit, if any."""
-    try:
-        analyse(a, runs)
-        return SimpleNamespace(returncode=0, stderr="")
-    except SystemExit as e:
-        return SimpleNamespace(returncode=1, stderr=str(e.code))
 
 
 def exitflow():

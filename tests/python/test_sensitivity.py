@@ -6,16 +6,11 @@ import tempfile
 import unittest
 from types import SimpleNamespace
 
+from inprocess import call
+
 ROOT = os.path.normpath(os.path.join(os.path.dirname(__file__), "..", ".."))
 sys.path[:0] = [os.path.join(ROOT, "workflow")]
 from studies.fidelity import sensitivity  # noqa: E402
-def call(analyse, a, runs):
-    """The analysis in this process, as a finished command: (returncode, stderr) of its SystemExit, if any."""
-    try:
-        analyse(a, runs)
-        return SimpleNamespace(returncode=0, stderr="")
-    except SystemExit as e:
-        return SimpleNamespace(returncode=1, stderr=str(e.code))
 
 MODELS = ["granular-1.1", "granular-2.0", "pedestrian-1.1", "pedestrian-2.0"]
 

@@ -26,34 +26,23 @@ clog is broken, its time removed, and the run kept, whether the clog came early 
 
 import argparse
 import csv
-import json
 import math
 import os
-import re
 import sys
 
-import yaml
-
 sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
-from pipeline.results import fnum, get, git_commit  # noqa: E402
-
-RUN_RE = re.compile(
-    r"data/runs/(?P<exp>[^/]+)/(?P<param>[^/~]+)~(?P<value>[^/]+)/"
-    r"(?P<wkind>[DW])~(?P<width>[^/]+)/seed~(?P<seed>\d+)/summary\.json$"
-)
+from pipeline.results import fnum, get, git_commit, read_run as read_run_of  # noqa: E402
 
 
 def read_run(path, d_ref):
-    m = RUN_RE.search(path.replace(os.sep, "/"))
-    if not m:
+    fields, s, scene = read_run_of(path)
+    parts = path.replace(os.sep, "/").split("/")
+    if len(fields) != 3 or not ({"D", "W"} & set(fields)) or "runs" not in parts:
         sys.exit(f"aggregate.py: {path} is not a run path data/runs/EXP/P~V/D~W/seed~S/summary.json")
-    with open(path) as f:
-        s = json.load(f)
-    scene_path = os.path.join(os.path.dirname(path), "scene.yaml")
-    scene = {}
-    if os.path.exists(scene_path):
-        with open(scene_path) as f:
-            scene = yaml.safe_load(f) or {}
+    wkind = "D" if "D" in fields else "W"
+    param = next(k for k in fields if k not in (wkind, "seed"))
+    m = {"exp": parts[parts.index("runs") + 1], "param": param, "value": fields[param], "wkind": wkind,
+         "width": fields[wkind], "seed": fields["seed"]}
     exit_width = get(scene, "bunker.exit_width")
     clog_break = float(get(scene, "measure.clog_break", 0.0) or 0.0)
     flowing = clog_break > 0 and s.get("flow_rate_flowing") is not None

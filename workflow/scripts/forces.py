@@ -32,11 +32,14 @@ import math
 import os
 import re
 import statistics
+import sys
 
 import numpy as np
 import yaml
 
-RUN_RE = re.compile(r"/(?P<param>[^/~]+)~(?P<value>[^/]+)/[DW]~[^/]+/seed~(?P<seed>\d+)/summary\.json$")
+sys.path.insert(0, os.path.dirname(os.path.dirname(os.path.abspath(__file__))))  # workflow/: the pipeline package
+from pipeline.results import run_fields  # noqa: E402
+
 
 
 def read_csv(path):
@@ -121,7 +124,8 @@ def main():
     stats_rows, cdf_rows = [], []
     per_variant = {}
     for summary in a.summaries:
-        m = RUN_RE.search(summary.replace(os.sep, "/"))
+        fields = run_fields(summary)  # data/runs/EXP/<param>~<variant>/<D|W>~<width>/seed~<s>/
+        m = {"value": next(v for k, v in fields.items() if k not in ("D", "W", "seed")), "seed": fields["seed"]}
         run = os.path.dirname(summary)
         with open(os.path.join(run, "scene.yaml")) as f:
             scene = yaml.safe_load(f) or {}

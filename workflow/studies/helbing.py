@@ -45,13 +45,12 @@ the largest v0.
 import json
 import math
 import os
-import re
 import sys
 
 import numpy as np
 import yaml
 
-from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
+from pipeline.results import fnum, get, git_commit, read_run_files, run_fields, write_csv
 from pipeline.runs import Run, fmt
 from pipeline.stats import LEVEL, t_summary, welch
 from pipeline.sweeps import seeds  # a block's seeds: n (1..n) or a list
@@ -98,12 +97,9 @@ def figures(config):
 
 # --- aggregate --------------------------------------------------------------------------------------
 
-RUN_RE = re.compile(r"data/runs/helbing/v0~(?P<v0>[^/]+)/seed~(?P<seed>\d+)/summary\.json$")
-
-
 def read_run(path, tau, fraction):
-    m = RUN_RE.search(path.replace(os.sep, "/"))
-    if not m:
+    m = run_fields(path)
+    if "v0" not in m:
         sys.exit(f"helbing: {path} is not data/runs/helbing/v0~V/seed~S/summary.json")
     folder = os.path.dirname(path)
     s, scene, times, _ = read_run_files(path)
