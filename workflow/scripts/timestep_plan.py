@@ -58,16 +58,6 @@ def width_m(exp, kind, width):
     return float(width) * float(exp["d"]) if kind == "D" else float(width)
 
 
-def auto_values(config):
-    """(experiment, value) of every auto value, in config order."""
-    out = []
-    for name in sweeps.experiment_names(config):
-        for v in sweeps.param_values(sweeps.experiment(config, name)):
-            if is_auto(config, name, v):
-                out.append((name, v))
-    return out
-
-
 def mapped_values(config):
     """(experiment, value, model) of every value mapped to a model (auto or not: the choice is
     reported for all of them, and used for the auto ones)."""

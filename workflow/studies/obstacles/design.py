@@ -16,7 +16,6 @@ has that width and seed (the simulate rule copies it). Run directories:
 Each model may narrow the block's grid (D_over_d, sizes, heights, seeds) with keys of its own.
 """
 
-import math
 
 from pipeline import sweeps
 from pipeline.runs import Run, fmt
@@ -52,8 +51,3 @@ def points(config):
                                 "dir": f"data/runs/obstacles/{name}/D~{fmt(D)}/{where}/seed~{seed}",
                                 "run": Run(sweeps.scene_of(config, exp, value), sets, seed, step=(exp, value))})
     return out
-
-
-def h_value(p):
-    """h / D of a point, infinity for the obstacle-free one."""
-    return math.inf if p["h"] is None else float(p["h"])
