@@ -4,11 +4,16 @@ the new engine run the same scenes and seeds, and Q must be equivalent within +-
 Welch tests, pipeline.stats.tost), and the new build's closed-form tests must pass at their present tolerances.
 
     /usr/bin/python3 bench/equivalence.py --old OLD/build/exitflow --new build/exitflow \\
-        [--seeds 20] [--margin 0.01] [--alpha 0.05] [--jobs 2] [--out docs/equivalence/NAME.md] [--label TEXT]
+        [--seeds 20] [--max-seeds N] [--margin 0.01] [--alpha 0.05] [--jobs 2] [--out docs/equivalence/NAME.md]
+        [--label TEXT]
 
 Scenes (SCENES below): the 600-disk silo, the aspect-2 pedestrian room and the rounded-square polygon silo,
 each with its windows (the polygon silo's shortened: its narrow phase is slow). Each (scene, seed) runs once per
-engine in a scratch directory; Q is summary.json's flow_rate. The table (Markdown, for docs/performance.md)
+engine in a scratch directory; Q is summary.json's flow_rate. A scene whose exits.csv is the same file in both
+engines for every seed is "identical" (its trajectories did not change: it passes without a test). Otherwise,
+with --max-seeds above --seeds, the first --seeds are a pilot: a scene it leaves undecided gets the seeds that
+bring the interval's half-width to 0.8 of the margin at the pilot's scatter (at most --max-seeds), and is judged
+on all of them (the table gives both counts). The table (Markdown, for docs/performance.md)
 gives per scene: the seeds, both means +- SE, the relative difference with its 90 % interval (TOST's), p of
 equivalence, the verdict, and each engine's mean wall time (its speed, on this machine, as the runs interleave).
 The closed forms: the new build's unit_tests with the collision, restitution, incline, conservation, driving,
@@ -18,6 +23,7 @@ scene is equivalent and the closed forms pass, 1 otherwise.
 
 import argparse
 import concurrent.futures as cf
+import hashlib
 import json
 import math
 import os
@@ -42,7 +48,7 @@ CLOSED_FORMS = "Collision.*:Restitution.*:DampingMass.*:Incline.*:Conservation.*
 
 
 def run(engine, scene, sets, seed, scratch):
-    """(Q, wall seconds) of one run."""
+    """(Q, wall seconds, sha256 of exits.csv) of one run."""
     out = tempfile.mkdtemp(dir=scratch)
     cmd = [engine, "run", os.path.join(ROOT, scene), "--out", out, "--seed", str(seed), "--quiet"]
     for k, v in sets.items():
@@ -52,7 +58,9 @@ def run(engine, scene, sets, seed, scratch):
         raise SystemExit(f"equivalence: {' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()[-400:]}")
     with open(os.path.join(out, "summary.json")) as fh:
         s = json.load(fh)
-    return float(s["flow_rate"]), float(s.get("wall_seconds") or math.nan)
+    with open(os.path.join(out, "exits.csv"), "rb") as fh:
+        exits = hashlib.sha256(fh.read()).hexdigest()
+    return float(s["flow_rate"]), float(s.get("wall_seconds") or math.nan), exits
 
 
 def compare(old, new, margin, alpha):
@@ -65,7 +73,18 @@ def compare(old, new, margin, alpha):
     d = a.mean() - b.mean()
     return {"n": len(a), "old": b.mean(), "old_se": math.sqrt(vb), "new": a.mean(), "new_se": math.sqrt(va),
             "rel": d / m, "lo": d / m - hw, "hi": d / m + hw, "p_eq": p_eq, "p_diff": p_diff,
-            "equivalent": bool(p_eq < alpha) or (va + vb == 0 and d == 0)}
+            "equivalent": bool(p_eq < alpha) or (va + vb == 0 and d == 0), "hw": hw}
+
+
+def seeds_needed(n, hw, margin, cap):
+    """The seeds a side that bring TOST's half-width hw (at n seeds) to 0.8 of the margin, within [n, cap]."""
+    if not math.isfinite(hw) or hw <= 0:
+        return n
+    return max(n, min(cap, math.ceil(n * (hw / (0.8 * margin)) ** 2)))
+
+
+def verdict(r):
+    return "identical" if r["identical"] else "equivalent" if r["equivalent"] else "NOT shown equivalent"
 
 
 def closed_forms(unit_tests):
@@ -79,7 +98,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     ap.add_argument("--old", required=True, help="the previous engine's exitflow binary")
     ap.add_argument("--new", required=True, help="the new engine's exitflow binary")
-    ap.add_argument("--seeds", type=int, default=20)
+    ap.add_argument("--seeds", type=int, default=20, help="seeds a scene (the pilot, with --max-seeds)")
+    ap.add_argument("--max-seeds", type=int, default=None, help="extend an undecided scene up to this many seeds")
     ap.add_argument("--margin", type=float, default=0.01, help="relative equivalence margin of Q")
     ap.add_argument("--alpha", type=float, default=0.05)
     ap.add_argument("--jobs", type=int, default=2)
@@ -101,22 +121,35 @@ def main():
         for name in names:
             scene, sets = SCENES[name]
             sets = {**sets, **extra}
-            jobs = {(eng, s): pool.submit(run, path, scene, sets, s, scratch)
-                    for s in range(1, a.seeds + 1) for eng, path in (("old", a.old), ("new", a.new))}
-            res = {k: f.result() for k, f in jobs.items()}
-            q = {e: [res[(e, s)][0] for s in range(1, a.seeds + 1)] for e in ("old", "new")}
-            w = {e: float(np.mean([res[(e, s)][1] for s in range(1, a.seeds + 1)])) for e in ("old", "new")}
-            rows[name] = {**compare(q["old"], q["new"], a.margin, a.alpha), "wall_old": w["old"], "wall_new": w["new"]}
+            res, n, pilot = {}, a.seeds, a.seeds
+            while True:
+                jobs = {(eng, s): pool.submit(run, path, scene, sets, s, scratch)
+                        for s in range(1, n + 1) if ("old", s) not in res
+                        for eng, path in (("old", a.old), ("new", a.new))}
+                res.update({k: f.result() for k, f in jobs.items()})
+                q = {e: [res[(e, s)][0] for s in range(1, n + 1)] for e in ("old", "new")}
+                r = compare(q["old"], q["new"], a.margin, a.alpha)
+                r["identical"] = all(res[("old", s)][2] == res[("new", s)][2] for s in range(1, n + 1))
+                more = seeds_needed(n, r["hw"], a.margin, a.max_seeds or n)
+                if r["identical"] or r["equivalent"] or more == n:
+                    break
+                print(f"{name}: {n} seeds leave it undecided (half-width {100 * r['hw']:.2f} %): running {more}",
+                      file=sys.stderr)
+                n = more
+            w = {e: float(np.mean([res[(e, s)][1] for s in range(1, n + 1)])) for e in ("old", "new")}
+            rows[name] = {**r, "pilot": pilot, "wall_old": w["old"], "wall_new": w["new"]}
     unit = a.unit_tests or os.path.join(os.path.dirname(os.path.abspath(a.new)), "tests", "unit_tests")
     ok_cf, cf_text = closed_forms(unit) if os.path.exists(unit) else (False, f"{unit} not found")
-    lines = [f"Equivalence of Q {a.label} (bench/equivalence.py, {a.seeds} seeds a scene, margin +-{100 * a.margin:g} %, "
+    sized = f"{a.seeds} seeds a scene" + (f", up to {a.max_seeds} where undecided" if a.max_seeds else "")
+    lines = [f"Equivalence of Q {a.label} (bench/equivalence.py, {sized}, margin +-{100 * a.margin:g} %, "
              f"TOST at alpha = {a.alpha:g})", "",
              "| scene | seeds | Q old (1/s) | Q new (1/s) | new/old - 1 [90 % interval] | p (equivalent) | verdict | wall old / new (s) |",
              "|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
-        lines.append(f"| {name} | {r['n']} | {r['old']:.4g} +- {r['old_se']:.2g} | {r['new']:.4g} +- {r['new_se']:.2g} | "
+        seeds = f"{r['n']}" + (f" ({r['pilot']} pilot)" if r["n"] > r["pilot"] else "")
+        lines.append(f"| {name} | {seeds} | {r['old']:.4g} +- {r['old_se']:.2g} | {r['new']:.4g} +- {r['new_se']:.2g} | "
                      f"{100 * r['rel']:+.2f} % [{100 * r['lo']:+.2f}, {100 * r['hi']:+.2f}] | {r['p_eq']:.2g} | "
-                     f"{'equivalent' if r['equivalent'] else 'NOT shown equivalent'} | {r['wall_old']:.3g} / {r['wall_new']:.3g} |")
+                     f"{verdict(r)} | {r['wall_old']:.3g} / {r['wall_new']:.3g} |")
     lines += ["", f"Closed forms ({CLOSED_FORMS}): {'pass' if ok_cf else 'FAIL'} ({cf_text})"]
     text = "\n".join(lines) + "\n"
     print(text)
@@ -125,7 +158,7 @@ def main():
         with open(a.out + ".tmp", "w") as fh:
             fh.write(text)
         os.replace(a.out + ".tmp", a.out)
-    sys.exit(0 if ok_cf and all(r["equivalent"] for r in rows.values()) else 1)
+    sys.exit(0 if ok_cf and all(r["identical"] or r["equivalent"] for r in rows.values()) else 1)
 
 
 if __name__ == "__main__":

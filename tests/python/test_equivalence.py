@@ -45,3 +45,16 @@ class Scenes(unittest.TestCase):
     def test_the_default_scene_list_names_every_scene(self):
         # --scenes defaults to the names joined by commas: a name with a comma in it broke the default
         self.assertEqual(",".join(eq.SCENES).split(","), list(eq.SCENES))
+
+
+class Sizing(unittest.TestCase):
+    def test_an_undecided_scene_gets_the_seeds_its_scatter_needs(self):
+        # half-width 2 % at 20 seeds: 0.8 % needs (2 / 0.8)^2 = 6.25 times the seeds, within the cap
+        self.assertEqual(eq.seeds_needed(20, 0.02, 0.01, 500), 125)
+        self.assertEqual(eq.seeds_needed(20, 0.02, 0.01, 100), 100)
+        self.assertEqual(eq.seeds_needed(20, 0.004, 0.01, 500), 20)   # already narrow enough: no more
+        self.assertEqual(eq.seeds_needed(20, float("nan"), 0.01, 500), 20)
+
+    def test_identical_runs_pass_without_a_test(self):
+        self.assertEqual(eq.verdict({"identical": True, "equivalent": False}), "identical")
+        self.assertEqual(eq.verdict({"identical": False, "equivalent": False}), "NOT shown equivalent")
