@@ -18,8 +18,9 @@ A study module defines:
                           in the order runs() gives them, inputs.published the path of
                           config/published.yaml, inputs.<name> those of inputs(config); out the outputs
                           by name (out.means, ...)
-    figures(config)       {figure name: (gnuplot script, {gnuplot variable: OUTPUTS name}, {variable: value})}:
-                          figures/out/<name>.pdf and .png, drawn with those variables, pdf and png
+    figures(config)       {figure name: (gnuplot script, {gnuplot variable: a name of OUTPUTS or programs},
+                          {variable: value})}: figures/out/<name>.pdf and .png, drawn with those variables
+                          (the rule also lists the files the script loads, figures/lib/*.gp)
 and its paper section is paper/sections/<name>.tex, which paper/generated/studies.tex inputs (among the
 studies' sections of the paper) unless the module sets LISTED = False (paper/paper.tex then inputs it
 where it belongs). A study of several parts is a package,
