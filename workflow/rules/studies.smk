@@ -2,8 +2,8 @@
 # defines): for every study whose config block is present, its runs go into the run table (made by rule
 # simulate), rule <study>_program_<name> runs each of its other programs (a study program, the Box2D
 # cases: programs()), rule <study>_analyse runs its analyse() on their summaries and the programs' files
-# (workflow/scripts/study.py), and rule <study>_figure_<name> draws each of its figures with gnuplot. STUDY_OUTPUTS: all their files, for
-# `rule all` and the paper. Nothing here names a study.
+# (workflow/scripts/study.py), and rule <study>_figure_<name> draws each of its figures with gnuplot.
+# STUDY_OUTPUTS: all their files, for `rule all` and the paper. Nothing here names a study.
 import studies  # noqa: E402  (workflow/studies/, on the path from the Snakefile)
 
 STUDIES = studies.load(config)
