@@ -50,6 +50,9 @@ def imports(script):
 
 
 def gnuplot_loads(script):
-    """The files a gnuplot script loads (`load "figures/lib/x.gp"`), for its figure rule's inputs."""
+    """The files a gnuplot script loads (`load "figures/lib/x.gp"`), for its figure rule's inputs; none for a
+    script that is not there (the rule's own input then says so, when the figure is asked for)."""
+    if not os.path.isfile(script):
+        return []
     with open(script) as f:
         return sorted(set(re.findall(r'^\s*load\s+"([^"]+)"', f.read(), re.M)))
