@@ -41,19 +41,17 @@ def read_run(path, d_ref):
         sys.exit(f"aggregate.py: {path} is not a run path data/runs/EXP/P~V/D~W/seed~S/summary.json")
     wkind = "D" if "D" in fields else "W"
     param = next(k for k in fields if k not in (wkind, "seed"))
-    m = {"exp": parts[parts.index("runs") + 1], "param": param, "value": fields[param], "wkind": wkind,
-         "width": fields[wkind], "seed": fields["seed"]}
     exit_width = get(scene, "bunker.exit_width")
     clog_break = float(get(scene, "measure.clog_break", 0.0) or 0.0)
     flowing = clog_break > 0 and s.get("flow_rate_flowing") is not None
-    width = float(m["width"])
-    d_over_d = width if m["wkind"] == "D" else (
+    width = float(fields[wkind])
+    d_over_d = width if wkind == "D" else (
         width / d_ref if d_ref > 0 else width / float(get(scene, "particles.diameter", 1.0)))
     return {
-        "experiment": m["exp"], "param": m["param"], "value": m["value"],
-        "width_kind": m["wkind"], "width": m["width"], "D_over_d": d_over_d,
+        "experiment": parts[parts.index("runs") + 1], "param": param, "value": fields[param],
+        "width_kind": wkind, "width": fields[wkind], "D_over_d": d_over_d,
         "exit_width": exit_width if exit_width is not None else "",
-        "seed": int(m["seed"]), "status": s.get("status", "missing"),
+        "seed": fields["seed"], "status": s.get("status", "missing"),
         "clogged": int(bool(s.get("clogged", False))),
         "flow_rate": s.get("flow_rate"), "flow_rate_stderr": s.get("flow_rate_stderr"),
         "Q": s.get("flow_rate_flowing") if flowing else s.get("flow_rate"),

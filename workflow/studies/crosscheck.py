@@ -33,6 +33,7 @@ from pipeline.config import binaries
 from pipeline.fits import run_fit, write_curves
 from pipeline.results import read_run, write_csv
 from pipeline.runs import Run, fmt
+from pipeline.sweeps import seeds  # a block's seeds: n (1..n) or a list
 from pipeline.tex import esc, f, fd, macro, num, p_is, read_csv, write
 
 BLOCK = "crosscheck"
@@ -50,10 +51,6 @@ OUTPUTS = {
     "silo_tex": "paper/generated/crosscheck_silo.tex",
     "vars": "paper/generated/crosscheck_vars.tex",
 }
-
-
-def seeds(b):
-    return list(range(1, b["seeds"] + 1)) if isinstance(b["seeds"], int) else list(b["seeds"])
 
 
 def box2d_args(b):
