@@ -4,8 +4,8 @@ the new engine run the same scenes and seeds, and Q must be equivalent within +-
 Welch tests, pipeline.stats.tost), and the new build's closed-form tests must pass at their present tolerances.
 
     /usr/bin/python3 bench/equivalence.py --old OLD/build/exitflow --new build/exitflow \\
-        [--seeds 20] [--max-seeds N] [--margin 0.01] [--alpha 0.05] [--jobs 2] [--out docs/equivalence/NAME.md]
-        [--label TEXT]
+        [--seeds 20] [--max-seeds N] [--first-seed 1] [--margin 0.01] [--alpha 0.05] [--jobs 2]
+        [--out docs/equivalence/NAME.md] [--raw NAME.csv] [--label TEXT]
 
 Scenes (SCENES below): the 600-disk silo, the aspect-2 pedestrian room and the rounded-square polygon silo,
 each with its windows (the polygon silo's shortened: its narrow phase is slow). Each (scene, seed) runs once per
@@ -13,7 +13,9 @@ engine in a scratch directory; Q is summary.json's flow_rate. A scene whose exit
 engines for every seed is "identical" (its trajectories did not change: it passes without a test). Otherwise,
 with --max-seeds above --seeds, the first --seeds are a pilot: a scene it leaves undecided gets the seeds that
 bring the interval's half-width to 0.8 of the margin at the pilot's scatter (at most --max-seeds), and is judged
-on all of them (the table gives both counts). The table (Markdown, for docs/performance.md)
+on all of them (the table gives both counts). --first-seed starts the seeds elsewhere: a test repeated after an
+undecided one is then judged on a fresh sample, sized beforehand, not on the old seeds plus more (which would
+let one stop when the interval happens to fit). --raw writes every run's Q, wall time and exits.csv hash. The table (Markdown, for docs/performance.md)
 gives per scene: the seeds, both means +- SE, the relative difference with its 90 % interval (TOST's), p of
 equivalence, the verdict, and each engine's mean wall time (its speed, on this machine, as the runs interleave).
 The closed forms: the new build's unit_tests with the collision, restitution, incline, conservation, driving,
@@ -100,6 +102,7 @@ def main():
     ap.add_argument("--new", required=True, help="the new engine's exitflow binary")
     ap.add_argument("--seeds", type=int, default=20, help="seeds a scene (the pilot, with --max-seeds)")
     ap.add_argument("--max-seeds", type=int, default=None, help="extend an undecided scene up to this many seeds")
+    ap.add_argument("--first-seed", type=int, default=1, help="the first seed (a fresh sample for a repeated test)")
     ap.add_argument("--margin", type=float, default=0.01, help="relative equivalence margin of Q")
     ap.add_argument("--alpha", type=float, default=0.05)
     ap.add_argument("--jobs", type=int, default=2)
@@ -107,6 +110,7 @@ def main():
     ap.add_argument("--set", action="append", default=[], help="key=value for every run (e.g. a shorter window)")
     ap.add_argument("--unit-tests", default=None, help="the new build's unit_tests (default: beside --new)")
     ap.add_argument("--out", default=None, help="write the Markdown table here too")
+    ap.add_argument("--raw", default=None, help="write every run (scene, seed, engine, Q, wall, exits hash) as CSV")
     ap.add_argument("--label", default="", help="what is compared (commits), for the table's heading")
     a = ap.parse_args()
     if a.seeds < 2:
@@ -116,31 +120,34 @@ def main():
     for n in names:
         if n not in SCENES:
             raise SystemExit(f"equivalence: --scenes: unknown scene {n!r}; one of {', '.join(SCENES)}")
-    rows = {}
+    rows, raw = {}, []
     with tempfile.TemporaryDirectory() as scratch, cf.ThreadPoolExecutor(a.jobs) as pool:
         for name in names:
             scene, sets = SCENES[name]
             sets = {**sets, **extra}
             res, n, pilot = {}, a.seeds, a.seeds
             while True:
+                seeds = range(a.first_seed, a.first_seed + n)
                 jobs = {(eng, s): pool.submit(run, path, scene, sets, s, scratch)
-                        for s in range(1, n + 1) if ("old", s) not in res
+                        for s in seeds if ("old", s) not in res
                         for eng, path in (("old", a.old), ("new", a.new))}
                 res.update({k: f.result() for k, f in jobs.items()})
-                q = {e: [res[(e, s)][0] for s in range(1, n + 1)] for e in ("old", "new")}
+                q = {e: [res[(e, s)][0] for s in seeds] for e in ("old", "new")}
                 r = compare(q["old"], q["new"], a.margin, a.alpha)
-                r["identical"] = all(res[("old", s)][2] == res[("new", s)][2] for s in range(1, n + 1))
+                r["identical"] = all(res[("old", s)][2] == res[("new", s)][2] for s in seeds)
                 more = seeds_needed(n, r["hw"], a.margin, a.max_seeds or n)
                 if r["identical"] or r["equivalent"] or more == n:
                     break
                 print(f"{name}: {n} seeds leave it undecided (half-width {100 * r['hw']:.2f} %): running {more}",
                       file=sys.stderr)
                 n = more
-            w = {e: float(np.mean([res[(e, s)][1] for s in range(1, n + 1)])) for e in ("old", "new")}
+            w = {e: float(np.mean([res[(e, s)][1] for s in seeds])) for e in ("old", "new")}
+            raw += [(name, s, e, *res[(e, s)]) for s in seeds for e in ("old", "new")]
             rows[name] = {**r, "pilot": pilot, "wall_old": w["old"], "wall_new": w["new"]}
     unit = a.unit_tests or os.path.join(os.path.dirname(os.path.abspath(a.new)), "tests", "unit_tests")
     ok_cf, cf_text = closed_forms(unit) if os.path.exists(unit) else (False, f"{unit} not found")
-    sized = f"{a.seeds} seeds a scene" + (f", up to {a.max_seeds} where undecided" if a.max_seeds else "")
+    sized = (f"{a.seeds} seeds a scene" + (f" from seed {a.first_seed}" if a.first_seed != 1 else "")
+             + (f", up to {a.max_seeds} where undecided" if a.max_seeds else ""))
     lines = [f"Equivalence of Q {a.label} (bench/equivalence.py, {sized}, margin +-{100 * a.margin:g} %, "
              f"TOST at alpha = {a.alpha:g})", "",
              "| scene | seeds | Q old (1/s) | Q new (1/s) | new/old - 1 [90 % interval] | p (equivalent) | verdict | wall old / new (s) |",
@@ -153,6 +160,11 @@ def main():
     lines += ["", f"Closed forms ({CLOSED_FORMS}): {'pass' if ok_cf else 'FAIL'} ({cf_text})"]
     text = "\n".join(lines) + "\n"
     print(text)
+    if a.raw:
+        with open(a.raw + ".tmp", "w") as fh:
+            fh.write("scene,seed,engine,flow_rate,wall_seconds,exits_sha256\n")
+            fh.writelines(f"{n},{s},{e},{q!r},{w!r},{h}\n" for n, s, e, q, w, h in raw)
+        os.replace(a.raw + ".tmp", a.raw)
     if a.out:
         os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
         with open(a.out + ".tmp", "w") as fh:
