@@ -7,6 +7,7 @@ made for it.
 """
 
 import json
+import math
 import os
 import sys
 import tempfile
@@ -45,6 +46,25 @@ class Combine(unittest.TestCase):
         self.assertEqual(common.best(["not reproduced", "inconclusive"]), "inconclusive")
         self.assertEqual(common.best(["partly", "reproduced"]), "reproduced")
         self.assertEqual(common.best([]), "not tested")
+
+
+class SeedMean(unittest.TestCase):
+    """pipeline.stats.seed_mean: the error is the larger of the seeds' scatter and the runs' block errors."""
+
+    def test_the_larger_error_wins(self):
+        q, err, se_seeds, se_within = stats.seed_mean([10.0, 12.0, 14.0], [0.1, 0.1, 0.1])
+        self.assertEqual(q, 12.0)
+        self.assertAlmostEqual(se_seeds, 2.0 / math.sqrt(3), places=12)
+        self.assertAlmostEqual(se_within, math.sqrt(3 * 0.01) / 3, places=12)
+        self.assertEqual(err, se_seeds)
+        _, err, _, se_within = stats.seed_mean([10.0, 10.0], [3.0, 4.0])
+        self.assertEqual((err, se_within), (2.5, 2.5), "identical seeds: the block errors")
+
+    def test_one_run_and_none(self):
+        q, err, se_seeds, se_within = stats.seed_mean([5.0], [None])
+        self.assertEqual((q, err, se_within), (5.0, 0.0, 0.0))
+        self.assertTrue(math.isnan(se_seeds))
+        self.assertTrue(all(math.isnan(v) for v in stats.seed_mean([], [])))
 
 
 class Readers(unittest.TestCase):

@@ -1,5 +1,5 @@
 """The statistics every verdict uses, on scipy: one home for the intervals and tests (Student t
-intervals, Welch's test, TOST equivalence, Holm's correction)."""
+intervals, Welch's test, TOST equivalence, Holm's correction) and for the mean over seeds."""
 
 import math
 
@@ -20,6 +20,21 @@ def t_summary(xs, level=LEVEL):
     half = stats.t.ppf(0.5 + level / 2, n - 1) * sd / math.sqrt(n) if n >= 2 else None
     return {"n": n, "mean": mean, "sd": sd, "lo": mean - half if half is not None else None,
             "hi": mean + half if half is not None else None, "min": min(xs), "max": max(xs)}
+
+
+def seed_mean(q, se):
+    """The mean flow rate of runs that differ only in their seed, and its error as every aggregate takes
+    it: the larger of the seeds' standard error (sd / sqrt(n), from two runs) and the runs' own block
+    errors combined (sqrt(sum se_i^2) / n; a missing se_i counts 0). Returns (mean, err, se_seeds,
+    se_within), NaN where undefined (no runs; se_seeds under two runs)."""
+    q = np.asarray(q, dtype=float)
+    n = len(q)
+    if not n:
+        return (float("nan"),) * 4
+    se_seeds = float(q.std(ddof=1) / math.sqrt(n)) if n >= 2 else float("nan")
+    se_within = math.sqrt(sum(float(s or 0) ** 2 for s in se)) / n
+    err = max(se_seeds, se_within) if math.isfinite(se_seeds) else se_within
+    return float(q.mean()), err, se_seeds, se_within
 
 
 def welch(a, b, alternative="two-sided"):

@@ -33,6 +33,7 @@ from pipeline.config import binaries
 from pipeline.fits import run_fit, write_curves
 from pipeline.results import read_run, write_csv
 from pipeline.runs import Run, fmt
+from pipeline.stats import seed_mean
 from pipeline.sweeps import seeds  # a block's seeds: n (1..n) or a list
 from pipeline.tex import esc, f, fd, macro, num, p_is, read_csv, write
 
@@ -129,11 +130,8 @@ def aggregate(paths, d, runs_csv, means_csv):
     for (engine, x), rs in groups.items():
         ok = [r for r in rs if r["status"] == "ok" and r["flow_rate"] is not None]
         n = len(ok)
-        q = [float(r["flow_rate"]) for r in ok]
-        mean = sum(q) / n if n else None
-        se_seeds = math.sqrt(sum((v - mean) ** 2 for v in q) / (n - 1) / n) if n >= 2 else None
-        se_within = math.sqrt(sum(float(r["flow_rate_stderr"] or 0) ** 2 for r in ok) / n / n) if n else None
-        err = max(v for v in (se_seeds, se_within, 0.0) if v is not None) if n else None
+        mean, err, se_seeds, se_within = (None if math.isnan(v) else v for v in seed_mean(
+            [r["flow_rate"] for r in ok], [r["flow_rate_stderr"] for r in ok]))
         rows.append({
             "engine": engine, "value": engine, "D_over_d": x, "exit_width": x * d, "n_runs": len(rs),
             "n_ok": n, "n_clogged": sum(r["status"] == "clogged" for r in rs),

@@ -38,6 +38,7 @@ from scipy.optimize import least_squares
 
 from pipeline.results import read_run
 from pipeline.runs import scene_keys
+from pipeline.stats import seed_mean
 from pipeline.tex import esc, f, fd, finite, macro_name, write
 from studies.fidelity import design as fidelity_design
 
@@ -45,18 +46,13 @@ from studies.fidelity import design as fidelity_design
 def summarise(runs):
     """Q of one point from its runs (summary, scene) pairs."""
     ok = [s for s, _ in runs if s.get("status") == "ok" and s.get("flow_rate") is not None]
-    q = np.array([float(s["flow_rate"]) for s in ok])
-    n = len(q)
-    mean = float(q.mean()) if n else float("nan")
-    se_seeds = float(q.std(ddof=1) / math.sqrt(n)) if n >= 2 else float("nan")
-    se_within = (math.sqrt(sum(float(s.get("flow_rate_stderr") or 0) ** 2 for s in ok)) / n
-                 if n else float("nan"))
-    errs = [e for e in (se_seeds, se_within) if math.isfinite(e)]
+    n = len(ok)
+    mean, err, se_seeds, se_within = seed_mean([s["flow_rate"] for s in ok], [s.get("flow_rate_stderr") for s in ok])
     drift = [b[-1] - b[0] for b in (s.get("block_rates") or [] for s in ok) if len(b) >= 2]
     heights = {float(sc.get("bunker", {}).get("height", float("nan"))) for _, sc in runs}
     return {
         "n_runs": len(runs), "n_ok": n, "Q_mean": mean, "Q_stderr_seeds": se_seeds,
-        "Q_stderr_within": se_within, "Q_err": max(errs) if errs else float("nan"),
+        "Q_stderr_within": se_within, "Q_err": err,
         "height": max(heights), "drift": float(np.mean(drift)) if drift else float("nan"),
         "wall_s": float(np.mean([float(s.get("wall_seconds") or 0) for s, _ in runs])),
         "particle_steps": float(np.mean([float(s.get("particles") or 0) * float(s.get("steps") or 0)
@@ -303,7 +299,3 @@ def analyse(a, runs):
     t += [r"\bottomrule", r"\end{tabular}"]
     write(a.table, "\n".join(t) + "\n")
     print(f"bunker_size: {len(points)} points, {len(fits)} fits, proposal {proposal}")
-
-
-if __name__ == "__main__":
-    main()

@@ -27,11 +27,11 @@ import math
 import os
 import sys
 
-import numpy as np
 import yaml
 
 from pipeline.results import read_run
 from pipeline.runs import flat
+from pipeline.stats import seed_mean
 from pipeline.tex import esc, fd, finite, g, macro_name, write
 
 ORDERINGS = [("granular-1.1", "granular-2.0"), ("pedestrian-1.1", "pedestrian-2.0"),
@@ -48,14 +48,11 @@ def read_scene(path):
 
 def q_of(runs):
     ok = [s for s, _ in runs if s.get("status") == "ok" and s.get("flow_rate") is not None]
-    q = np.array([float(s["flow_rate"]) for s in ok])
-    n = len(q)
-    if not n:
+    if not ok:
         return {"Q": float("nan"), "err": float("nan"), "n_ok": 0, "n_runs": len(runs)}
-    se_seeds = float(q.std(ddof=1) / math.sqrt(n)) if n >= 2 else 0.0
-    se_within = math.sqrt(sum(float(s.get("flow_rate_stderr") or 0) ** 2 for s in ok)) / n
-    return {"Q": float(q.mean()), "err": max(se_seeds, se_within), "se_seeds": se_seeds,
-            "se_within": se_within, "n_ok": n, "n_runs": len(runs)}
+    q, err, se_seeds, se_within = seed_mean([s["flow_rate"] for s in ok], [s.get("flow_rate_stderr") for s in ok])
+    return {"Q": q, "err": err, "se_seeds": se_seeds if math.isfinite(se_seeds) else 0.0,
+            "se_within": se_within, "n_ok": len(ok), "n_runs": len(runs)}
 
 
 def changed_keys(base_scene, scene):
@@ -213,7 +210,3 @@ def analyse(a, runs):
     m.append(f"\\newcommand{{\\SensGapPublished}}{{{pub['granular-1.1'] - pub['granular-2.0']:+.2f}}}")
     write(a.vars, "\n".join(m) + "\n")
     print(f"sensitivity: {len(models)} models x {len(choices)} choices; granular C5: {verdicts}")
-
-
-if __name__ == "__main__":
-    main()
