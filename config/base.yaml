@@ -217,6 +217,10 @@ numerics:
     transient: 5.0               # s, after the exit opens
     blocks: 5
     fraction: 0.3333             # tolerance: a third of the experiment's statistical error
+    extrapolate:                 # Richardson-style: Q = a + b h^order over every step (h = 1/steps per t_c); the candidates' biases from the fit
+      order: 1                   # Verlet with damping is first order (the numerics study's Table of orders)
+      ladder: [6, 8]             # coarse steps run only for the fit (above the dense boxes' limit of about 5); never chosen
+      seeds: 24                  # runs per model, width and ladder step (short runs: a ladder step costs ~1/10 of the default's)
     floor: {safety: 2.0, cases: [dense_overlap30]}   # safety factor on the dense-box stability limit; dense scenes that must stay stable
     models:                      # the study's scenes; each runs at the narrowest and widest exit (m) of the experiments it stands for
       disk-granular: {scene: scenes/granular_silo.yaml, set: {particles.diameter: 0.36}}   # fig2a-c's disks (mu 0.3, v0 6 of the scene)

@@ -98,6 +98,7 @@ numerics:
     transient: 1.0
     window: 2.0
     blocks: 2
+    extrapolate: {ladder: [10], seeds: 2}
     models:
       granular-2.0: ~
       pedestrian-1.1: ~

@@ -69,9 +69,14 @@ numerics:
     transient: 3.0
     window: 10.0
   timestep:
+    # A smaller study, for a stated purpose: to bound the bias at the default by the fit (its table in the
+    # paper) and run the choice end to end. At this size it is not expected to establish a coarser step, so the reference
+    # (2/3 of the study's cost) is left out: without it only the fit could, and the choice keeps the default.
     steps_per_tc: [10, 25, 70]
+    reference: ~
     seeds: 2
     window: 10.0
+    extrapolate: {seeds: 12}
 crosscheck:
   D_over_d: [4, 5, 6, 7, 8]
   seeds: 3

@@ -235,17 +235,26 @@ properties:
         type: object
         description: "each flow-rate experiment's steps per t_c from the time-step study (issue 14; workflow/scripts/timestep_choice.py, timestep_plan.py)"
         additionalProperties: false
-        required: [steps_per_tc, default, reference, seeds, transient, window, blocks, fraction, floor, models]
+        required: [steps_per_tc, default, seeds, transient, window, blocks, fraction, floor, models]
         properties:
           mode: {enum: [auto, fixed], default: auto, description: "auto: the mapped experiments run at the chosen step; fixed: every run at the engine's default (the study still runs and is reported)"}
           steps_per_tc: {type: array, minItems: 1, items: {type: number, minimum: 1}, description: "candidate steps per t_c (Verlet), the default among them"}
           default: {type: number, minimum: 1, description: "steps per t_c kept when no coarser step is established (the engine's, params.hpp)"}
-          reference: {type: number, minimum: 1, description: "the fine reference, finer than every candidate"}
+          reference: {type: number, minimum: 1, description: "the fine reference, finer than every candidate; may be left out (~) where extrapolate is given: then only the fit can establish a step"}
           seeds: {type: integer, minimum: 1, description: "runs per model, width and step"}
           transient: {type: number, minimum: 0, description: "s after the exit opens, before the window"}
           window: {type: number, exclusiveMinimum: 0, description: "s, the measurement window of a study run"}
           blocks: {type: integer, minimum: 2, description: "block averages per window (the block error)"}
           fraction: {type: number, exclusiveMinimum: 0, description: "tolerance = fraction x the experiment's predicted statistical error (of beta for fitted sweeps, of Q otherwise)"}
+          extrapolate:
+            type: object
+            description: "Richardson-style: Q = a + b h^order fitted over every step (h = 1/steps per t_c), the candidates' biases from the fit where it describes the data (workflow/scripts/timestep_choice.py); absent: the direct biases against the reference"
+            additionalProperties: false
+            required: [order, ladder, seeds]
+            properties:
+              order: {type: number, exclusiveMinimum: 0, description: "the integrator's order in h (Verlet with damping: 1, the numerics study's Table of orders)"}
+              ladder: {type: array, items: {type: number, minimum: 1}, description: "coarse steps per t_c run only for the fit, coarser than the default; never chosen"}
+              seeds: {type: integer, minimum: 1, description: "runs per model, width and ladder step (at least the study's seeds)"}
           floor:
             type: object
             additionalProperties: false

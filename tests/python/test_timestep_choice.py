@@ -156,6 +156,94 @@ class Decide(unittest.TestCase):
         self.assertAlmostEqual(ws["steps"][10.0]["err"], ws["s_pool"] / math.sqrt(10), places=9)
 
 
+LADDER = [5.0, 7.0]
+
+
+def ladder_study(seeds, ladder_seeds, bias, rel_sd=0.02, widths=(1.44, 2.88), rng_seed=3):
+    """As study(), with the coarse ladder steps run ladder_seeds times; bias(h, width) with h = 1/spt
+    (the reference biased too: the fit, unlike the direct comparison, does not take it as exact)."""
+    rng = np.random.default_rng(rng_seed)
+    out = {}
+    for w in widths:
+        q0 = 10.0 * w ** 1.5
+        for s in LADDER + STEPS + [REF]:
+            n = ladder_seeds if s in LADDER else seeds
+            out.setdefault(w, {})[s] = [
+                {"status": "ok", "flow_rate": q0 * (1 + bias(1.0 / s, w)) * (1 + rel_sd * z),
+                 "flow_rate_stderr": rel_sd * q0, "wall_seconds": s / 70.0 * 10, "sim_time": 18.0,
+                 "window_start": 8.0, "restitution": 0.636}
+                for z in rng.standard_normal(n)]
+    return {"m": out}
+
+
+def extrapolating(seeds, order=1.0):
+    return {**settings(seeds), "extrapolate": {"order": order, "ladder": LADDER, "seeds": 40}}
+
+
+class Extrapolate(unittest.TestCase):
+    """Richardson-style: Q = a + b h^order over every step, the candidates' biases from the fit."""
+
+    def fit(self, bias, order, seeds=40, rel_sd=1e-4):
+        st = ladder_study(seeds, seeds, bias, rel_sd=rel_sd, widths=(2.88,))
+        return tc.fit_steps(tc.width_stats(st["m"][2.88], REF), order), st
+
+    def test_the_fit_recovers_the_bias_and_the_order(self):
+        for p in (1.0, 2.0):
+            f, _ = self.fit(lambda h, w: 0.5 * h ** p, p)
+            self.assertTrue(f["used"], f["why"])
+            self.assertTrue(f["resolved"])
+            self.assertAlmostEqual(f["free_order"], p, delta=0.05)
+            self.assertAlmostEqual(f["b"] / (10.0 * 2.88 ** 1.5), 0.5, delta=0.01)
+
+    def test_a_wrong_order_is_refused(self):
+        """The bias falls as h^2 and the config claims first order: the free order says otherwise, or the
+        first-order fit does not describe the data; either way the direct biases are kept."""
+        f, _ = self.fit(lambda h, w: 2.0 * h ** 2, 1.0)
+        self.assertFalse(f["used"])
+
+    def test_the_fit_establishes_what_the_direct_comparison_cannot(self):
+        """Two seeds at the candidates, 40 at the cheap coarse steps, a first-order bias of 0.3 h: the direct
+        comparison cannot show 25 within the tolerance, the fit (whose error at 25 is the coarse steps'
+        scaled by h) does, and refuses 10, where the bias itself (3 %) exceeds the tolerance (2.1 %)."""
+        bias = lambda h, w: 0.3 * h  # noqa: E731
+        st = ladder_study(2, 40, bias)
+        e = [experiment(False, seeds=1, window=1.0)]
+        direct = tc.decide(settings(2), e, st, STABILITY, STABLE)["experiments"]["e"]["v"]
+        fitted = tc.decide(extrapolating(2), e, st, STABILITY, STABLE)["experiments"]["e"]["v"]
+        self.assertEqual((direct["steps_per_tc"], direct["rule"], direct["method"]), (70, "not established", "direct"))
+        self.assertEqual((fitted["steps_per_tc"], fitted["rule"], fitted["method"]), (25, "equivalence", "fit"))
+        self.assertAlmostEqual(fitted["checks"]["25"][0][0], 0.3 / 25, delta=0.003)
+
+    def test_a_bias_that_does_not_fall_with_the_step_is_not_extrapolated(self):
+        """5 % at every step but the reference: no a + b h describes it (chi^2), so the direct biases stay."""
+        bias = lambda h, w: 0.05 if h > 1 / 100 else 0.0  # noqa: E731
+        st = ladder_study(40, 40, bias, rel_sd=0.005)
+        res = tc.decide(extrapolating(40), [experiment(False, seeds=1, window=1.0)], st, STABILITY, STABLE)
+        r = res["experiments"]["e"]["v"]
+        self.assertEqual(r["method"], "direct")
+        self.assertFalse(res["models"]["m"]["widths"]["2.88"]["fit"]["used"])
+        self.assertEqual(r["steps_per_tc"], 70, "the direct 5 % bias refuses every coarser step")
+
+    def test_without_a_reference_only_the_fit_establishes(self):
+        """A profile may leave the reference out: the direct biases are then undefined (no step passes by
+        them), and the fit alone decides."""
+        st = ladder_study(2, 40, lambda h, w: 0.3 * h)
+        for by in st["m"].values():
+            del by[REF]
+        e = [experiment(False, seeds=1, window=1.0)]
+        fitted = tc.decide({**extrapolating(2), "reference": None}, e, st, STABILITY, STABLE)["experiments"]["e"]["v"]
+        self.assertEqual((fitted["steps_per_tc"], fitted["method"]), (25, "fit"))
+        direct = tc.decide({**settings(2), "reference": None}, e, st, STABILITY, STABLE)["experiments"]["e"]["v"]
+        self.assertEqual(direct["rule"], "not established")
+
+    def test_an_unstable_ladder_step_is_left_out_of_the_fit(self):
+        st = ladder_study(40, 40, lambda h, w: 0.3 * h, widths=(2.88,))
+        for r in st["m"][2.88][5.0][:1]:
+            r["status"] = "unstable"
+        f = tc.fit_steps(tc.width_stats(st["m"][2.88], REF), 1.0)
+        self.assertEqual(f["steps"], len(LADDER + STEPS))
+
+
 class Plan(unittest.TestCase):
     """Which runs read the choice, and where the study runs."""
 
@@ -201,6 +289,25 @@ class Plan(unittest.TestCase):
         self.assertTrue(plan[("sweep", "0")]["fitted"])
         self.assertFalse(plan[("table", "a")]["fitted"])
         self.assertEqual(plan[("sweep", "0")]["widths"][0]["window"], 5.0, "the config's defaults apply")
+
+    def test_the_ladder_is_run_with_its_seeds(self):
+        c = self.config()
+        c["numerics"]["timestep"]["extrapolate"] = {"order": 1, "ladder": [5, 7], "seeds": 4}
+        timestep_plan.check_config(c)
+        self.assertEqual(timestep_plan.study_steps(c), ["5", "7", "10", "70", "200"])
+        self.assertEqual(timestep_plan.study_seeds(c, "5"), [1, 2, 3, 4])
+        self.assertEqual(timestep_plan.study_seeds(c, "70"), [1])
+        c["numerics"]["extreme"] = {"transient": 1, "window": 1}
+        runs = [d for d, _ in timestep_plan.runs(c) if "/timestep/disk/W~1.44/" in d]
+        self.assertEqual(len(runs), 4 + 4 + 1 + 1 + 1)
+        c["numerics"]["timestep"]["reference"] = None
+        self.assertEqual(timestep_plan.study_steps(c), ["5", "7", "10", "70"], "no reference: not run")
+        c["numerics"]["timestep"]["extrapolate"]["ladder"] = [5, 70]
+        with self.assertRaisesRegex(ValueError, r"numerics.timestep.extrapolate.ladder"):
+            timestep_plan.check_config(c)
+        del c["numerics"]["timestep"]["extrapolate"]
+        with self.assertRaisesRegex(ValueError, r"numerics.timestep.reference: required unless"):
+            timestep_plan.check_config(c)
 
     def test_bad_mapping_is_refused_with_its_key(self):
         c = self.config()

@@ -41,6 +41,7 @@ rule timestep_tex:
     output:
         vars="paper/generated/timestep_vars.tex",
         table="paper/generated/timestep_table.tex",
+        fits="paper/generated/timestep_fits.tex",
     params:
         python=PYTHON,
         profile=config["profile"],
@@ -50,7 +51,8 @@ rule timestep_tex:
         "../envs/exitflow.yaml"
     shell:
         "{params.python} {input.script} --choice {input.choice} --profile {params.profile}"
-        " --vars {output.vars} --table {output.table} > {log} 2>&1"
+        " --vars {output.vars} --table {output.table} --fits {output.fits} > {log} 2>&1"
 
 
-NUMERICS_OUTPUTS = ["paper/generated/timestep_vars.tex", "paper/generated/timestep_table.tex"]
+NUMERICS_OUTPUTS = ["paper/generated/timestep_vars.tex", "paper/generated/timestep_table.tex",
+                    "paper/generated/timestep_fits.tex"]

@@ -6,7 +6,8 @@ timestep_choice.py --plan JSON --stability S.csv --out data/timestep_choice.json
 
 The study (workflow/rules/numerics.smk, config numerics.timestep) runs one scene per model at the
 narrowest and widest exit of the experiments it stands for, at every candidate steps per t_c and at a
-finer reference, several seeds each. Per model and width and step:
+finer reference (which a profile that extrapolates may leave out: then only the fit can establish a
+step), several seeds each. Per model and width and step:
   - Q_s, the mean flow rate over the runs with status ok;
   - its error e_s = max(s_pool / sqrt(n_s), sqrt(sum se_i^2) / n_s): s_pool is the seed scatter pooled
     over the steps (the sd of the runs around their step's mean, sum (n_s - 1) degrees of freedom), se_i
@@ -25,6 +26,17 @@ sigma(D) = rho(D) sqrt(W_study / W) / sqrt(n), rho interpolated in ln D between 
     weighted least squares of ln Q on ln D at the experiment's widths;
   - an experiment that reports Q (Table 1, one width): the check is on r_s at each study width against
     sigma at that width.
+
+Extrapolation (numerics.timestep.extrapolate, Richardson-style; issue 29): at one width the flow rate
+is fitted as Q_s = a + b h_s^p over every step with runs (h = 1/steps per t_c: the candidates, the
+reference and the coarse `ladder` steps, where the bias is large enough to resolve and the runs are
+cheap; a step with an unstable run is left out), by weighted least squares with weights 1/e_s^2, p the
+integrator's order (`order`: Verlet with damping is first order, the numerics study's Table of orders).
+The bias at a candidate is then r_s = b h_s^p / Qbar with error h_s^p sd(b) / Qbar: the whole study
+measures b, and a fine step's bias is the coarse one's scaled down, so its error shrinks with it. The fit
+is used only where it describes the data: chi^2 of the fit has p-value >= 0.01, and the order fitted
+freely (a + b h^q, scipy's curve_fit) agrees with p within 2 sd wherever b is resolved (|b| >= 2 sd(b)).
+Elsewhere the width keeps the direct biases above, and the JSON says which (`fit.used`).
 
 Equivalence rule: a step s passes when |statistic| + 2 error <= fraction x (the experiment's predicted
 statistical error), for every check. The chosen step is the coarsest candidate s for which s and every
@@ -50,6 +62,7 @@ import re
 import sys
 
 import numpy as np
+from scipy import optimize, stats
 
 # No import from workflow/pipeline: the choice is an input of every auto simulation, so a script that
 # imported the library would rerun them all at any edit of it (pipeline.deps lists a script's imports).
@@ -142,7 +155,60 @@ def width_stats(runs, reference):
             st["rel_bias"] = (st["q"] - q_ref) / q_norm
             st["rel_bias_err"] = math.hypot(st["err"], e_ref) / q_norm
     rho = float(np.nanmax([s_pool, rms_se])) / q_norm if ok_norm else float("nan")
+    for st in steps.values():  # the biases the checks use: the direct ones, unless the fit replaces them
+        st["bias"], st["bias_err"] = st["rel_bias"], st["rel_bias_err"]
     return {"steps": steps, "s_pool": s_pool, "dof": dof, "rho": rho, "q_ref": q_ref, "q_norm": q_norm}
+
+
+# -- extrapolation: Q_s = a + b h^p over every step ---------------------------------------------------
+
+def fit_steps(width, order):
+    """The fit of one width's flow rates (width_stats' result) on h = 1/steps per t_c: weighted least
+    squares of Q = a + b h^order, its chi^2, and the order fitted freely. Replaces each step's bias by
+    the fitted one (b h^order / Qbar) when the fit is used (see the module's docstring)."""
+    pts = sorted((1.0 / s, st["q"], st["err"]) for s, st in width["steps"].items()
+                 if st["n"] and not st["unstable"] and finite(st["err"]) and st["err"] > 0)
+    out = {"order": order, "steps": len(pts), "used": False}
+    q_norm = width["q_norm"]
+    if len(pts) < 3 or not (finite(q_norm) and q_norm > 0):
+        out["why"] = "fewer than 3 steps with runs" if len(pts) < 3 else "no flow"
+        out["reason"] = "steps" if len(pts) < 3 else "no flow"
+        return out
+    h, y, e = (np.array(c, dtype=float) for c in zip(*pts))
+    x = np.column_stack([np.ones_like(h), h ** order])
+    w = 1.0 / e ** 2
+    cov = np.linalg.inv(x.T @ (x * w[:, None]))
+    a, b = cov @ (x.T @ (w * y))
+    chi2 = float(np.sum(w * (y - x @ np.array([a, b])) ** 2))
+    dof = len(pts) - 2
+    sd_b = math.sqrt(cov[1, 1])
+    out.update({"a": float(a), "b": float(b), "sd_a": math.sqrt(cov[0, 0]), "sd_b": sd_b,
+                "b_rel": float(b) / q_norm, "sd_b_rel": sd_b / q_norm,
+                "chi2": chi2, "dof": dof, "p_chi2": float(stats.chi2.sf(chi2, dof)),
+                "resolved": bool(abs(b) >= 2 * sd_b), "free_order": float("nan"), "free_order_sd": float("nan")})
+    if len(pts) >= 4:
+        try:
+            c, cv = optimize.curve_fit(lambda t, a_, b_, q_: a_ + b_ * t ** q_, h, y, p0=[a, b, order],
+                                       sigma=e, absolute_sigma=True, bounds=([-np.inf, -np.inf, 0.1], [np.inf, np.inf, 8.0]))
+            if finite(float(cv[2, 2])):
+                out["free_order"], out["free_order_sd"] = float(c[2]), math.sqrt(float(cv[2, 2]))
+        except (RuntimeError, ValueError, optimize.OptimizeWarning):
+            pass
+    agrees = (not out["resolved"]) or (finite(out["free_order"]) and
+                                       abs(out["free_order"] - order) <= 2 * out["free_order_sd"])
+    if out["p_chi2"] < 0.01:
+        out["why"] = f"chi^2 = {chi2:.3g} on {dof} dof (p < 0.01): Q is not a + b h^{order:g}"
+        out["reason"] = "chi2"
+    elif not agrees:
+        out["reason"] = "order"
+        out["why"] = (f"the free order {out['free_order']:.2f} +- {out['free_order_sd']:.2f} is not {order:g}"
+                      if finite(out["free_order"]) else "the free order could not be fitted")
+    else:
+        out["used"], out["why"], out["reason"] = True, "fit", "fit"
+        for s, st in width["steps"].items():
+            st["bias"] = float(b) * (1.0 / s) ** order / q_norm
+            st["bias_err"] = sd_b * (1.0 / s) ** order / q_norm
+    return out
 
 
 # -- the experiment's predicted statistical error and the checks ----------------------------------
@@ -170,7 +236,8 @@ def sigma_beta(model_stats, widths, study_window):
 
 
 def checks(exp, model_stats, study_window, steps):
-    """{spt: [(statistic, error, sigma)]} of one experiment value, and the quantity checked."""
+    """{spt: [(statistic, error, sigma)]} of one experiment value, the quantity checked and the study
+    widths checked."""
     # the study widths that stand for this experiment's narrowest and widest exit (a model may be
     # studied at more widths, for other experiments)
     allw = sorted(model_stats)
@@ -184,18 +251,18 @@ def checks(exp, model_stats, study_window, steps):
         sb = sigma_beta(model_stats, exp["widths"], study_window)
         for s in steps:
             a, b = model_stats[lo]["steps"].get(s, {}), model_stats[hi]["steps"].get(s, {})
-            d = (b.get("rel_bias", float("nan")) - a.get("rel_bias", float("nan"))) / span
-            e = math.hypot(b.get("rel_bias_err", float("nan")), a.get("rel_bias_err", float("nan"))) / span
+            d = (b.get("bias", float("nan")) - a.get("bias", float("nan"))) / span
+            e = math.hypot(b.get("bias_err", float("nan")), a.get("bias_err", float("nan"))) / span
             out[s].append((d, e, sb))
-        return out, "beta"
+        return out, "beta", [lo, hi]
     seeds = {round(w["width"], 9): w for w in exp["widths"]}
     for w in ws:
         er = seeds.get(round(w, 9)) or min(exp["widths"], key=lambda r: abs(r["width"] - w))
         sg = sigma_rel(model_stats, w, er["seeds"], er["window"], study_window)
         for s in steps:
             st = model_stats[w]["steps"].get(s, {})
-            out[s].append((st.get("rel_bias", float("nan")), st.get("rel_bias_err", float("nan")), sg))
-    return out, "Q"
+            out[s].append((st.get("bias", float("nan")), st.get("bias_err", float("nan")), sg))
+    return out, "Q", ws
 
 
 def score(check_list):
@@ -304,10 +371,13 @@ def predicted_cost(model_stats, exp, spt, settle):
 
 def decide(settings, plan, study, stability_rows, floor_runs):
     steps = sorted(float(s) for s in settings["steps_per_tc"])
-    default, reference = float(settings["default"]), float(settings["reference"])
+    default = float(settings["default"])
+    reference = float(settings["reference"]) if settings.get("reference") is not None else None  # none: the fit alone
     fraction = float(settings["fraction"])
     study_window, study_seeds = float(settings["window"]), int(settings["seeds"])
     stats = {m: {w: width_stats(by, reference) for w, by in ws.items()} for m, ws in study.items()}
+    ex = settings.get("extrapolate")
+    fits = {m: {w: fit_steps(st, float(ex["order"])) for w, st in ws.items()} for m, ws in stats.items()} if ex else {}
     per_case, f_cases = case_floor(floor_runs, steps, default)
     models = {}
     for m, ws in study.items():
@@ -322,6 +392,7 @@ def decide(settings, plan, study, stability_rows, floor_runs):
                      "runs": len(runs), "wall_seconds": float(sum(r["wall_seconds"] for r in runs)),
                      "widths": {f"{w:g}": {"rho": st["rho"], "s_pool": st["s_pool"], "dof": st["dof"],
                                            "q_ref": st["q_ref"], "q_norm": st["q_norm"],
+                                           "fit": fits.get(m, {}).get(w),
                                            "steps": {f"{s:g}": v for s, v in sorted(st["steps"].items())}}
                                 for w, st in sorted(stats[m].items())}}
     out_exp = {}
@@ -329,7 +400,9 @@ def decide(settings, plan, study, stability_rows, floor_runs):
         m = exp["model"]
         if m not in stats:
             raise ValueError(f"experiment {exp['experiment']} value {exp['value']}: model {m!r} has no study runs")
-        ck, quantity = checks(exp, stats[m], study_window, steps)
+        ck, quantity, used = checks(exp, stats[m], study_window, steps)
+        fitted = [fits[m][w]["used"] for w in used] if fits else []
+        method = "fit" if fitted and all(fitted) else "fit at some widths" if any(fitted) else "direct"
         sc = {s: score(ck[s]) for s in steps}
         spt, rule, bound = choose(sc, default, fraction, models[m]["floor"])
         sigma = ck[default][0][2]
@@ -337,7 +410,7 @@ def decide(settings, plan, study, stability_rows, floor_runs):
         worst = max(at, key=lambda c: (abs(c[0]) + 2 * c[1]) / c[2])
         rec = {"model": m, "auto": exp["auto"], "quantity": quantity, "title": exp["title"],
                "fraction": fraction, "sigma": sigma, "tolerance": fraction * sigma,
-               "steps_per_tc": spt, "rule": rule, "bias": worst[0], "bias_err": worst[1],
+               "steps_per_tc": spt, "rule": rule, "method": method, "bias": worst[0], "bias_err": worst[1],
                "bound": {f"{s:g}": b for s, b in sorted(bound.items())},
                "bound_coarsest": bound[min(bound)], "coarsest": min(bound),
                "checks": {f"{s:g}": [list(c) for c in ck[s]] for s in steps}}
@@ -358,6 +431,7 @@ def decide(settings, plan, study, stability_rows, floor_runs):
                     "candidate up to the default, not below the floor (workflow/scripts/timestep_choice.py)",
             "mode": settings.get("mode", "auto"), "default": default, "reference": reference,
             "steps_per_tc": steps, "fraction": fraction, "seeds": study_seeds, "window": study_window,
+            "extrapolate": ex or None,
             "transient": float(settings["transient"]),
             "floor": {"safety": float(settings["floor"]["safety"]), "cases": per_case, "from_cases": f_cases},
             "models": models, "experiments": out_exp,
@@ -378,7 +452,7 @@ def main():
     plan = json.loads(a.plan)
     settings = plan["settings"]
     for k, lo in (("fraction", 0.0), ("window", 0.0), ("default", 0.0), ("reference", 0.0)):
-        if not float(settings[k]) > lo:
+        if k in settings and not float(settings[k]) > lo:
             sys.exit(f"timestep_choice.py: numerics.timestep.{k} = {settings[k]}: must be > {lo}")
     res = decide(settings, plan["experiments"], parse_study(a.study), read_csv(a.stability), parse_floor(a.floor))
     write_json(a.out, clean(res))

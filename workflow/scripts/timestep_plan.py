@@ -11,7 +11,8 @@ data/timestep_choice.json) when
     (an explicit step is an opt-out).
 Every other run keeps the engine's default (params.hpp). The study runs each model at the narrowest and
 widest exit width (in metres) of the auto experiments it stands for (for an experiment of one width,
-that width): data/runs/numerics/timestep/<model>/W~<width>/spt~<steps>/seed~<seed>/.
+that width), at the candidates, the reference and the coarse steps of `extrapolate.ladder`:
+data/runs/numerics/timestep/<model>/W~<width>/spt~<steps>/seed~<seed>/.
 """
 
 
@@ -91,7 +92,15 @@ def check_config(config):
     if float(b["default"]) not in steps:
         raise ValueError(f"numerics.timestep.default = {b['default']}: must be one of "
                          f"numerics.timestep.steps_per_tc {b['steps_per_tc']}")
-    if float(b["reference"]) <= max(steps):
+    ex = b.get("extrapolate") or {}
+    if any(float(s) >= float(b["default"]) for s in ex.get("ladder") or []):
+        raise ValueError(f"numerics.timestep.extrapolate.ladder = {ex['ladder']}: its steps must be coarser "
+                         f"(smaller) than the default {b['default']}")
+    if b.get("reference") is None:
+        if not ex:
+            raise ValueError("numerics.timestep.reference: required unless numerics.timestep.extrapolate is "
+                             "given (without a reference only the fit can measure a bias)")
+    elif float(b["reference"]) <= max(steps):
         raise ValueError(f"numerics.timestep.reference = {b['reference']}: must be finer (larger) than "
                          f"every steps_per_tc {b['steps_per_tc']}")
 
@@ -108,12 +117,22 @@ def study_widths(config):
 
 
 def study_steps(config):
+    """The steps the study runs: the candidates, the reference and the extrapolation's coarse ladder."""
     b = block(config)
-    return [sweeps.fmt(s) for s in sorted(set(b["steps_per_tc"]) | {b["reference"]})]
+    ladder = (b.get("extrapolate") or {}).get("ladder") or []
+    ref = {b["reference"]} if b.get("reference") is not None else set()
+    return [sweeps.fmt(s) for s in sorted(set(b["steps_per_tc"]) | ref | set(ladder))]
 
 
-def study_seeds(config):
-    return list(range(1, int(block(config)["seeds"]) + 1))
+def study_seeds(config, spt=None):
+    """The seeds of the study at one step: `seeds`, or the ladder's `seeds` where larger (a ladder
+    step's runs are short)."""
+    b = block(config)
+    n = int(b["seeds"])
+    ex = b.get("extrapolate") or {}
+    if spt is not None and float(spt) in {float(s) for s in ex.get("ladder") or []}:
+        n = max(n, int(ex.get("seeds", n)))
+    return list(range(1, n + 1))
 
 
 def study_runs(config):
@@ -129,7 +148,7 @@ def runs(config):
     out = [(f"data/runs/numerics/timestep/{m}/W~{w}/spt~{s}/seed~{seed}",
             Run(b["models"][m]["scene"], study_sets(config, m, w, s), seed, unstable_is_result=True))
            for m, ws in study_widths(config).items() for w in ws
-           for s in study_steps(config) for seed in study_seeds(config)]
+           for s in study_steps(config) for seed in study_seeds(config, s)]
     out += [(f"data/runs/numerics/floor/{c}/spt~{sweeps.fmt(s)}",
              Run(f"scenes/numerics/{c}.yaml", {"integration.steps_per_tc": s, "measure.transient": e["transient"],
                                                "measure.window": e["window"]}, unstable_is_result=True))

@@ -2,7 +2,10 @@
 """The paper's account of each experiment's time step (data/timestep_choice.json, written by
 timestep_choice.py): macros and one table row per experiment value.
 
-timestep_tex.py --choice data/timestep_choice.json --profile NAME --vars V.tex --table T.tex
+timestep_tex.py --choice data/timestep_choice.json --profile NAME --vars V.tex --table T.tex --fits F.tex
+
+F.tex: the extrapolation's fit per model and width (Q = a + b h^p, timestep_choice.py): the relative
+bias per unit h, chi^2, the freely fitted order and whether the fit replaced the direct biases.
 """
 
 import argparse
@@ -45,13 +48,38 @@ def row(name, value, r, default):
     need = f(nz(r["needed_window_s"]), 2) if r["rule"] == "not established" else "--"
     use = "" if r["auto"] else r"$^\ast$"
     study = "" if esc(r["model"]) in label else f" ({esc(r['model'])})"  # its study model, unless named
+    how = {"fit": r"$^\dagger$", "fit at some widths": r"$^\ddagger$"}.get(r.get("method"), "")
     return (f"{label}{use}{study} & {q} & {sigma} & {tol} & {b_coarse} & {b_def} & "
-            f"{st(r['steps_per_tc'])} & {esc(RULES.get(r['rule'], r['rule']))} & {bias} & {need} \\\\")
+            f"{st(r['steps_per_tc'])}{how} & {esc(RULES.get(r['rule'], r['rule']))} & {bias} & {need} \\\\")
+
+
+WHY = {"fit": "yes", "chi2": r"no: $\chi^2$ ($p < 0.01$)", "order": "no: the free order differs",
+       "steps": "no: under 3 steps", "no flow": "no: no flow"}
+
+
+def fit_rows(models):
+    """One row per model and width of the extrapolation's fit."""
+    out = []
+    for m, mm in models.items():
+        for w, ws in mm["widths"].items():
+            ft = ws.get("fit")
+            if not ft:
+                continue
+            if "b_rel" not in ft:
+                out.append(f"{esc(m)} & {w} & {ft['steps']} & -- & -- & -- & {WHY[ft['reason']]} \\\\")
+                continue
+            b = f"{fd(100 * nz(ft['b_rel']), 1)} $\\pm$ {fd(100 * nz(ft['sd_b_rel']), 1)}"
+            chi = f"{fd(nz(ft['chi2']), 1)}/{ft['dof']}"
+            q = (f"{fd(nz(ft['free_order']), 2)} $\\pm$ {fd(nz(ft['free_order_sd']), 2)}"
+                 if ft["resolved"] and ft.get("free_order") is not None else "--")
+            used = WHY[ft["reason"]]
+            out.append(f"{esc(m)} & {w} & {ft['steps']} & {b} & {chi} & {q} & {used} \\\\")
+    return out
 
 
 def main():
     ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    for k in ("choice", "profile", "vars", "table"):
+    for k in ("choice", "profile", "vars", "table", "fits"):
         ap.add_argument("--" + k, required=True)
     a = ap.parse_args()
     with open(a.choice) as fh:
@@ -59,13 +87,20 @@ def main():
     default = float(c["default"])
     recs = [(n, v, r) for n, by in c["experiments"].items() for v, r in by.items()]
     auto = [r for _, _, r in recs if r["auto"]]
-    lines = [HEAD, r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.18\linewidth}crrrrr"
+    lines = [HEAD, r"\begin{tabular}{@{}>{\raggedright\arraybackslash}p{0.16\linewidth}crrrrr"
              r">{\raggedright\arraybackslash}p{0.11\linewidth}rr@{}}", r"\toprule",
              r"experiment (study model) & checked & $\sigma$ & tol. & $B(s_{\min})$ & $B(s_0)$ & "
              r"steps/$t_c$ & rule & bias at it & window (s) \\", r"\midrule"]
     lines += [row(n, v, r, default) for n, v, r in recs]
     lines += [r"\bottomrule", r"\end{tabular}"]
     write(a.table, "\n".join(lines) + "\n")
+
+    fr = fit_rows(c["models"]) if c.get("extrapolate") else []
+    flines = [HEAD, r"\begin{tabular}{@{}lrrrrr>{\raggedright\arraybackslash}p{0.3\linewidth}@{}}", r"\toprule",
+              r"model & width (m) & steps & $b/\bar Q$ (\%) & $\chi^2$/dof & free order & used \\", r"\midrule"]
+    flines += fr or [r"\multicolumn{7}{l}{no extrapolation in this profile (numerics.timestep.extrapolate)} \\"]
+    flines += [r"\bottomrule", r"\end{tabular}"]
+    write(a.fits, "\n".join(flines) + "\n")
 
     models = c["models"]
     zetas = [m["zeta"] for m in models.values() if m.get("zeta") is not None]
@@ -76,6 +111,7 @@ def main():
     established = [r for r in auto if nz(r["steps_per_tc"]) < default]
     need_w = [nz(r["needed_window_s"]) for r in not_est if r["needed_window_s"] is not None]
     need_c = [nz(r["needed_core_s"]) / 3600 for r in not_est if r["needed_core_s"] is not None]
+    need_f = [nz(r["needed_factor"]) for r in not_est if r.get("needed_factor") is not None]
     bounds = [nz(r["bound_coarsest"]) for _, _, r in recs if r["bound_coarsest"] is not None]
     bdef = [nz(r["bound"].get(f"{default:g}")) for _, _, r in recs if r["bound"].get(f"{default:g}") is not None]
     cost0, cost1 = nz(c["cost_default_s"]), nz(c["cost_chosen_s"])
@@ -89,11 +125,27 @@ def main():
         lo, hi = fmt(min(xs)), fmt(max(xs))
         return lo if lo == hi else f"{lo}--{hi}"
 
+    ex = c.get("extrapolate") or {}
+    fits = [ws["fit"] for mm in models.values() for ws in mm["widths"].values() if ws.get("fit")]
+    resolved = [ft for ft in fits if ft.get("resolved")]
+    free = [nz(ft.get("free_order")) for ft in resolved]
+    by_fit = [r for r in auto if r.get("method") == "fit"]
     macros = [HEAD, f"\\newcommand{{\\TsProfile}}{{{esc(a.profile)}}}",
+              f"\\newcommand{{\\TsExtrapolate}}{{{'yes' if ex else 'no'}}}",
+              f"\\newcommand{{\\TsOrder}}{{{st(ex.get('order'))}}}",
+              f"\\newcommand{{\\TsLadder}}{{{', '.join(st(s) for s in ex.get('ladder') or []) or '--'}}}",
+              f"\\newcommand{{\\TsLadderSeeds}}{{{ex.get('seeds', '--')}}}",
+              f"\\newcommand{{\\TsNFits}}{{{len(fits)}}}",
+              f"\\newcommand{{\\TsNFitsUsed}}{{{sum(1 for ft in fits if ft['used'])}}}",
+              f"\\newcommand{{\\TsNResolved}}{{{len(resolved)}}}",
+              f"\\newcommand{{\\TsFreeOrders}}{{{rng(free, lambda x: fd(x, 2))}}}",
+              f"\\newcommand{{\\TsNByFit}}{{{len(by_fit)}}}",
               f"\\newcommand{{\\TsMode}}{{{esc(c['mode'])}}}",
               f"\\newcommand{{\\TsFraction}}{{{fd(float(c['fraction']), 2)}}}",
               f"\\newcommand{{\\TsDefault}}{{{st(default)}}}",
               f"\\newcommand{{\\TsReference}}{{{st(c['reference'])}}}",
+              "\\newcommand{\\TsReferenceText}{" + (f" and at a reference of {st(c['reference'])}" if c["reference"] is not None
+                                                    else " (no finer reference in this profile: only the fit can establish a step)") + "}",
               f"\\newcommand{{\\TsSteps}}{{{', '.join(st(s) for s in c['steps_per_tc'])}}}",
               f"\\newcommand{{\\TsSeeds}}{{{c['seeds']}}}",
               f"\\newcommand{{\\TsWindow}}{{{st(c['window'])}}}",
@@ -112,6 +164,7 @@ def main():
               f"\\newcommand{{\\TsBoundCoarsest}}{{{rng(bounds, lambda x: fd(x, 1))}}}",
               f"\\newcommand{{\\TsBoundDefault}}{{{rng(bdef, lambda x: fd(x, 1))}}}",
               f"\\newcommand{{\\TsNeededWindow}}{{{rng(need_w, lambda x: f(x, 2))}}}",
+              f"\\newcommand{{\\TsNeededFactor}}{{{rng(need_f, lambda x: f(x, 2))}}}",
               f"\\newcommand{{\\TsNeededCoreHours}}{{{rng(need_c, lambda x: f(x, 2))}}}",
               f"\\newcommand{{\\TsCostDefault}}{{{fd(cost0, 0)}}}",
               f"\\newcommand{{\\TsCostChosen}}{{{fd(cost1, 0)}}}",
