@@ -7,6 +7,7 @@ import unittest
 
 sys.path.insert(0, os.path.join(os.path.dirname(__file__), "..", "..", "workflow"))
 from pipeline import sweeps  # noqa: E402
+from pipeline.results import run_fields  # noqa: E402
 from pipeline.runs import Run, Runs  # noqa: E402
 
 
@@ -106,6 +107,23 @@ class Arguments(unittest.TestCase):
             self.assertEqual(yaml.safe_load(fmt(v)), v, k)
         self.assertIn("--set 'obstacles=[{shape: disk,h: 1.5,radius: 0.4,offset: 0}]'", set_args(sets))
 
+
+
+class RunFields(unittest.TestCase):
+    """pipeline.results.run_fields: a run's coordinates from its path."""
+
+    def test_key_value_folders_and_the_seed(self):
+        f = run_fields("data/runs/fig2a/mu~0.5/D~8/seed~3/summary.json")
+        self.assertEqual(f, {"mu": "0.5", "D": "8", "seed": 3})
+
+    def test_plain_folders_by_name(self):
+        p = "data/runs/social/steady/a~2/mu~0.3/rep~none/paper/D~4/v0~1.5/seed~2/summary.json"
+        f = run_fields(p, plain=("kind", "desire"))
+        self.assertEqual((f["kind"], f["desire"], f["a"], f["v0"], f["seed"]), ("steady", "paper", "2", "1.5", 2))
+        with self.assertRaises(SystemExit):
+            run_fields("data/runs/social/silo/mu~0.3/D~4/seed~1/summary.json", plain=("kind", "desire"))
+        with self.assertRaises(SystemExit):
+            run_fields("data/runs/fig2a/mu~0.5/D~8/summary.json")
 
 if __name__ == "__main__":
     unittest.main()

@@ -1,8 +1,9 @@
 """Reading a run's results and writing the tables made of them: one run reader for every study.
 
     run_fields(summary.json)     -> the run's coordinates from its path: {key: value text} of every
-                                    key~value folder, the seed as an int (the run-path codec's reading side;
-                                    the studies make the paths, workflow/pipeline/runs.py)
+                                    key~value folder (and of plain folders named by `plain`), the seed as an
+                                    int (the run-path codec's reading side; the studies make the paths,
+                                    workflow/pipeline/runs.py)
     read_run(summary.json)       -> (its fields, summary, resolved scene or {} where the engine wrote none)
     read_run_files(summary.json) -> (summary, resolved scene, exit times from the exit's opening, opening)
     get(scene, "a.b.c")           a key of a nested scene (None or a default when absent)
@@ -52,13 +53,23 @@ def fnum(x):
 RUN_PATH = re.compile(r"/seed~(\d+)/summary\.json$")
 
 
-def run_fields(summary_path):
+def run_fields(summary_path, plain=()):
+    """{key: value text} of every key~value folder of a run's path, the seed as an int; `plain` names the
+    folders without a '~' below data/runs/<study>/, in order (the social study's <steady|evac> and
+    <paper|helbing>)."""
     path = summary_path.replace(os.sep, "/")
     m = RUN_PATH.search(path)
     if not m:
         raise SystemExit(f"{summary_path}: not a run's summary, .../seed~S/summary.json")
-    fields = dict(part.split("~", 1) for part in path.split("/")[:-2] if "~" in part)
+    parts = path.split("/")[:-2]
+    fields = dict(part.split("~", 1) for part in parts if "~" in part)
     fields["seed"] = int(m[1])
+    if plain:
+        below = parts[parts.index("runs") + 2:] if "runs" in parts else parts
+        bare = [p for p in below if "~" not in p]
+        if len(bare) != len(plain):
+            raise SystemExit(f"{summary_path}: expected the plain folders {', '.join(plain)} below data/runs/<study>/")
+        fields.update(zip(plain, bare))
     return fields
 
 

@@ -24,29 +24,26 @@ means: one row per model (aspect, mu, rep, desire), D/d and v0 (config order):
 
 import math
 import os
-import re
 import sys
 
 import numpy as np
 
-from pipeline.results import fnum, get, git_commit, read_run_files, write_csv
+from pipeline.results import fnum, get, git_commit, read_run_files, run_fields, write_csv
 from pipeline.stats import t_summary as summary
 
-RUN_RE = re.compile(
-    r"data/runs/social/(?P<kind>steady|evac)/a~(?P<aspect>[^/]+)/mu~(?P<mu>[^/]+)/rep~(?P<rep>[^/]+)/"
-    r"(?P<desire>paper|helbing)/D~(?P<D>[^/]+)/v0~(?P<v0>[^/]+)/seed~(?P<seed>\d+)/summary\.json$")
 KEYS = ("aspect", "mu", "rep", "desire", "D", "v0")
 
 
 def read_run(path, fraction):
-    m = RUN_RE.search(path.replace(os.sep, "/"))
-    if not m:
+    m = run_fields(path, plain=("kind", "desire"))
+    m["aspect"] = m.get("a")
+    if m["kind"] not in ("steady", "evac") or m["desire"] not in ("paper", "helbing") or None in map(m.get, KEYS):
         sys.exit(f"social: {path} is not a run path of workflow/studies/social/design.py")
     folder = os.path.dirname(path)
     s, scene, times, _ = read_run_files(path)
     status = s.get("status", "missing")
     n = int(s["particles"])
-    row = {**{k: m[k] for k in KEYS}, "kind": m["kind"], "seed": int(m["seed"]), "status": status,
+    row = {**{k: m[k] for k in KEYS}, "kind": m["kind"], "seed": m["seed"], "status": status,
            "particles": n, "exits": len(times), "v0_value": float(get(scene, "driving.v0")),
            "g": float(get(scene, "driving.g")), "Q": None, "Q_se_within": None, "blocks": "",
            "k": None, "Tk": None, "Tall": None, "outcome": status,
