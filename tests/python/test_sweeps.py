@@ -125,5 +125,6 @@ class RunFields(unittest.TestCase):
         with self.assertRaises(SystemExit):
             run_fields("data/runs/fig2a/mu~0.5/D~8/summary.json")
 
+
 if __name__ == "__main__":
     unittest.main()
