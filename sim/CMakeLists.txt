@@ -2,6 +2,7 @@
 add_library(exitflow_core
   src/geometry.cpp      # narrow phase: skeleton distances
   src/bodies.cpp        # shapes, masses, moments of inertia
+  src/trig.cpp          # sin, cos and atan2 of the step, the same bits on every x86-64
   src/neighbours.cpp    # 1. neighbour search (cell grid + Verlet list with contact history)
   src/contact_laws.cpp  # the contact laws of contact.law (laws/*.hpp, contact_laws.hpp)
   src/contacts.cpp      # 2. contacts: the narrow phase, law and path of the scene

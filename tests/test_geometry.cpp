@@ -10,6 +10,7 @@
 #include "exitflow/bodies.hpp"
 #include "exitflow/bunker.hpp"
 #include "exitflow/geometry.hpp"
+#include "exitflow/trig.hpp"
 #include "helpers.hpp"
 
 using namespace exitflow;
@@ -429,4 +430,68 @@ TEST(Neighbours, TwoThreadsBuildTheSameListWithItsHistory) {
   std::sort(sorted.begin(), sorted.end());
   for (int i = 0; i < b.size(); ++i) ASSERT_EQ(sorted[i], i);  // a permutation ...
   for (int k = b.size() - (b.size() + 96) / 97; k < b.size(); ++k) EXPECT_FALSE(b.active[order[k]]);  // ... parked last
+}
+
+// sin_cos (trig.hpp): the stadia's axes. Against libm in long double on many angles, small and large
+// (bodies turn many times in a long run), the quadrant boundaries and the libm fall-back beyond 4e5 rad:
+// within 3 ulp of the exact value (the cos kernel lacks fdlibm's correction for |r| > 0.3: 2.1 ulp at
+// worst here), plus the reduction's absolute error (|x| 2^-101: pi/2's third part is good to 2^-103)
+// where a value is near a zero; and, being plain double arithmetic, the same bits in a loop of one as in
+// a loop of many.
+TEST(Geometry, SinCosIsWithinThreeUlpOfTheExactValue) {
+  std::mt19937_64 rng(7);
+  std::vector<double> x = {0.0, -0.0, 1e-300, M_PI / 4, M_PI / 2, M_PI, 1.5 * M_PI, 2 * M_PI, -M_PI / 2, 1e5, -3.9e5,
+                           4e5, 4.1e5, 1e9};
+  for (int k = 0; k < 200000; ++k) {
+    const double scale = std::pow(10.0, std::uniform_real_distribution<double>(-8, 5.6)(rng));
+    x.push_back(std::uniform_real_distribution<double>(-1, 1)(rng) * scale);
+  }
+  std::vector<double> s(x.size()), c(x.size());
+  sin_cos(static_cast<int>(x.size()), x.data(), s.data(), c.data());
+  const auto ulps = [](double got, long double exact, double xi) {  // error over the allowance's unit
+    const long double ulp = exact == 0 ? 0x1p-1074L : std::ldexp(1.0L, std::ilogb(static_cast<double>(exact)) - 52);
+    return static_cast<double>(std::fabs(got - exact) / (ulp + 0x1p-101L * std::max(1.0, std::fabs(xi))));
+  };
+  double worst = 0;
+  for (size_t i = 0; i < x.size(); ++i) {
+    const double es = ulps(s[i], std::sin(static_cast<long double>(x[i])), x[i]);
+    const double ec = ulps(c[i], std::cos(static_cast<long double>(x[i])), x[i]);
+    worst = std::max({worst, es, ec});
+    ASSERT_LE(es, 3.0) << "sin " << x[i] << " = " << s[i];
+    ASSERT_LE(ec, 3.0) << "cos " << x[i] << " = " << c[i];
+    double s1, c1;
+    sin_cos(1, &x[i], &s1, &c1);
+    ASSERT_EQ(s1, s[i]);
+    ASSERT_EQ(c1, c[i]);
+  }
+  std::printf("sin_cos: %zu angles, worst error %.2f (ulp + reduction allowance)\n", x.size(), worst);
+  EXPECT_EQ(s[0], 0.0);
+  EXPECT_EQ(c[0], 1.0);
+}
+
+// atan2_plain (trig.hpp): the pedestrians' facing. Against libm in long double on directions of every
+// quadrant and length, the axes and the diagonals, and libm's own special cases.
+TEST(Geometry, Atan2PlainIsWithinTwoUlpOfTheExactValue) {
+  std::mt19937_64 rng(11);
+  std::vector<std::pair<double, double>> yx = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}, {1, 1}, {-1, -1}, {1, -1}, {-1, 1},
+                                               {1e-300, 1}, {1, 1e-300}, {3, 4}, {-0.0, -1}, {0.0, -1}};
+  for (int k = 0; k < 200000; ++k) {
+    const double a = std::uniform_real_distribution<double>(-M_PI, M_PI)(rng);
+    const double len = std::pow(10.0, std::uniform_real_distribution<double>(-6, 6)(rng));
+    yx.push_back({len * std::sin(a), len * std::cos(a)});
+  }
+  double worst = 0;
+  for (const auto& [y, x] : yx) {
+    const long double exact = std::atan2(static_cast<long double>(y), static_cast<long double>(x));
+    const double got = atan2_plain(y, x);
+    const long double ulp = exact == 0 ? 0x1p-1074L : std::ldexp(1.0L, std::ilogb(static_cast<double>(exact)) - 52);
+    const double e = static_cast<double>(std::fabs(got - exact) / ulp);
+    worst = std::max(worst, e);
+    ASSERT_LE(e, 2.0) << "atan2(" << y << ", " << x << ") = " << got;
+  }
+  std::printf("atan2_plain: %zu directions, worst error %.2f ulp\n", yx.size(), worst);
+  for (double y : {0.0, -0.0})
+    for (double x : {0.0, -0.0, 1.0, -1.0}) EXPECT_EQ(atan2_plain(y, x), std::atan2(y, x)) << y << " " << x;
+  EXPECT_NEAR(atan2_plain(INFINITY, -INFINITY), 0.75 * M_PI, 1e-15);  // libm's
+  EXPECT_TRUE(std::isnan(atan2_plain(NAN, 1.0)));
 }

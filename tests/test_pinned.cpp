@@ -6,8 +6,8 @@
 //
 // Two values per scene, one per libm: glibc (x86-64) picks its sin, cos and atan2 by the CPU, a variant
 // built with fused multiply-adds where the CPU has FMA and AVX2 and one without elsewhere, and the two
-// differ in the last bit for some arguments. The stadium room and the squares use them (axes, facing,
-// vertices), so their trajectories differ by libm; the disk silo's do not. libm_variant() tells which
+// differ in the last bit for some arguments. The squares' vertices use its sincos, so their trajectory
+// differs by libm; the disk silo and the stadium room (axes and facing by sim/src/trig.cpp) do not. libm_variant() tells which
 // one this process got from one such argument, and the CTest pinned_trajectory_without_fma runs these
 // tests with glibc told to ignore FMA and AVX2 (GLIBC_TUNABLES; EXITFLOW_EXPECT_LIBM=no_fma makes sure
 // it took), so both values are checked on any x86-64 with FMA.
@@ -58,7 +58,7 @@ std::vector<std::string> with(std::vector<std::string> a, const std::vector<std:
 const std::vector<Pinned>& pinned() {
   static const std::vector<Pinned> cases = {
       {"disk silo", "scenes/granular_silo.yaml", kSmall, 12000, 0xa12fb8184108457bULL, 0xa12fb8184108457bULL, 26},
-      {"stadium room", "scenes/pedestrian_room.yaml", kSmall, 12000, 0xd63e28d31b7572f1ULL, 0xa9a76e6c4d2496bdULL,
+      {"stadium room", "scenes/pedestrian_room.yaml", kSmall, 12000, 0xe7dbd3e43c568ab8ULL, 0xe7dbd3e43c568ab8ULL,
        19},
       {"rounded squares", "scenes/granular_silo_squares.yaml", with(kSmall, {"particles.count=80"}), 6000,
        0xf63f0ee98dd7c66eULL, 0x335f665a35ef0a9cULL, 3},

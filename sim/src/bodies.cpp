@@ -3,6 +3,8 @@
 #include <cmath>
 #include <vector>
 
+#include "exitflow/trig.hpp"
+
 namespace exitflow {
 
 Shape shape_from_diameter(double d, double aspect_ratio, bool equal_area) {
@@ -47,7 +49,9 @@ int skeleton_vertices(Shape s, double x, double y, double th, Vec2* out) {
     out[0] = {x, y};
     return 1;
   }
-  const double ex = s.h * std::cos(th), ey = s.h * std::sin(th);
+  double sn, cs;
+  sin_cos(1, &th, &sn, &cs);  // as the contacts' axes (trig.hpp)
+  const double ex = s.h * cs, ey = s.h * sn;
   out[0] = {x - ex, y - ey};
   out[1] = {x + ex, y + ey};
   return 2;
@@ -125,7 +129,5 @@ std::vector<int> Bodies::by_id() const {
 void permute(Bodies& b, const std::vector<int>& order) {
   for_each_array(b, [&order](auto& v) { permute(v, order); });
 }
-
-Vec2 Bodies::axis(int i) const { return {std::cos(th[i]), std::sin(th[i])}; }
 
 }  // namespace exitflow

@@ -5,6 +5,7 @@
 
 #include "contacts_entry.hpp"
 #include "exitflow/contacts_simd.hpp"
+#include "exitflow/trig.hpp"
 
 namespace exitflow {
 
@@ -48,11 +49,10 @@ void compute_shapes(const Bodies& b, const std::vector<Wall>& walls, Contacts::S
     }
   } else if (mode == kSegments) {
     sc.axis.resize(n);
-    for (int i = 0; i < n; ++i) {
-      double sn, cs;
-      sincos(b.th[i], &sn, &cs);  // glibc: both at the cost of one
-      sc.axis[i] = {b.h[i] * cs, b.h[i] * sn};
-    }
+    sc.sin_th.resize(n);
+    sc.cos_th.resize(n);
+    sin_cos(n, b.th.data(), sc.sin_th.data(), sc.cos_th.data());
+    for (int i = 0; i < n; ++i) sc.axis[i] = {b.h[i] * sc.cos_th[i], b.h[i] * sc.sin_th[i]};
   }
 }
 

@@ -7,6 +7,7 @@
 #include "exitflow/parallel.hpp"
 #include "exitflow/random.hpp"
 #include "exitflow/registries.hpp"
+#include "exitflow/trig.hpp"
 
 namespace exitflow {
 namespace {
@@ -42,7 +43,7 @@ void drive_pedestrian(const Drive& d, Bodies& b) {
       for (int i = k0; i < k1; ++i) {
         if (!b.active[i]) continue;
         e[i - k0] = pedestrian_direction(d, b, i);
-        if (b.inv_I[i] != 0) wanted[i - k0] = std::atan2(e[i - k0].y, e[i - k0].x) + 0.5 * M_PI;
+        if (b.inv_I[i] != 0) wanted[i - k0] = atan2_plain(e[i - k0].y, e[i - k0].x) + 0.5 * M_PI;
       }
       for (int i = k0; i < k1; ++i) {
         if (!b.active[i]) continue;

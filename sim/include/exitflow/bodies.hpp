@@ -55,7 +55,6 @@ struct Bodies {
 
   int size() const { return static_cast<int>(x.size()); }
   void add(Shape s, double density, double px, double py, double angle, bool fixed_rotation);
-  Vec2 axis(int i) const;  // unit vector along the skeleton
   Shape shape(int i) const { return {r[i], h[i], sides[i]}; }
   // Skeleton vertices of body i (what skeleton_vertices writes): 1 (disk), 2 (stadium) or `sides`.
   int vertex_count(int i) const { return sides[i] >= 3 ? sides[i] : (h[i] > 0 ? 2 : 1); }

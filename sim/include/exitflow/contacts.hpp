@@ -78,6 +78,7 @@ class Contacts {
   struct Scratch {
     std::vector<int> cand;       // kept list entries (pass 1)
     std::vector<Vec2> axis;      // kSegments: half axis h (cos th, sin th) per body
+    std::vector<double> sin_th, cos_th;  // kSegments: sin th and cos th per body (sin_cos, trig.hpp)
     std::vector<double> inv_h2;  // kSegments: 1 / h^2 per body (0 for a disk), set once by the constructor
     std::vector<Vec2> vertices;  // kPolygons: `stride` skeleton vertices per body
     std::vector<double> circles;    // kPolygons: per body, its edges' circles: `stride` middles x, y, half lengths
