@@ -170,10 +170,10 @@ def fit_steps(width, order):
                  if st["n"] and not st["unstable"] and finite(st["err"]) and st["err"] > 0)
     out = {"order": order, "steps": len(pts), "used": False}
     q_norm = width["q_norm"]
-    if len(pts) < 3 or not (finite(q_norm) and q_norm > 0):
-        out["why"] = "fewer than 3 steps with runs" if len(pts) < 3 else "no flow"
-        out["reason"] = "steps" if len(pts) < 3 else "no flow"
-        return out
+    if len(pts) < 3:
+        return {**out, "reason": "steps", "why": "fewer than 3 steps with runs"}
+    if not (finite(q_norm) and q_norm > 0):
+        return {**out, "reason": "no flow", "why": "no flow"}
     h, y, e = (np.array(c, dtype=float) for c in zip(*pts))
     x = np.column_stack([np.ones_like(h), h ** order])
     w = 1.0 / e ** 2
@@ -192,7 +192,7 @@ def fit_steps(width, order):
                                        sigma=e, absolute_sigma=True, bounds=([-np.inf, -np.inf, 0.1], [np.inf, np.inf, 8.0]))
             if finite(float(cv[2, 2])):
                 out["free_order"], out["free_order_sd"] = float(c[2]), math.sqrt(float(cv[2, 2]))
-        except (RuntimeError, ValueError, optimize.OptimizeWarning):
+        except (RuntimeError, ValueError):  # no convergence, or a degenerate fit: the order stays unknown
             pass
     agrees = (not out["resolved"]) or (finite(out["free_order"]) and
                                        abs(out["free_order"] - order) <= 2 * out["free_order_sd"])

@@ -93,7 +93,7 @@ def check_config(config):
         raise ValueError(f"numerics.timestep.default = {b['default']}: must be one of "
                          f"numerics.timestep.steps_per_tc {b['steps_per_tc']}")
     ex = b.get("extrapolate") or {}
-    if any(float(s) >= float(b["default"]) for s in ex.get("ladder") or []):
+    if any(s >= float(b["default"]) for s in ladder(b)):
         raise ValueError(f"numerics.timestep.extrapolate.ladder = {ex['ladder']}: its steps must be coarser "
                          f"(smaller) than the default {b['default']}")
     if b.get("reference") is None:
@@ -116,12 +116,16 @@ def study_widths(config):
     return {m: [sweeps.fmt(w) for w in sorted(ws)] for m, ws in out.items()}
 
 
+def ladder(block_):
+    """The extrapolation's coarse steps per t_c (floats; none without `extrapolate`)."""
+    return [float(s) for s in (block_.get("extrapolate") or {}).get("ladder") or []]
+
+
 def study_steps(config):
     """The steps the study runs: the candidates, the reference and the extrapolation's coarse ladder."""
     b = block(config)
-    ladder = (b.get("extrapolate") or {}).get("ladder") or []
     ref = {b["reference"]} if b.get("reference") is not None else set()
-    return [sweeps.fmt(s) for s in sorted(set(b["steps_per_tc"]) | ref | set(ladder))]
+    return [sweeps.fmt(s) for s in sorted(set(b["steps_per_tc"]) | ref | set(ladder(b)))]
 
 
 def study_seeds(config, spt=None):
@@ -129,9 +133,8 @@ def study_seeds(config, spt=None):
     step's runs are short)."""
     b = block(config)
     n = int(b["seeds"])
-    ex = b.get("extrapolate") or {}
-    if spt is not None and float(spt) in {float(s) for s in ex.get("ladder") or []}:
-        n = max(n, int(ex.get("seeds", n)))
+    if spt is not None and float(spt) in ladder(b):
+        n = max(n, int(b["extrapolate"]["seeds"]))
     return list(range(1, n + 1))
 
 
