@@ -95,7 +95,7 @@ def write_all(config, pts, peaks, power, crows, c9, c10, runs, out, extra=()):
     crit10 = clog.CRITERION_C10.format(D=float(c["D_over_d"]), model=esc(c["model"]), clog_break=clog_break,
                                        alpha=alpha, level=100 * level, halving=clog.HALVING, zuriguel=clog.ZURIGUEL)
     pub = claims(config["published"])
-    doc = {"profile": config["profile"], "alpha": alpha, "delta": delta, "level": level, "power": b["power"],
+    doc = {"profile": config["profile"], "alpha": alpha, "delta": delta, "level": level, "target_power": b["power"],
            "C9": {**c9, "criterion": crit9, "text": pub.get("C9", {}).get("text", "")},
            "C10": {**{k: v for k, v in c10.items() if k != "top"}, "top": c10["top"], "criterion": crit10,
                    "text": pub.get("C10", {}).get("text", "")},
