@@ -38,6 +38,7 @@ import yaml
 from scipy import optimize, stats
 
 from pipeline import sweeps  # the sweeps' experiments
+from pipeline.results import write_csv
 from pipeline.tex import esc, f, fd, finite, g, macro_name, num, p_is, p_value, read_csv, write
 
 BLOCK = "pedflow"
@@ -320,13 +321,9 @@ def compute(ref, pedexp, fit_json, table1, social, social_d, published, shapes, 
 
 # --- outputs -------------------------------------------------------------------------------------
 
-def fmt(x):
-    return "" if x is None or (isinstance(x, float) and not math.isfinite(x)) else "%.10g" % x
-
-
-def write_csv(path, header, rows):
-    lines = [",".join(header)] + [",".join(fmt(v) if not isinstance(v, str) else v for v in r) for r in rows]
-    write(path, "\n".join(lines) + "\n")
+def write_rows(path, cols, rows):
+    """Rows as lists, in the order of `cols`, by the pipeline's CSV writer."""
+    write_csv(path, cols, [dict(zip(cols, r)) for r in rows])
 
 
 def curves(res, n=60):
@@ -517,16 +514,16 @@ def run(a):
                   published, shapes, drive, a.level)
     res["ref_entries"] = ref["experiments"]
 
-    write_csv(a.points, ["source", "series", "label", "aspect", "D", "Q", "Q_err", "QD", "QD_err", "status", "bands"],
+    write_rows(a.points, ["source", "series", "label", "aspect", "D", "Q", "Q_err", "QD", "QD_err", "status", "bands"],
               [[p["source"], p["series"], p["label"].replace(",", ";"), p["aspect"], p["D"], p["Q"], p["Q_err"],
                 p["QD"], p["QD_err"], p["status"], " ".join(p["bands"])] for p in res["points"]])
-    write_csv(a.bands, ["id", "attribution", "w_lo", "w_hi", "qd_lo", "qd_hi", "w_mid", "w_half", "qd_mid", "qd_half",
+    write_rows(a.bands, ["id", "attribution", "w_lo", "w_hi", "qd_lo", "qd_hi", "w_mid", "w_half", "qd_mid", "qd_half",
                         "n_points"],
               [[b["id"], b["attribution"], b["w_lo"], b["w_hi"], b["qd_lo"], b["qd_hi"], (b["w_lo"] + b["w_hi"]) / 2,
                 (b["w_hi"] - b["w_lo"]) / 2, (b["qd_lo"] + b["qd_hi"]) / 2, (b["qd_hi"] - b["qd_lo"]) / 2,
                 b["n_points"]] for b in res["bands"]])
-    write_csv(a.experiments, ["id", "b", "J", "QD"], [[i, b, J, J / b] for i, b, J in res["experiment_points"]])
-    write_csv(a.curves, ["series", "D", "QD"], curves(res))
+    write_rows(a.experiments, ["id", "b", "J", "QD"], [[i, b, J, J / b] for i, b, J in res["experiment_points"]])
+    write_rows(a.curves, ["series", "D", "QD"], curves(res))
     out = {k: v for k, v in res.items() if k not in ("ref_entries",)}
     out["profile"] = a.profile
     out["reference"] = a.reference
