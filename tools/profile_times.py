@@ -11,6 +11,13 @@ two-thread build keeps both cores busy.
 A job's time is from the log line that starts it to the one that finishes it (one-second
 resolution). Only finished jobs count; a log of a run that was stopped gives what ran until then,
 and the jobs still running are listed.
+
+A profile run in segments (stopped, then resumed by the same command: `--rerun-incomplete` reruns the
+jobs the stop interrupted, and `simulate` resumes them from their checkpoints) is given as its logs in
+order: the walls, job times and core-seconds add up, the tail is the last segment's, and the jobs a stop
+interrupted are counted (their time until the stop is in their segment's wall, not in the job times).
+
+    /usr/bin/python3 tools/profile_times.py logs/full-1.log logs/full-2.log
 """
 import argparse
 import datetime
@@ -99,6 +106,26 @@ def summarise(jobs, cores):
             "running": running, "finished": len(done)}
 
 
+def combine(parts):
+    """One summary of a run in segments (summarise's of each log, in order): see the module's text."""
+    if len(parts) == 1:
+        return parts[0]
+    per_rule = {}
+    for part in parts:
+        for name, r in part["per_rule"].items():
+            t = per_rule.setdefault(name, {"jobs": 0, "seconds": 0.0, "longest": 0.0})
+            t["jobs"] += r["jobs"]
+            t["seconds"] += r["seconds"]
+            t["longest"] = max(t["longest"], r["longest"])
+    cores = {p["cores"] for p in parts}
+    if len(cores) != 1:
+        raise ValueError(f"the segments ran on different cores: {sorted(cores, key=str)}")
+    return {"wall": sum(p["wall"] for p in parts), "cores": parts[0]["cores"], "busy": sum(p["busy"] for p in parts),
+            "core_seconds": sum(p["core_seconds"] for p in parts), "per_rule": per_rule, "tail": parts[-1]["tail"],
+            "running": parts[-1]["running"], "finished": sum(p["finished"] for p in parts),
+            "segments": [p["wall"] for p in parts], "interrupted": sum(len(p["running"]) for p in parts[:-1])}
+
+
 def report(s, markdown=False, top=None):
     rows = sorted(s["per_rule"].items(), key=lambda kv: -kv[1]["seconds"])
     if top is not None and len(rows) > top:
@@ -119,8 +146,12 @@ def report(s, markdown=False, top=None):
             out.append(f"{name:<24}{r['jobs']:>6}{r['seconds']:>13.0f}{100 * r['seconds'] / s['busy']:>7.1f}%"
                        f"{r['longest']:>12.0f}")
     out.append("")
-    out.append(f"finished jobs: {s['finished']}; wall time (first start to last finish): {s['wall']:.0f} s "
+    span = "each segment's first start to last finish, summed" if s.get("segments") else "first start to last finish"
+    out.append(f"finished jobs: {s['finished']}; wall time ({span}): {s['wall']:.0f} s "
                f"({s['wall'] / 60:.1f} min); job time summed: {s['busy']:.0f} s")
+    if s.get("segments"):
+        out.append(f"segments: {len(s['segments'])}, walls {', '.join(f'{w:.0f}' for w in s['segments'])} s; "
+                   f"jobs interrupted by a stop (rerun in the next segment): {s['interrupted']}")
     if s["cores"]:
         use = s["core_seconds"] / (s["cores"] * s["wall"]) if s["wall"] > 0 else float("nan")
         out.append(f"cores: {s['cores']}; busy: {100 * use:.0f} % of cores x wall (jobs x their threads); "
@@ -132,16 +163,22 @@ def report(s, markdown=False, top=None):
 
 def main(argv=None):
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("log", help="Snakemake's log, e.g. logs/regenerate-full.log")
+    p.add_argument("log", nargs="+", help="Snakemake's log, e.g. logs/regenerate-full.log; several: the segments "
+                   "of one run, in order")
     p.add_argument("--markdown", action="store_true", help="the per-rule table as Markdown")
     p.add_argument("--top", type=int, default=None, help="the N rules of most job time, the others in one row")
     a = p.parse_args(argv)
+    parts = []
+    for log in a.log:
+        try:
+            with open(log, encoding="utf-8", errors="replace") as f:
+                parts.append(summarise(*parse(f)))
+        except (OSError, ValueError) as e:
+            sys.exit(f"profile_times.py: {log}: {e}")
     try:
-        with open(a.log, encoding="utf-8", errors="replace") as f:
-            jobs, cores = parse(f)
-        print(report(summarise(jobs, cores), a.markdown, a.top))
-    except (OSError, ValueError) as e:
-        sys.exit(f"profile_times.py: {a.log}: {e}")
+        print(report(combine(parts), a.markdown, a.top))
+    except ValueError as e:
+        sys.exit(f"profile_times.py: {' '.join(a.log)}: {e}")
 
 
 if __name__ == "__main__":

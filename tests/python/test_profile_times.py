@@ -92,6 +92,23 @@ class ProfileTimes(unittest.TestCase):
         self.assertIn("(2 other rules)", text)
         self.assertNotIn("aggregate ", text)
 
+    def test_segments_add_up(self):
+        # A run stopped while job 9 ran, then resumed: the second segment reruns job 9 (jobids restart).
+        resumed = pt.summarise(*pt.parse(LOG.splitlines(True)[:6] + [
+            "[Thu Dec 17 01:00:00 2026]\n", "rule simulate:\n", "    output: data/runs/c/summary.json\n",
+            "    jobid: 1\n", "\n", "[Thu Dec 17 01:00:45 2026]\n", "Finished job 1.\n"]))
+        s = pt.combine([self.s, resumed])
+        self.assertEqual(s["wall"], 110.0 + 45.0)
+        self.assertEqual(s["segments"], [110.0, 45.0])
+        self.assertEqual(s["per_rule"]["simulate"], {"jobs": 3, "seconds": 115.0, "longest": 45.0})
+        self.assertEqual(s["interrupted"], 1)
+        self.assertEqual(s["running"], [])
+        self.assertIn("segments: 2, walls 110, 45 s; jobs interrupted by a stop (rerun in the next segment): 1",
+                      pt.report(s))
+        other = dict(resumed, cores=4)
+        with self.assertRaises(ValueError):
+            pt.combine([self.s, other])
+
     def test_a_log_without_finished_jobs_is_refused(self):
         jobs, cores = pt.parse(LOG.splitlines(True)[:12])
         with self.assertRaises(ValueError):
