@@ -49,25 +49,31 @@ SCENES = {  # name -> (scene file, overrides)
 CLOSED_FORMS = "Collision.*:Restitution.*:DampingMass.*:Incline.*:Conservation.*:Driving.*:HelbingLaw.*:HertzMindlin.*"
 
 
+UNSTABLE = 3  # exitflow's exit code for a run it stopped as unstable (measure.max_overlap and the like)
+
+
 def run(engine, scene, sets, seed, scratch):
-    """(Q, wall seconds, sha256 of exits.csv) of one run."""
+    """(Q, wall seconds, sha256 of exits.csv, stable) of one run. A run the engine stops as unstable is a result
+    (Q = nan, stable False): counted per engine, not averaged; any other failure stops the test."""
     out = tempfile.mkdtemp(dir=scratch)
     cmd = [engine, "run", os.path.join(ROOT, scene), "--out", out, "--seed", str(seed), "--quiet"]
     for k, v in sets.items():
         cmd += ["--set", f"{k}={v}"]
     r = subprocess.run(cmd, capture_output=True, text=True)
-    if r.returncode != 0:
-        raise SystemExit(f"equivalence: {' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()[-400:]}")
+    if r.returncode not in (0, UNSTABLE):
+        raise RuntimeError(f"equivalence: {' '.join(cmd)} failed ({r.returncode}): {r.stderr.strip()[-400:]}")
     with open(os.path.join(out, "summary.json")) as fh:
         s = json.load(fh)
     with open(os.path.join(out, "exits.csv"), "rb") as fh:
         exits = hashlib.sha256(fh.read()).hexdigest()
-    return float(s["flow_rate"]), float(s.get("wall_seconds") or math.nan), exits
+    stable = r.returncode == 0
+    return (float(s["flow_rate"]) if stable else math.nan), float(s.get("wall_seconds") or math.nan), exits, stable
 
 
 def compare(old, new, margin, alpha):
     """One scene's row: means, SEs, the relative difference and its (1 - 2 alpha) interval, TOST's p."""
     a, b = np.asarray(new), np.asarray(old)
+    a, b = a[np.isfinite(a)], b[np.isfinite(b)]  # the stable runs (run())
     m = 0.5 * (a.mean() + b.mean())
     p_eq, p_diff = tost(a, b, margin * m)
     va, vb = a.var(ddof=1) / len(a), b.var(ddof=1) / len(b)
@@ -85,8 +91,24 @@ def seeds_needed(n, hw, margin, cap):
     return max(n, min(cap, math.ceil(n * (hw / (0.8 * margin)) ** 2)))
 
 
+def instability_differs(unstable, n, alpha):
+    """Whether the engines' counts of unstable runs ({engine: count} of n runs each) differ: Fisher's exact test,
+    two-sided, at alpha. (scipy, as pipeline.stats.)"""
+    from scipy.stats import fisher_exact
+    table = [[unstable["old"], n - unstable["old"]], [unstable["new"], n - unstable["new"]]]
+    return unstable["old"] != unstable["new"] and fisher_exact(table)[1] < alpha
+
+
 def verdict(r):
-    return "identical" if r["identical"] else "equivalent" if r["equivalent"] else "NOT shown equivalent"
+    if r["identical"]:
+        return "identical"
+    if r["instability_differs"]:
+        return "NOT equivalent (unstable runs)"
+    return "equivalent" if r["equivalent"] else "NOT shown equivalent"
+
+
+def passes(r):
+    return r["identical"] or (r["equivalent"] and not r["instability_differs"])
 
 
 def closed_forms(unit_tests):
@@ -120,57 +142,78 @@ def main():
     for n in names:
         if n not in SCENES:
             raise SystemExit(f"equivalence: --scenes: unknown scene {n!r}; one of {', '.join(SCENES)}")
-    rows, raw = {}, []
-    with tempfile.TemporaryDirectory() as scratch, cf.ThreadPoolExecutor(a.jobs) as pool:
+    rows = {}
+    # Every run is appended to the raw CSV's .tmp as it finishes (a stopped test keeps what ran, under a name
+    # no reader takes for a result); the whole file is renamed at the end.
+    raw = open(a.raw + ".tmp", "w") if a.raw else None
+    if raw:
+        raw.write("scene,seed,engine,flow_rate,wall_seconds,exits_sha256,stable\n")
+    pool = cf.ThreadPoolExecutor(a.jobs)
+    with tempfile.TemporaryDirectory() as scratch:
         for name in names:
             scene, sets = SCENES[name]
             sets = {**sets, **extra}
             res, n, pilot = {}, a.seeds, a.seeds
             while True:
                 seeds = range(a.first_seed, a.first_seed + n)
-                jobs = {(eng, s): pool.submit(run, path, scene, sets, s, scratch)
+                jobs = {pool.submit(run, path, scene, sets, s, scratch): (eng, s)
                         for s in seeds if ("old", s) not in res
                         for eng, path in (("old", a.old), ("new", a.new))}
-                res.update({k: f.result() for k, f in jobs.items()})
+                for f in cf.as_completed(jobs):
+                    try:
+                        res[jobs[f]] = f.result()
+                    except RuntimeError as e:  # stop now: the queued runs are cancelled, not run first
+                        pool.shutdown(wait=True, cancel_futures=True)
+                        raise SystemExit(str(e))
+                    if raw:
+                        eng, s = jobs[f]
+                        q, w, h, ok = res[jobs[f]]
+                        raw.write(f"{name},{s},{eng},{q!r},{w!r},{h},{int(ok)}\n")
+                        raw.flush()
                 q = {e: [res[(e, s)][0] for s in seeds] for e in ("old", "new")}
                 r = compare(q["old"], q["new"], a.margin, a.alpha)
-                r["identical"] = all(res[("old", s)][2] == res[("new", s)][2] for s in seeds)
+                r["identical"] = all(res[("old", s)][2] == res[("new", s)][2] and res[("old", s)][3] == res[("new", s)][3]
+                                     for s in seeds)
+                r["unstable"] = {e: sum(not res[(e, s)][3] for s in seeds) for e in ("old", "new")}
+                r["instability_differs"] = instability_differs(r["unstable"], n, a.alpha)
                 more = seeds_needed(n, r["hw"], a.margin, a.max_seeds or n)
-                if r["identical"] or r["equivalent"] or more == n:
+                if passes(r) or more == n:
                     break
                 print(f"{name}: {n} seeds leave it undecided (half-width {100 * r['hw']:.2f} %): running {more}",
                       file=sys.stderr)
                 n = more
             w = {e: float(np.mean([res[(e, s)][1] for s in seeds])) for e in ("old", "new")}
-            raw += [(name, s, e, *res[(e, s)]) for s in seeds for e in ("old", "new")]
-            rows[name] = {**r, "pilot": pilot, "wall_old": w["old"], "wall_new": w["new"]}
+            rows[name] = {**r, "seeds": n, "pilot": pilot, "wall_old": w["old"], "wall_new": w["new"]}
+    pool.shutdown()
     unit = a.unit_tests or os.path.join(os.path.dirname(os.path.abspath(a.new)), "tests", "unit_tests")
     ok_cf, cf_text = closed_forms(unit) if os.path.exists(unit) else (False, f"{unit} not found")
     sized = (f"{a.seeds} seeds a scene" + (f" from seed {a.first_seed}" if a.first_seed != 1 else "")
              + (f", up to {a.max_seeds} where undecided" if a.max_seeds else ""))
     lines = [f"Equivalence of Q {a.label} (bench/equivalence.py, {sized}, margin +-{100 * a.margin:g} %, "
              f"TOST at alpha = {a.alpha:g})", "",
-             "| scene | seeds | Q old (1/s) | Q new (1/s) | new/old - 1 [90 % interval] | p (equivalent) | verdict | wall old / new (s) |",
-             "|---|---|---|---|---|---|---|---|"]
+             "| scene | seeds | unstable old / new | Q old (1/s) | Q new (1/s) | new/old - 1 [90 % interval] | p (equivalent) "
+             "| verdict | wall old / new (s) |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for name, r in rows.items():
-        seeds = f"{r['n']}" + (f" ({r['pilot']} pilot)" if r["n"] > r["pilot"] else "")
-        lines.append(f"| {name} | {seeds} | {r['old']:.4g} +- {r['old_se']:.2g} | {r['new']:.4g} +- {r['new_se']:.2g} | "
+        seeds = f"{r['seeds']}" + (f" ({r['pilot']} pilot)" if r["seeds"] > r["pilot"] else "")
+        lines.append(f"| {name} | {seeds} | {r['unstable']['old']} / {r['unstable']['new']} | "
+                     f"{r['old']:.4g} +- {r['old_se']:.2g} | {r['new']:.4g} +- {r['new_se']:.2g} | "
                      f"{100 * r['rel']:+.2f} % [{100 * r['lo']:+.2f}, {100 * r['hi']:+.2f}] | {r['p_eq']:.2g} | "
                      f"{verdict(r)} | {r['wall_old']:.3g} / {r['wall_new']:.3g} |")
-    lines += ["", f"Closed forms ({CLOSED_FORMS}): {'pass' if ok_cf else 'FAIL'} ({cf_text})"]
+    lines += ["", "Q over each engine's stable runs (a run the engine stopped as unstable has no Q); their counts must "
+              "not differ (Fisher's exact test at alpha).", "",
+              f"Closed forms ({CLOSED_FORMS}): {'pass' if ok_cf else 'FAIL'} ({cf_text})"]
     text = "\n".join(lines) + "\n"
     print(text)
-    if a.raw:
-        with open(a.raw + ".tmp", "w") as fh:
-            fh.write("scene,seed,engine,flow_rate,wall_seconds,exits_sha256\n")
-            fh.writelines(f"{n},{s},{e},{q!r},{w!r},{h}\n" for n, s, e, q, w, h in raw)
+    if raw:
+        raw.close()
         os.replace(a.raw + ".tmp", a.raw)
     if a.out:
         os.makedirs(os.path.dirname(a.out) or ".", exist_ok=True)
         with open(a.out + ".tmp", "w") as fh:
             fh.write(text)
         os.replace(a.out + ".tmp", a.out)
-    sys.exit(0 if ok_cf and all(r["identical"] or r["equivalent"] for r in rows.values()) else 1)
+    sys.exit(0 if ok_cf and all(passes(r) for r in rows.values()) else 1)
 
 
 if __name__ == "__main__":

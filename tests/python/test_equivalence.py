@@ -2,6 +2,7 @@
 beyond the margin or for too few seeds."""
 
 import importlib.util
+import math
 import os
 import unittest
 
@@ -56,5 +57,22 @@ class Sizing(unittest.TestCase):
         self.assertEqual(eq.seeds_needed(20, float("nan"), 0.01, 500), 20)
 
     def test_identical_runs_pass_without_a_test(self):
-        self.assertEqual(eq.verdict({"identical": True, "equivalent": False}), "identical")
-        self.assertEqual(eq.verdict({"identical": False, "equivalent": False}), "NOT shown equivalent")
+        self.assertEqual(eq.verdict({"identical": True, "equivalent": False, "instability_differs": False}), "identical")
+        self.assertEqual(eq.verdict({"identical": False, "equivalent": False, "instability_differs": False}),
+                         "NOT shown equivalent")
+
+    def test_unstable_runs_are_counted_not_averaged(self):
+        rng = np.random.default_rng(3)
+        old, new = list(rng.normal(20.0, 0.5, 400)), list(rng.normal(20.0, 0.5, 400))
+        old[5] = float("nan")  # a run the old engine stopped as unstable
+        r = eq.compare(old, new, 0.01, 0.05)
+        self.assertTrue(r["equivalent"])
+        self.assertEqual(r["n"], 400)
+        self.assertTrue(math.isfinite(r["old"]))
+        # one unstable run in 400 against none: no difference; 30 against none: a difference, and no pass
+        self.assertFalse(eq.instability_differs({"old": 1, "new": 0}, 400, 0.05))
+        self.assertTrue(eq.instability_differs({"old": 30, "new": 0}, 400, 0.05))
+        row = {"identical": False, "equivalent": True, "instability_differs": True}
+        self.assertEqual(eq.verdict(row), "NOT equivalent (unstable runs)")
+        self.assertFalse(eq.passes(row))
+        self.assertTrue(eq.passes(dict(row, instability_differs=False)))
