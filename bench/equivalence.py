@@ -9,7 +9,9 @@ Welch tests, pipeline.stats.tost), and the new build's closed-form tests must pa
 
 Scenes (SCENES below): the 600-disk silo, the aspect-2 pedestrian room and the rounded-square polygon silo,
 each with its windows (the polygon silo's shortened: its narrow phase is slow). Each (scene, seed) runs once per
-engine in a scratch directory; Q is summary.json's flow_rate. A scene whose exits.csv is the same file in both
+engine in a scratch directory; Q is summary.json's flow_rate. A run the engine stops as unstable (exit code 3, e.g.
+at measure.max_overlap) has no Q: each engine's count of them is in the table, and the counts must not differ
+(Fisher's exact test at alpha); any other failure stops the test at once. A scene whose exits.csv is the same file in both
 engines for every seed is "identical" (its trajectories did not change: it passes without a test). Otherwise,
 with --max-seeds above --seeds, the first --seeds are a pilot: a scene it leaves undecided gets the seeds that
 bring the interval's half-width to 0.8 of the margin at the pilot's scatter (at most --max-seeds), and is judged
