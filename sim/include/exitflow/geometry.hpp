@@ -106,7 +106,7 @@ inline int skeleton_edges(int n) { return n >= 3 ? n : 1; }
 // Edge e of a skeleton with n vertices: [p0, p1] (a point, p0 = p1, for n = 1).
 inline void skeleton_edge(const Vec2* v, int n, int e, Vec2& p0, Vec2& p1) {
   p0 = v[e];
-  p1 = n == 1 ? v[0] : v[(e + 1) % n];
+  p1 = v[e + 1 < n ? e + 1 : 0];  // the next vertex, the first after the last (for n = 1 the point itself)
 }
 // Each edge's middle and half length (a circle around the edge): two edges are at least
 // |m_a - m_b| - l_a - l_b apart.
